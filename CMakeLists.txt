@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+project(sdmesh VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SDMESH_TOP_LEVEL ON)
+else()
+  set(SDMESH_TOP_LEVEL OFF)
+endif()
+
+option(SDMESH_BUILD_TESTS "Build the test suite" ${SDMESH_TOP_LEVEL})
+option(SDMESH_BUILD_BENCH "Build the benchmarks" ${SDMESH_TOP_LEVEL})
+option(SDMESH_BUILD_CLI "Build the sdmesh command-line tool" ${SDMESH_TOP_LEVEL})
+option(SDMESH_STRICT "Treat warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nanoflann REQUIRED)
+find_package(TBB REQUIRED)
+
+add_library(sdmesh)
+add_library(sdmesh::sdmesh ALIAS sdmesh)
+target_compile_features(sdmesh PUBLIC cxx_std_17)
+target_include_directories(sdmesh
+  PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>
+  PRIVATE
+    ${PROJECT_SOURCE_DIR})
+target_link_libraries(sdmesh PRIVATE nanoflann::nanoflann TBB::tbb Eigen3::Eigen)
+set_target_properties(sdmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Warnings for every target we own.
+add_library(sdmesh_warnings INTERFACE)
+target_compile_options(sdmesh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SDMESH_STRICT}>:-Werror>)
+target_link_libraries(sdmesh PRIVATE $<BUILD_INTERFACE:sdmesh_warnings>)
+
+add_subdirectory(core)
+add_subdirectory(patches)
+add_subdirectory(parallel)
+add_subdirectory(io)
+
+if(SDMESH_BUILD_CLI)
+  add_subdirectory(apps)
+endif()
+if(SDMESH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SDMESH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

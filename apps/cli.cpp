@@ -1,0 +1,683 @@
+// The sdmesh command line (apps/cli.h).
+#include "apps/cli.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <new>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <sdmesh/error.h>
+#include <sdmesh/generate.h>
+#include <sdmesh/io.h>
+#include <sdmesh/mesh.h>
+#include <sdmesh/model.h>
+#include <sdmesh/validate.h>
+#include <sdmesh/version.h>
+
+namespace sdmesh::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------
+// Errors and exit codes
+
+/// A failure that already knows its exit code (usage errors, read failures).
+class ExitError : public std::runtime_error {
+ public:
+  ExitError(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  int code() const { return code_; }
+
+ private:
+  int code_;
+};
+
+[[noreturn]] void usage_error(const std::string& message) { throw ExitError(kExitBadInput, message); }
+
+// ---------------------------------------------------------------------------
+// Help texts
+
+constexpr const char* kUsageMesh =
+    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json]\n"
+    "      Read INPUT (.mpc or .poly), mesh every patch, validate the result, then\n"
+    "      write OUTPUT (.obj or .off) and, if asked, a JSON report.\n"
+    "      -o, --output OUTPUT   the mesh file to write (required)\n"
+    "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
+    "      --report FILE.json    write timings, sizes and validation counts as JSON\n";
+
+constexpr const char* kUsageGenerate =
+    "  sdmesh generate plane-holes [--rho H] [--seed S] -o FILE.mpc\n"
+    "      A non-convex 7-gon with three polygonal holes; boundary spacing and\n"
+    "      jittered interior grid spacing about H (default 0.01), seed S (default 1).\n"
+    "  sdmesh generate square-lattice [--n N] [--h H] -o FILE.mpc\n"
+    "      The (N+1)^2 points of a square lattice of spacing H (defaults 50, 1).\n"
+    "  sdmesh generate hex-lattice [--n N] [--h H] -o FILE.mpc\n"
+    "      A triangle lattice of spacing H clipped to a hexagon of side N*H\n"
+    "      (defaults 50, 1).\n"
+    "      -o, --output FILE     the MPC 1 file to write (required)\n";
+
+constexpr const char* kUsageDemo =
+    "  sdmesh demo [--out DIR]\n"
+    "      Mesh the built-in examples (plane-holes at rho 0.05 and 0.005, square\n"
+    "      lattice n=100, hex lattice n=40), write each model as DIR/NAME.mpc and\n"
+    "      its mesh as DIR/NAME.obj (DIR defaults to out), and print a table.\n"
+    "      Exits 0 only if every mesh passes validation.\n";
+
+constexpr const char* kUsageTail =
+    "Formats:\n"
+    "  input   .mpc  MPC 1 multipatch point cloud (docs/formats.md)\n"
+    "          .poly Triangle's planar straight-line graph\n"
+    "  output  .obj, .off: vertex i is input point i; coordinates in shortest\n"
+    "          round-trip form\n"
+    "\n"
+    "Exit codes:\n"
+    "  0  success\n"
+    "  1  any other failure (output cannot be written, out of memory)\n"
+    "  2  bad usage or bad input (unknown command or option, missing or malformed\n"
+    "     value, input file missing, unreadable or malformed)\n"
+    "  3  meshing failed, or the mesh failed validation\n"
+    "No output file is written unless every stage succeeds.\n";
+
+void print_help(std::ostream& out, const std::string& command) {
+  out << "sdmesh " << kVersion
+      << " - triangulate plane domains with the semi-Delaunay advancing front\n\n"
+      << "Usage:\n";
+  if (command.empty() || command == "mesh") out << kUsageMesh;
+  if (command.empty() || command == "generate") out << kUsageGenerate;
+  if (command.empty() || command == "demo") out << kUsageDemo;
+  if (command.empty())
+    out << "  sdmesh help [COMMAND], sdmesh COMMAND --help, sdmesh --help\n"
+        << "      Print this text (or the part for COMMAND).\n"
+        << "  sdmesh --version\n"
+        << "      Print the version.\n";
+  out << "\n" << kUsageTail;
+}
+
+// ---------------------------------------------------------------------------
+// Argument parsing
+
+/// The arguments of one command: positionals and `--name value` options.
+struct ParsedArgs {
+  std::vector<std::string> positional;
+  std::map<std::string, std::string> values;  ///< by long name without dashes
+  bool help = false;
+
+  bool has(const std::string& name) const { return values.count(name) != 0; }
+  const std::string& get(const std::string& name) const { return values.at(name); }
+};
+
+/// An option taking a value; short_name may be empty.
+struct OptionSpec {
+  std::string name;        ///< long name without "--"
+  std::string short_name;  ///< e.g. "-o"
+};
+
+/// Parses args: `--name value`, `--name=value`, `-o value`, `--help`/`-h`, and
+/// positionals (everything after `--` is positional). A repeated option keeps the
+/// last value. Throws a usage error for an unknown option or a missing value.
+ParsedArgs parse_args(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs,
+                      const std::string& command) {
+  ParsedArgs parsed;
+  bool only_positional = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (only_positional || arg.size() < 2 || arg[0] != '-') {
+      parsed.positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      only_positional = true;
+      continue;
+    }
+    if (arg == "--help" || arg == "-h") {
+      parsed.help = true;
+      continue;
+    }
+    std::string name = arg, value;
+    bool inline_value = false;
+    if (arg.rfind("--", 0) == 0) {
+      const std::size_t eq = arg.find('=');
+      if (eq != std::string::npos) {
+        name = arg.substr(0, eq);
+        value = arg.substr(eq + 1);
+        inline_value = true;
+      }
+    }
+    const auto spec = std::find_if(specs.begin(), specs.end(), [&name](const OptionSpec& s) {
+      return name == "--" + s.name || (!s.short_name.empty() && name == s.short_name);
+    });
+    if (spec == specs.end())
+      usage_error("unknown option '" + name + "' for '" + command + "' (see: sdmesh " + command +
+                  " --help)");
+    if (!inline_value) {
+      if (i + 1 >= args.size()) usage_error("option '" + name + "' needs a value");
+      value = args[++i];
+    }
+    parsed.values[spec->name] = value;
+  }
+  return parsed;
+}
+
+/// Parses the whole of text as a number of type T (std::from_chars), or throws a
+/// usage error naming the option.
+template <class T>
+T parse_number(const std::string& option, const std::string& text) {
+  T value{};
+  const char* first = text.data();
+  const char* last = first + text.size();
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (text.empty() || ec != std::errc() || end != last)
+    usage_error("option '--" + option + "' needs a number, got '" + text + "'");
+  return value;
+}
+
+/// The value of option name parsed as T, or fallback when it is absent.
+template <class T>
+T number_option(const ParsedArgs& args, const std::string& name, T fallback) {
+  return args.has(name) ? parse_number<T>(name, args.get(name)) : fallback;
+}
+
+const std::string& required_output(const ParsedArgs& args, const std::string& command) {
+  if (!args.has("output") || args.get("output").empty())
+    usage_error("'" + command + "' needs an output file: -o FILE");
+  return args.get("output");
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c); });
+  return ext;
+}
+
+/// Fails early (before any long computation) when path's folder does not exist,
+/// with the IoError writing it would raise later.
+void check_output_folder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty() && !fs::is_directory(folder, ec))
+    throw IoError(path, "cannot write: folder '" + folder.string() + "' does not exist");
+}
+
+// ---------------------------------------------------------------------------
+// Small output helpers
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string fixed(double value, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+/// A minimal pretty-printing JSON writer; numbers in shortest round-trip form,
+/// non-finite numbers as null.
+class JsonWriter {
+ public:
+  JsonWriter& begin_object(const char* key = nullptr) { return open(key, '{'); }
+  JsonWriter& end_object() { return close('}'); }
+  JsonWriter& begin_array(const char* key = nullptr) { return open(key, '['); }
+  JsonWriter& end_array() { return close(']'); }
+
+  JsonWriter& value(const char* key, const std::string& v) {
+    prefix(key);
+    quote(v);
+    return *this;
+  }
+  JsonWriter& value(const char* key, const char* v) { return value(key, std::string(v)); }
+  JsonWriter& value(const char* key, bool v) {
+    prefix(key);
+    text_ += v ? "true" : "false";
+    return *this;
+  }
+  JsonWriter& value(const char* key, std::size_t v) {
+    prefix(key);
+    text_ += std::to_string(v);
+    return *this;
+  }
+  JsonWriter& value(const char* key, int v) {
+    prefix(key);
+    text_ += std::to_string(v);
+    return *this;
+  }
+  JsonWriter& value(const char* key, double v) {
+    prefix(key);
+    if (!std::isfinite(v)) {
+      text_ += "null";
+      return *this;
+    }
+    char buf[64];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
+    text_.append(buf, res.ptr);
+    return *this;
+  }
+
+  /// The document, ending in a newline.
+  std::string str() const { return text_ + "\n"; }
+
+ private:
+  JsonWriter& open(const char* key, char bracket) {
+    prefix(key);
+    text_ += bracket;
+    first_.push_back(true);
+    return *this;
+  }
+  JsonWriter& close(char bracket) {
+    const bool empty = first_.back();
+    first_.pop_back();
+    if (!empty) newline();
+    text_ += bracket;
+    return *this;
+  }
+  void prefix(const char* key) {
+    if (!first_.empty()) {
+      if (!first_.back()) text_ += ',';
+      first_.back() = false;
+      newline();
+    }
+    if (key) {
+      quote(key);
+      text_ += ": ";
+    }
+  }
+  void newline() {
+    text_ += '\n';
+    text_.append(2 * first_.size(), ' ');
+  }
+  void quote(const std::string& s) {
+    text_ += '"';
+    for (const char c : s) {
+      switch (c) {
+        case '"': text_ += "\\\""; break;
+        case '\\': text_ += "\\\\"; break;
+        case '\n': text_ += "\\n"; break;
+        case '\t': text_ += "\\t"; break;
+        case '\r': text_ += "\\r"; break;
+        default:
+          if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+            text_ += buf;
+          } else {
+            text_ += c;
+          }
+      }
+    }
+    text_ += '"';
+  }
+
+  std::string text_;
+  std::vector<bool> first_;  ///< per open container: nothing written in it yet
+};
+
+/// Smallest min_angle_deg over the patches (0 when there are none).
+double min_angle(const MeshResult& result) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const PatchReport& p : result.patches) m = std::min(m, p.min_angle_deg);
+  return result.patches.empty() ? 0.0 : m;
+}
+
+std::size_t delaunay_violations(const MeshResult& result) {
+  std::size_t n = 0;
+  for (const PatchReport& p : result.patches) n += p.n_delaunay_violations;
+  return n;
+}
+
+/// Meshes and throws MeshError for the first patch whose report carries an error
+/// (mesh() normally throws itself; this keeps the CLI honest if it does not).
+MeshResult mesh_checked(const Model& model, const Options& options) {
+  MeshResult result = mesh(model, options);
+  for (std::size_t p = 0; p < result.patches.size(); ++p)
+    if (!result.patches[p].error.empty())
+      throw MeshError(static_cast<int>(p), result.patches[p].error);
+  return result;
+}
+
+/// One line listing the non-zero counts of a failed validation.
+std::string validation_summary(const ValidationReport& v) {
+  std::string s;
+  const auto add = [&s](std::size_t n, const char* what) {
+    if (n == 0) return;
+    if (!s.empty()) s += ", ";
+    s += std::to_string(n) + " " + what;
+  };
+  add(v.n_lost_points, "lost points");
+  add(v.n_bad_orientation, "badly oriented triangles");
+  add(v.n_missing_boundary, "missing boundary segments");
+  add(v.n_nonmanifold_edges, "non-manifold edges");
+  add(v.n_open_interior_edges, "open interior edges");
+  add(v.n_delaunay_violations, "Delaunay violations");
+  if (!v.area_matches()) {
+    if (!s.empty()) s += ", ";
+    s += "mesh area " + fixed(v.area_mesh, 9) + " != domain area " + fixed(v.area_domain, 9);
+  }
+  return s.empty() ? "unknown problem" : s;
+}
+
+void print_validation_failure(std::ostream& err, const std::string& what, const ValidationReport& v) {
+  err << "sdmesh: error: " << what << ": validation failed: " << validation_summary(v) << "\n";
+  for (const std::string& m : v.messages) err << "sdmesh:   " << m << "\n";
+}
+
+// ---------------------------------------------------------------------------
+// sdmesh mesh
+
+struct Timings {
+  double read = 0, mesh = 0, validate = 0, write = 0, total = 0;
+};
+
+std::string mesh_report_json(const std::string& input, const std::string& output, const Model& model,
+                             const MeshResult& result, const ValidationReport& v, const Timings& t,
+                             int threads) {
+  JsonWriter j;
+  j.begin_object();
+  j.value("sdmesh_version", kVersion);
+  j.value("input", input);
+  j.value("output", output);
+  j.value("threads", threads);
+  j.value("input_points", model.n_points());
+  j.value("patches", result.patches.size());
+  j.value("triangles", result.triangles.size());
+  j.begin_object("seconds")
+      .value("read", t.read)
+      .value("mesh", t.mesh)
+      .value("validate", t.validate)
+      .value("write", t.write)
+      .value("total", t.total)
+      .end_object();
+  j.value("min_angle_deg", min_angle(result));
+  j.value("delaunay_violations", delaunay_violations(result));
+  j.begin_object("validation")
+      .value("ok", v.ok())
+      .value("lost_points", v.n_lost_points)
+      .value("bad_orientation", v.n_bad_orientation)
+      .value("missing_boundary", v.n_missing_boundary)
+      .value("nonmanifold_edges", v.n_nonmanifold_edges)
+      .value("open_interior_edges", v.n_open_interior_edges)
+      .value("delaunay_violations", v.n_delaunay_violations)
+      .value("area_mesh", v.area_mesh)
+      .value("area_domain", v.area_domain)
+      .value("area_matches", v.area_matches())
+      .value("min_angle_deg", v.min_angle_deg);
+  j.begin_array("messages");
+  for (const std::string& m : v.messages) j.value(nullptr, m);
+  j.end_array().end_object();
+  j.begin_array("per_patch");
+  for (std::size_t p = 0; p < result.patches.size(); ++p) {
+    const PatchReport& r = result.patches[p];
+    const int tag = p < model.patches.size() ? model.patches[p].tag : 0;
+    j.begin_object()
+        .value("patch", p)
+        .value("tag", tag)
+        .value("points", r.n_points)
+        .value("triangles", r.n_triangles)
+        .value("seconds", r.seconds)
+        .value("min_angle_deg", r.min_angle_deg)
+        .value("delaunay_violations", r.n_delaunay_violations)
+        .end_object();
+  }
+  j.end_array();
+  j.end_object();
+  return j.str();
+}
+
+int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs a = parse_args(args, {{"output", "-o"}, {"threads", ""}, {"report", ""}}, "mesh");
+  if (a.help) {
+    print_help(out, "mesh");
+    return kExitOk;
+  }
+  if (a.positional.size() != 1)
+    usage_error(a.positional.empty() ? "'mesh' needs an input file" : "'mesh' takes one input file");
+  const std::string& input = a.positional[0];
+  const std::string& output = required_output(a, "mesh");
+  const std::string ext = lower_extension(output);
+  if (ext != ".obj" && ext != ".off")
+    usage_error("output '" + output + "' must end in .obj or .off");
+  const int threads = number_option<int>(a, "threads", 0);
+  if (threads < 0) usage_error("option '--threads' must be >= 0, got " + std::to_string(threads));
+  const std::string report = a.has("report") ? a.get("report") : std::string();
+  if (a.has("report") && report.empty()) usage_error("option '--report' needs a file name");
+  if (!report.empty() && fs::path(report).lexically_normal() == fs::path(output).lexically_normal())
+    usage_error("--report and -o name the same file '" + output + "'");
+  check_output_folder(output);
+  if (!report.empty()) check_output_folder(report);
+
+  Timings t;
+  const Clock::time_point start = Clock::now();
+  Model model;
+  try {
+    model = read_model(input);
+  } catch (const IoError& e) {
+    // A missing or unreadable input is bad input, not a failure to write.
+    throw ExitError(kExitBadInput, e.what());
+  }
+  t.read = seconds_since(start);
+
+  Options options;
+  options.threads = threads;
+  Clock::time_point stage = Clock::now();
+  const MeshResult result = mesh_checked(model, options);
+  t.mesh = seconds_since(stage);
+
+  stage = Clock::now();
+  const ValidationReport v = validate(model, result);
+  t.validate = seconds_since(stage);
+  if (!v.ok()) {
+    print_validation_failure(err, input, v);
+    return kExitMeshFailed;
+  }
+
+  stage = Clock::now();
+  write_mesh(output, model, result);
+  t.write = seconds_since(stage);
+  t.total = seconds_since(start);
+
+  if (!report.empty()) {
+    try {
+      write_file_atomic(report, mesh_report_json(input, output, model, result, v, t, threads));
+    } catch (...) {
+      // A failed run leaves no output behind: take the mesh back.
+      std::error_code ec;
+      fs::remove(output, ec);
+      throw;
+    }
+  }
+  out << input << ": " << model.n_points() << " points, " << result.triangles.size() << " triangles, "
+      << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
+      << ", validate " << fixed(t.validate, 3) << ", write " << fixed(t.write, 3) << ") -> "
+      << output << "\n";
+  return kExitOk;
+}
+
+// ---------------------------------------------------------------------------
+// sdmesh generate
+
+int cmd_generate(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs a =
+      parse_args(args, {{"output", "-o"}, {"rho", ""}, {"seed", ""}, {"n", ""}, {"h", ""}}, "generate");
+  if (a.help) {
+    print_help(out, "generate");
+    return kExitOk;
+  }
+  if (a.positional.size() != 1)
+    usage_error("'generate' needs one kind: plane-holes, square-lattice or hex-lattice");
+  const std::string& kind = a.positional[0];
+  const auto only = [&a, &kind](std::initializer_list<const char*> allowed) {
+    for (const auto& [name, value] : a.values) {
+      if (name == "output") continue;
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* s) { return name == s; }))
+        usage_error("unknown option '--" + name + "' for 'generate " + kind + "'");
+    }
+  };
+  Model model;
+  std::string what;
+  if (kind == "plane-holes") {
+    only({"rho", "seed"});
+    const double rho = number_option<double>(a, "rho", 0.01);
+    const std::uint64_t seed = number_option<std::uint64_t>(a, "seed", 1);
+    const std::string& output = required_output(a, "generate");
+    check_output_folder(output);
+    model = generate_plane_holes(rho, seed);
+    what = "plane-holes, rho " + (a.has("rho") ? a.get("rho") : std::string("0.01")) + ", seed " +
+           std::to_string(seed);
+  } else if (kind == "square-lattice" || kind == "hex-lattice") {
+    only({"n", "h"});
+    const int n = number_option<int>(a, "n", 50);
+    const double h = number_option<double>(a, "h", 1.0);
+    const std::string& output = required_output(a, "generate");
+    check_output_folder(output);
+    model = kind == "square-lattice" ? generate_square_lattice(n, h) : generate_hex_lattice(n, h);
+    what = kind + ", n " + std::to_string(n) + ", h " + (a.has("h") ? a.get("h") : std::string("1"));
+  } else {
+    usage_error("unknown kind '" + kind + "' for 'generate' (plane-holes, square-lattice, hex-lattice)");
+  }
+  const std::string& output = a.get("output");
+  write_mpc(output, model);
+  out << output << ": " << model.n_points() << " points (" << what << ")\n";
+  return kExitOk;
+}
+
+// ---------------------------------------------------------------------------
+// sdmesh demo
+
+int cmd_demo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs a = parse_args(args, {{"out", ""}}, "demo");
+  if (a.help) {
+    print_help(out, "demo");
+    return kExitOk;
+  }
+  if (!a.positional.empty()) usage_error("'demo' takes no arguments besides --out DIR");
+  const std::string dir = a.has("out") ? a.get("out") : std::string("out");
+  if (dir.empty()) usage_error("option '--out' needs a folder name");
+
+  struct Example {
+    const char* name;
+    std::function<Model()> make;
+  };
+  const std::vector<Example> examples = {
+      {"plane-holes-0.05", [] { return generate_plane_holes(0.05, 1); }},
+      {"plane-holes-0.005", [] { return generate_plane_holes(0.005, 1); }},
+      {"square-lattice-100", [] { return generate_square_lattice(100, 1.0); }},
+      {"hex-lattice-40", [] { return generate_hex_lattice(40, 1.0); }},
+  };
+
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) throw IoError(dir, "cannot create folder: " + ec.message());
+
+  char line[160];
+  std::snprintf(line, sizeof line, "%-20s %10s %10s %9s %9s %10s  %s\n", "name", "points", "triangles",
+                "seconds", "min angle", "violations", "check");
+  out << line;
+  bool all_ok = true;
+  for (const Example& ex : examples) {
+    const Model model = ex.make();
+    const std::string base = (fs::path(dir) / ex.name).string();
+    write_mpc(base + ".mpc", model);
+    MeshResult result;
+    const Clock::time_point start = Clock::now();
+    bool ok = false;
+    try {
+      result = mesh_checked(model, Options{});
+    } catch (const Error& e) {
+      // One failing example does not hide the others; it fails the demo.
+      err << "sdmesh: error: " << ex.name << ": " << e.what() << "\n";
+    }
+    const double seconds = seconds_since(start);
+    if (!result.patches.empty()) {
+      const ValidationReport v = validate(model, result);
+      ok = v.ok();
+      if (ok)
+        write_mesh(base + ".obj", model, result);
+      else
+        print_validation_failure(err, ex.name, v);
+    }
+    all_ok = all_ok && ok;
+    std::snprintf(line, sizeof line, "%-20s %10zu %10zu %9.3f %9.2f %10zu  %s\n", ex.name, model.n_points(),
+                  result.triangles.size(), seconds, min_angle(result), delaunay_violations(result),
+                  ok ? "ok" : "FAIL");
+    out << line << std::flush;
+  }
+  out << "models and meshes in " << dir << "/\n";
+  return all_ok ? kExitOk : kExitMeshFailed;
+}
+
+// ---------------------------------------------------------------------------
+// Dispatch
+
+int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty()) usage_error("no command given (see: sdmesh --help)");
+  const std::string& command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "--help" || command == "-h" || command == "help") {
+    const std::string topic = rest.empty() ? std::string() : rest[0];
+    if (!topic.empty() && topic != "mesh" && topic != "generate" && topic != "demo")
+      usage_error("no help for unknown command '" + topic + "'");
+    print_help(out, topic);
+    return kExitOk;
+  }
+  if (command == "--version" || command == "version") {
+    out << "sdmesh " << kVersion << "\n";
+    return kExitOk;
+  }
+  if (command == "mesh") return cmd_mesh(rest, out, err);
+  if (command == "generate") return cmd_generate(rest, out);
+  if (command == "demo") return cmd_demo(rest, out, err);
+  usage_error("unknown command '" + command + "' (see: sdmesh --help)");
+}
+
+}  // namespace
+
+int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  const char* const kPrefix = "sdmesh: error: ";
+  try {
+    const std::vector<std::string> args(argv + std::min(argc, 1), argv + std::max(argc, 0));
+    const int code = dispatch(args, out, err);
+    out.flush();
+    return code;
+  } catch (const ExitError& e) {
+    err << kPrefix << e.what() << "\n";
+    return e.code();
+  } catch (const InputError& e) {
+    err << kPrefix << e.what();
+    if (e.line() > 0) err << " (line " << e.line() << ")";
+    err << "\n";
+    return kExitBadInput;
+  } catch (const MeshError& e) {
+    err << kPrefix << "meshing failed: " << e.what() << "\n";
+    return kExitMeshFailed;
+  } catch (const IoError& e) {
+    // Reading errors were turned into ExitError where they happen; what is left is writing.
+    err << kPrefix << e.what() << "\n";
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    err << kPrefix << "out of memory\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    err << kPrefix << e.what() << "\n";
+    return kExitFailure;
+  } catch (...) {
+    err << kPrefix << "unknown failure\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace sdmesh::cli

@@ -1,0 +1,16 @@
+// The sdmesh executable: everything happens in sdmesh::cli::run.
+#include <cstdio>
+#include <iostream>
+
+#include "apps/cli.h"
+
+int main(int argc, char** argv) {
+  // run() catches everything itself; this guard only covers failures of the
+  // streams it prints to.
+  try {
+    return sdmesh::cli::run(argc, argv, std::cout, std::cerr);
+  } catch (...) {
+    std::fputs("sdmesh: error: unexpected failure\n", stderr);
+    return sdmesh::cli::kExitFailure;
+  }
+}

@@ -1,0 +1,74 @@
+// The plane mesher (Algorithm 2) on the plane-holes generator, 10^3 .. 10^6 points.
+// Counters: triangles per second (of the timed stage) and the process's peak RSS.
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <cmath>
+#include <map>
+
+#include <sdmesh/generate.h>
+#include <sdmesh/mesh.h>
+
+#include "core/plane_mesher.h"
+#include "patches/plane_domain.h"
+
+namespace {
+
+// The generator makes about 1.2 / rho^2 points.
+const sdmesh::Model& model_of_size(std::int64_t n) {
+  static std::map<std::int64_t, sdmesh::Model> cache;
+  auto it = cache.find(n);
+  if (it == cache.end())
+    it = cache.emplace(n, sdmesh::generate_plane_holes(std::sqrt(1.2 / n), 1)).first;
+  return it->second;
+}
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+// Algorithm 2 alone, on a prepared patch (the mesh stage of the target).
+void BM_mesh_plane(benchmark::State& state) {
+  const sdmesh::Model& m = model_of_size(state.range(0));
+  const auto patch = sdmesh::detail::make_plane_patch(m, 0);
+  std::size_t n_tri = 0;
+  for (auto _ : state) {
+    auto tris = sdmesh::detail::mesh_plane(patch.problem);
+    n_tri = tris.size();
+    benchmark::DoNotOptimize(tris.data());
+  }
+  state.counters["points"] = static_cast<double>(m.n_points());
+  state.counters["triangles"] = static_cast<double>(n_tri);
+  state.counters["tri_per_s"] =
+      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
+// The library call: model checks, the domain's exact geometric checks, meshing,
+// assembly (no validation pass).
+void BM_mesh_api(benchmark::State& state) {
+  const sdmesh::Model& m = model_of_size(state.range(0));
+  sdmesh::Options opt;
+  opt.threads = 1;
+  opt.validate = false;
+  std::size_t n_tri = 0;
+  for (auto _ : state) {
+    auto r = sdmesh::mesh(m, opt);
+    n_tri = r.triangles.size();
+    benchmark::DoNotOptimize(r.triangles.data());
+  }
+  state.counters["points"] = static_cast<double>(m.n_points());
+  state.counters["tri_per_s"] =
+      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
+}  // namespace
+
+BENCHMARK(BM_mesh_plane)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_mesh_api)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();

@@ -1,0 +1,101 @@
+#pragma once
+/// A flat open-addressing hash map from directed point pairs to 32-bit values:
+/// no node allocation per edge, backward-shift deletion (no tombstones).
+#include <cstdint>
+#include <vector>
+
+namespace sdmesh::detail {
+
+/// Key of the directed edge a -> b.
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+/// Hash map uint64 -> uint32 with linear probing; the key ~0 is reserved.
+class EdgeMap {
+ public:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+
+  /// Prepares for about expected entries.
+  explicit EdgeMap(std::size_t expected = 16) { rehash(capacity_for(expected)); }
+
+  /// The value stored for key, or kNone.
+  std::uint32_t find(std::uint64_t key) const {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return values_[i];
+      if (keys_[i] == kEmpty) return kNone;
+    }
+  }
+
+  /// Inserts or overwrites key.
+  void insert(std::uint64_t key, std::uint32_t value) {
+    if ((size_ + 1) * 2 > keys_.size()) rehash(keys_.size() * 2);
+    std::size_t i = slot(key);
+    for (; keys_[i] != kEmpty; i = (i + 1) & mask_) {
+      if (keys_[i] == key) {
+        values_[i] = value;
+        return;
+      }
+    }
+    keys_[i] = key;
+    values_[i] = value;
+    ++size_;
+  }
+
+  /// Removes key; returns whether it was present.
+  bool erase(std::uint64_t key) {
+    std::size_t i = slot(key);
+    for (; keys_[i] != key; i = (i + 1) & mask_) {
+      if (keys_[i] == kEmpty) return false;
+    }
+    // Backward-shift: move later entries of the probe run into the hole.
+    std::size_t hole = i;
+    for (std::size_t j = (i + 1) & mask_; keys_[j] != kEmpty; j = (j + 1) & mask_) {
+      const std::size_t home = slot(keys_[j]);
+      // Entry j may move to hole if hole lies cyclically in [home, j).
+      const bool movable = hole <= j ? (home <= hole || home > j) : (home <= hole && home > j);
+      if (movable) {
+        keys_[hole] = keys_[j];
+        values_[hole] = values_[j];
+        hole = j;
+      }
+    }
+    keys_[hole] = kEmpty;
+    --size_;
+    return true;
+  }
+
+  std::size_t size() const { return size_; }
+
+ private:
+  static std::size_t capacity_for(std::size_t n) {
+    std::size_t c = 16;
+    while (c < n * 2) c *= 2;
+    return c;
+  }
+  std::size_t slot(std::uint64_t key) const {
+    key ^= key >> 29;
+    key *= 0xbf58476d1ce4e5b9ULL;
+    key ^= key >> 32;
+    return static_cast<std::size_t>(key) & mask_;
+  }
+  void rehash(std::size_t capacity) {
+    std::vector<std::uint64_t> old_keys(capacity, kEmpty);
+    std::vector<std::uint32_t> old_values(capacity);
+    old_keys.swap(keys_);
+    old_values.swap(values_);
+    mask_ = capacity - 1;
+    size_ = 0;
+    for (std::size_t i = 0; i < old_keys.size(); ++i) {
+      if (old_keys[i] != kEmpty) insert(old_keys[i], old_values[i]);
+    }
+  }
+
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::uint32_t> values_;
+  std::size_t mask_ = 0;
+  std::size_t size_ = 0;
+};
+
+}  // namespace sdmesh::detail

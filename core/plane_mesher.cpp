@@ -1,0 +1,213 @@
+#include "core/plane_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/front.h"
+#include "core/spatial_index.h"
+
+namespace sdmesh::detail {
+namespace {
+
+// The query disk is inflated by this relative amount so that every point of the
+// exact disk D_r is returned despite rounding in the distance computation.
+constexpr double kQueryInflation = 1e-6;
+
+class PlaneMesher {
+ public:
+  PlaneMesher(const PlaneProblem& problem, PlaneStats& stats)
+      : pts_(problem.points),
+        index_(problem.points),
+        front_(problem.points, 64 + 4 * static_cast<std::size_t>(std::sqrt(problem.points.size()))),
+        ever_on_front_(problem.points.size(), 0),
+        stats_(stats) {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    if (!pts_.empty()) {
+      x0 = x1 = pts_[0].x;
+      y0 = y1 = pts_[0].y;
+    }
+    for (const Vec2& p : pts_) {
+      x0 = std::min(x0, p.x), x1 = std::max(x1, p.x);
+      y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+    }
+    diameter_ = std::hypot(x1 - x0, y1 - y0);
+    center_ = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
+    // Absolute slack for the query radius: a few units in the last place of the
+    // largest coordinate, so that rounding never drops a point on the disk.
+    tiny_ = 16 * std::numeric_limits<double>::epsilon() *
+            std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1), diameter_});
+    for (const auto& loop : problem.loops) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        front_.insert(a, b, /*delaunay=*/false);  // (4): S_ND^0 = S
+        ever_on_front_[a] = ever_on_front_[b] = 1;
+      }
+    }
+  }
+
+  std::vector<std::array<std::uint32_t, 3>> run() {
+    triangles_.reserve(2 * pts_.size());
+    // Bound: a triangulation of n points has fewer than 2n triangles.
+    const std::size_t max_triangles = 2 * pts_.size() + 2;
+    Segment s;
+    while (front_.next(s)) {
+      ++stats_.n_steps;
+      step(s.a, s.b);
+      if (triangles_.size() > max_triangles)
+        throw FrontError(s.a, s.b, "more triangles than a triangulation of the points can have");
+    }
+    return std::move(triangles_);
+  }
+
+ private:
+  // A point may be a candidate while it is unused or still on the front (Sigma^i).
+  bool is_available(std::uint32_t v) const { return !ever_on_front_[v] || front_.n_incident(v) > 0; }
+
+  // v coordinate of the center of the circle through A, B, P in the frame of
+  // Fig. 3a (origin at the midpoint of AB, v to the left); used only to bound
+  // the search disk, never to decide topology.
+  static double center_v(const Vec2& a, const Vec2& b, const Vec2& p) {
+    const double ux = b.x - a.x, uy = b.y - a.y;
+    const double len = std::hypot(ux, uy);
+    const double ox = 0.5 * (a.x + b.x), oy = 0.5 * (a.y + b.y);
+    const double px = p.x - ox, py = p.y - oy;
+    const double pu = (px * ux + py * uy) / len, pv = (-px * uy + py * ux) / len;
+    return (pu * pu + pv * pv - 0.25 * len * len) / (2 * pv);
+  }
+
+  // The minimal candidate class by the circle order (Theorem 1, decided by the
+  // exact incircle test), then the singular-case rule: the largest v coordinate
+  // (largest smallest angle), then the smallest index. Returns the position in
+  // cand_ and reports whether the class had several points.
+  std::size_t choose(const Vec2& A, const Vec2& B, bool& singular) const {
+    std::size_t best = 0;
+    bool tie = false;
+    for (std::size_t i = 1; i < cand_.size(); ++i) {
+      const Vec2& P = pts_[cand_[best]];
+      const Vec2& Q = pts_[cand_[i]];
+      const int s = incircle(A, B, P, Q);  // > 0: Q inside K_ABP, so Q precedes P
+      if (s > 0) {
+        best = i;
+        tie = false;
+      } else if (s == 0) {
+        tie = true;
+        // Same circle: the larger v (distance from AB) wins, then the smaller index.
+        const int c = cross_sign(A, B, P, Q);  // (B-A) x (Q-P) > 0: Q farther left
+        if (c > 0 || (c == 0 && cand_[i] < cand_[best])) best = i;
+      }
+    }
+    singular = tie;
+    return best;
+  }
+
+  // Conditions 12-13, made complete: no available point in the closed triangle
+  // ABP except its corners, and no front segment crossing AP or BP.
+  bool acceptable(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
+    const Vec2 &A = pts_[a], &B = pts_[b], &P = pts_[p];
+    for (std::uint32_t q : seen_) {
+      if (q == p) continue;
+      const Vec2& Q = pts_[q];
+      if (orient2d(B, P, Q) >= 0 && orient2d(P, A, Q) >= 0) return false;  // Q in ABP
+    }
+    const Vec2 lo{std::min({A.x, B.x, P.x}), std::min({A.y, B.y, P.y})};
+    const Vec2 hi{std::max({A.x, B.x, P.x}), std::max({A.y, B.y, P.y})};
+    bool crossing = false;
+    front_.for_each_near(lo, hi, [&](const Segment& e) {
+      if (crossing) return;
+      crossing = crosses(a, p, e) || crosses(b, p, e);
+    });
+    return !crossing;
+  }
+
+  // Proper crossing of segment uv with front segment e sharing no endpoint with it.
+  // Touching cases need no test here: a front point on the open segment uv lies
+  // in the triangle and is refused above, and no point lies inside a front segment.
+  bool crosses(std::uint32_t u, std::uint32_t v, const Segment& e) const {
+    if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
+    const Vec2 &U = pts_[u], &V = pts_[v], &E = pts_[e.a], &F = pts_[e.b];
+    const int s1 = orient2d(U, V, E), s2 = orient2d(U, V, F);
+    if (s1 * s2 >= 0) return false;
+    const int s3 = orient2d(E, F, U), s4 = orient2d(E, F, V);
+    return s3 * s4 < 0;
+  }
+
+  void step(std::uint32_t a, std::uint32_t b) {
+    const Vec2 &A = pts_[a], &B = pts_[b];
+    const double len = std::hypot(B.x - A.x, B.y - A.y);
+    const double nx = -(B.y - A.y) / len, ny = (B.x - A.x) / len;  // v axis, to the left
+    rejected_.clear();
+    for (double r = len;; r *= 2) {
+      // Once the disk would exceed the patch, query every point instead: then the
+      // candidate set is complete and the minimal point needs no bound (a sliver
+      // next to a long constraint can have a circle far larger than the patch).
+      const bool complete = r > 2 * diameter_;
+      // The disk D_r: radius r, through A and B, center to the left of AB.
+      const double v_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
+      const Vec2 c = complete ? center_
+                              : Vec2{0.5 * (A.x + B.x) + nx * v_r, 0.5 * (A.y + B.y) + ny * v_r};
+      const double radius = complete ? diameter_ : r;
+      seen_.clear();
+      index_.radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
+      // seen_: every available point left of AB (Definition 3); cand_: those not yet refused.
+      std::size_t k = 0;
+      for (std::uint32_t q : seen_) {
+        if (q != a && q != b && is_available(q) && orient2d(A, B, pts_[q]) > 0) seen_[k++] = q;
+      }
+      seen_.resize(k);
+      cand_.clear();
+      for (std::uint32_t q : seen_) {
+        if (std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()) cand_.push_back(q);
+      }
+      while (!cand_.empty()) {
+        bool singular = false;
+        const std::size_t i = choose(A, B, singular);
+        const std::uint32_t p = cand_[i];
+        // Only a class whose circle lies inside D_r is known to be minimal overall.
+        if (!complete && center_v(A, B, pts_[p]) > v_r) break;
+        if (acceptable(a, b, p)) {
+          if (singular) ++stats_.n_singular;
+          add_triangle(a, b, p, !singular);
+          return;
+        }
+        ++stats_.n_rejected;
+        rejected_.push_back(p);
+        cand_[i] = cand_.back();
+        cand_.pop_back();
+      }
+      if (complete) throw FrontError(a, b, "no point of the patch forms an acceptable triangle");
+      ++stats_.n_radius_growths;
+    }
+  }
+
+  // Algorithm 1: AB leaves the front; AP and PB join it unless they close a
+  // segment already there (then both leave).
+  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p, bool delaunay) {
+    triangles_.push_back({a, b, p});
+    front_.erase(a, b);
+    ever_on_front_[p] = 1;
+    if (!front_.erase(p, a)) front_.insert(a, p, delaunay);
+    if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
+  }
+
+  const std::vector<Vec2>& pts_;
+  PointIndex2 index_;
+  Front front_;
+  std::vector<std::uint8_t> ever_on_front_;
+  PlaneStats& stats_;
+  double diameter_ = 0, tiny_ = 0;
+  Vec2 center_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::vector<std::uint32_t> seen_, cand_, rejected_;
+};
+
+}  // namespace
+
+std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
+                                                     PlaneStats* stats) {
+  PlaneStats local;
+  PlaneMesher mesher(problem, stats ? *stats : local);
+  return mesher.run();
+}
+
+}  // namespace sdmesh::detail

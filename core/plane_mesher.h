@@ -1,0 +1,46 @@
+#pragma once
+/// Algorithm 2 of the paper (section 3): the advancing-front constrained Delaunay
+/// triangulation of a plane domain with holes and interior points.
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/predicates.h"
+
+namespace sdmesh::detail {
+
+/// A plane domain in local indices: loops (outer counter-clockwise, holes
+/// clockwise, closing point not repeated) over points; points on no loop are
+/// interior points.
+struct PlaneProblem {
+  std::vector<Vec2> points;
+  std::vector<std::vector<std::uint32_t>> loops;
+};
+
+/// Counters of one run, for reports and tests.
+struct PlaneStats {
+  std::size_t n_steps = 0;            ///< front steps (segments taken from the front)
+  std::size_t n_singular = 0;         ///< steps whose minimal class had several points
+  std::size_t n_rejected = 0;         ///< candidates refused by conditions 12-13
+  std::size_t n_radius_growths = 0;   ///< times r was doubled
+};
+
+/// Thrown when the front cannot close (only for inputs that break the
+/// preconditions checked by patches/plane_domain). Carries the stuck segment.
+class FrontError : public std::runtime_error {
+ public:
+  FrontError(std::uint32_t a, std::uint32_t b, const std::string& what)
+      : std::runtime_error(what), a(a), b(b) {}
+  std::uint32_t a, b;  ///< local indices of the stuck front segment
+};
+
+/// Meshes the domain; returns counter-clockwise triangles in local indices.
+/// Preconditions (checked by the caller): distinct points, loops that neither
+/// cross nor touch, holes inside the outer loop, interior points inside the domain.
+/// Cost O(log n) per triangle for well-spread points.
+std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
+                                                     PlaneStats* stats = nullptr);
+
+}  // namespace sdmesh::detail

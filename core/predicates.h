@@ -1,0 +1,46 @@
+#pragma once
+/// Exact geometric predicates on doubles (robustness: a fast floating-point
+/// filter, then exact expansion arithmetic, then big-integer arithmetic when
+/// exponents are too far apart for expansions). Exact for every finite input.
+namespace sdmesh::detail {
+
+/// A point of the plane.
+struct Vec2 {
+  double x = 0, y = 0;
+};
+
+/// Sign of det[b-a, c-a]: +1 when a, b, c turn counter-clockwise, -1 clockwise, 0 collinear.
+int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
+
+/// Sign of the incircle determinant: +1 when d lies strictly inside the circle
+/// through a, b, c (given counter-clockwise), -1 strictly outside, 0 on it.
+/// For clockwise a, b, c the sign is reversed.
+int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+/// Sign of the cross product (b-a) x (d-c), exact.
+int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+/// Sign of the dot product (b-a) . (d-c), exact.
+int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+namespace exact {
+/// orient2d without the floating-point filter (exact stages only), for tests and benchmarks.
+int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
+/// incircle without the floating-point filter (exact stages only), for tests and benchmarks.
+int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+/// cross_sign without the floating-point filter (exact stages only), for tests and benchmarks.
+int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+/// dot_sign without the floating-point filter (exact stages only), for tests and benchmarks.
+int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+}  // namespace exact
+
+namespace reference {
+/// Slow big-integer evaluation of the same determinants, for tests and for the
+/// out-of-range fallback. Exact for every finite input.
+int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
+int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+}  // namespace reference
+
+}  // namespace sdmesh::detail

@@ -1,0 +1,54 @@
+#include "core/spatial_index.h"
+
+#include <nanoflann.hpp>
+
+namespace sdmesh::detail {
+namespace {
+
+// nanoflann's dataset adaptor over our point array.
+struct Cloud {
+  const std::vector<Vec2>* points;
+  std::size_t kdtree_get_point_count() const { return points->size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    return dim == 0 ? (*points)[i].x : (*points)[i].y;
+  }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+// Collects indices only (no distance pairs, no sorting).
+struct IndexCollector {
+  double radius_sq;
+  std::vector<std::uint32_t>* out;
+  std::size_t size() const { return out->size(); }
+  bool full() const { return true; }
+  bool addPoint(double dist_sq, std::uint32_t index) {
+    if (dist_sq < radius_sq) out->push_back(index);
+    return true;
+  }
+  double worstDist() const { return radius_sq; }
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>,
+                                                  Cloud, 2, std::uint32_t>;
+}  // namespace
+
+struct PointIndex2::Impl {
+  Cloud cloud;
+  Tree tree;
+  explicit Impl(const std::vector<Vec2>& pts)
+      : cloud{&pts}, tree(2, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(12)) {}
+};
+
+PointIndex2::PointIndex2(const std::vector<Vec2>& points) : impl_(std::make_unique<Impl>(points)) {}
+PointIndex2::~PointIndex2() = default;
+
+void PointIndex2::radius_query(const Vec2& center, double radius,
+                               std::vector<std::uint32_t>& out) const {
+  if (impl_->cloud.points->empty()) return;
+  const double q[2] = {center.x, center.y};
+  IndexCollector collector{radius * radius, &out};
+  impl_->tree.findNeighbors(collector, q, nanoflann::SearchParams(32, 0.0f, false));
+}
+
+}  // namespace sdmesh::detail

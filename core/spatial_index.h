@@ -1,0 +1,31 @@
+#pragma once
+/// The spatial index of a patch's points (the only place nanoflann is seen).
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/predicates.h"
+
+namespace sdmesh::detail {
+
+/// A static k-d tree over 2D points; queries return point indices.
+/// Thread safety: concurrent queries on one index are safe.
+class PointIndex2 {
+ public:
+  /// Builds the tree over points (kept by reference: it must outlive the index).
+  explicit PointIndex2(const std::vector<Vec2>& points);
+  ~PointIndex2();
+  PointIndex2(const PointIndex2&) = delete;
+  PointIndex2& operator=(const PointIndex2&) = delete;
+
+  /// Appends to out the indices of all points whose distance to center is below
+  /// radius (floating-point test; callers inflate radius where exactness matters).
+  /// O(log n + k).
+  void radius_query(const Vec2& center, double radius, std::vector<std::uint32_t>& out) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sdmesh::detail

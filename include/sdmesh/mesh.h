@@ -1,0 +1,41 @@
+#pragma once
+/// Meshing a model: the entry point for host applications.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <sdmesh/model.h>
+
+namespace sdmesh {
+
+/// Options of mesh(); every field documents its default.
+struct Options {
+  int threads = 0;                ///< worker threads; 0 = all cores
+  bool validate = true;           ///< run validate() on the result and fill the report
+};
+
+/// What happened to one patch.
+struct PatchReport {
+  std::size_t n_points = 0;       ///< points of the patch (loop + interior)
+  std::size_t n_triangles = 0;
+  double seconds = 0;             ///< wall time meshing this patch
+  double min_angle_deg = 0;       ///< smallest triangle angle, degrees
+  std::size_t n_delaunay_violations = 0;  ///< interior edges failing the (exact) Delaunay test
+  std::string error;              ///< empty on success
+};
+
+/// The triangles of every patch, in global point indices, counter-clockwise
+/// seen from the patch normal; triangles of patch p come before those of p+1.
+struct MeshResult {
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> triangle_patch;  ///< per triangle: patch index
+  std::vector<PatchReport> patches;
+};
+
+/// Meshes every patch of the model (check_model() is called first).
+/// Throws InputError for invalid geometry (self-intersecting loops, a hole outside
+/// its outer loop, duplicate points), MeshError when a patch cannot be finished.
+MeshResult mesh(const Model& model, const Options& options = {});
+
+}  // namespace sdmesh

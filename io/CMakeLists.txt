@@ -1,0 +1,9 @@
+target_sources(sdmesh PRIVATE
+  text_scanner.cpp
+  read_model.cpp
+  read_mpc.cpp
+  read_poly.cpp
+  write_mesh.cpp
+  write_mpc.cpp
+  write_file_atomic.cpp
+)

@@ -1,0 +1,69 @@
+// read_model: loads a file into memory and dispatches on its extension.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <string>
+#include <system_error>
+
+#include <sdmesh/error.h>
+#include <sdmesh/io.h>
+
+#include "io/write_file_atomic.h"
+
+namespace sdmesh {
+
+namespace {
+
+std::string error_text(int err) { return std::system_category().message(err); }
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(path, "cannot open: " + error_text(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw IoError(path, "cannot read: " + error_text(err));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw IoError(path, "cannot read: it is a directory");
+  }
+  std::string text;
+  // st_size is only a hint (0 for pipes and /proc files); read until the end.
+  std::size_t capacity = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 65536;
+  std::size_t used = 0;
+  text.resize(capacity);
+  for (;;) {
+    if (used == text.size()) text.resize(text.size() * 2);
+    const ssize_t n = ::read(fd, &text[used], text.size() - used);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      throw IoError(path, "cannot read: " + error_text(err));
+    }
+    if (n == 0) break;
+    used += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  text.resize(used);
+  return text;
+}
+
+}  // namespace
+
+Model read_model(const std::string& path) {
+  const std::string ext = detail::lowercase_extension(path);
+  if (ext != ".mpc" && ext != ".poly") {
+    throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc or .poly)");
+  }
+  const std::string text = read_file(path);
+  Model model = ext == ".mpc" ? read_mpc_string(text, path) : read_poly_string(text, path);
+  check_model(model);
+  return model;
+}
+
+}  // namespace sdmesh

@@ -1,0 +1,485 @@
+// Reader for Triangle's .poly format (https://www.cs.cmu.edu/~quake/triangle.poly.html),
+// converted to a plane multipatch model: segment loops become closed curves, each
+// region of the domain (inside a loop, outside its direct children, not a hole)
+// becomes one patch, and the other vertices become interior points.
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <sdmesh/error.h>
+#include <sdmesh/io.h>
+
+#include "io/text_scanner.h"
+
+namespace sdmesh {
+
+namespace {
+
+using detail::TextScanner;
+
+struct Segment {
+  std::uint32_t a = 0, b = 0;
+  long line = 0;
+  long long number = 0;  // as written in the file
+};
+
+// One closed loop of segments.
+struct PolyLoop {
+  std::vector<std::uint32_t> points;  // v0 .. v0
+  long line = 0;                      // line of its first segment
+  double signed_area = 0;
+};
+
+// Finds the innermost loop around a point by ray casting (+x direction), with
+// the loop edges bucketed in horizontal slabs so a query touches few edges.
+// Doubles suffice here: the loops do not intersect, and the mesher checks the
+// geometry later with exact predicates.
+class LoopLocator {
+ public:
+  LoopLocator(const std::vector<Point3>& points, const std::vector<PolyLoop>& loops)
+      : points_(points), loops_(loops), parity_(loops.size(), 0), seen_(loops.size(), 0) {
+    std::size_t n_edges = 0;
+    for (const PolyLoop& l : loops) n_edges += l.points.size() - 1;
+    if (n_edges == 0) return;
+    y_min_ = INFINITY;
+    y_max_ = -INFINITY;
+    for (const PolyLoop& l : loops) {
+      for (std::uint32_t v : l.points) {
+        y_min_ = std::min(y_min_, points[v].y);
+        y_max_ = std::max(y_max_, points[v].y);
+      }
+    }
+    // Halve the slab count until long edges do not blow up the index.
+    n_slabs_ = std::min<std::size_t>(n_edges, std::size_t{1} << 20);
+    for (;;) {
+      std::size_t total = 0;
+      for_each_edge([&](std::uint32_t, std::uint32_t p, std::uint32_t q) {
+        total += slab(std::max(points[p].y, points[q].y)) -
+                 slab(std::min(points[p].y, points[q].y)) + 1;
+      });
+      if (n_slabs_ == 1 || total <= 16 * n_edges) break;
+      n_slabs_ /= 2;
+    }
+    start_.assign(n_slabs_ + 1, 0);
+    for_each_edge([&](std::uint32_t, std::uint32_t p, std::uint32_t q) {
+      const auto [lo, hi] = slab_range(p, q);
+      for (std::size_t b = lo; b <= hi; ++b) ++start_[b + 1];
+    });
+    for (std::size_t b = 0; b < n_slabs_; ++b) start_[b + 1] += start_[b];
+    edges_.resize(start_[n_slabs_]);
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    for_each_edge([&](std::uint32_t loop, std::uint32_t p, std::uint32_t q) {
+      const auto [lo, hi] = slab_range(p, q);
+      for (std::size_t b = lo; b <= hi; ++b) edges_[fill[b]++] = Edge{p, q, loop};
+    });
+  }
+
+  /// The innermost loop (smallest |area|) whose inside holds (x, y), skipping
+  /// loop skip; -1 when none does.
+  long innermost(double x, double y, long skip = -1) {
+    if (edges_.empty() || !(y >= y_min_ && y <= y_max_)) return -1;
+    const std::size_t b = slab(y);
+    touched_.clear();
+    for (std::size_t e = start_[b]; e < start_[b + 1]; ++e) {
+      const Edge& edge = edges_[e];
+      const Point3& p = points_[edge.p];
+      const Point3& q = points_[edge.q];
+      // Half-open in y, so a ray through a vertex counts it once.
+      if ((p.y > y) != (q.y > y)) {
+        const double xc = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
+        if (x < xc) {
+          if (!seen_[edge.loop]) {
+            seen_[edge.loop] = 1;
+            touched_.push_back(edge.loop);
+          }
+          parity_[edge.loop] ^= 1;
+        }
+      }
+    }
+    long best = -1;
+    for (std::uint32_t l : touched_) {
+      if (parity_[l] && static_cast<long>(l) != skip &&
+          (best < 0 || std::fabs(loops_[l].signed_area) <
+                           std::fabs(loops_[static_cast<std::size_t>(best)].signed_area))) {
+        best = static_cast<long>(l);
+      }
+      parity_[l] = 0;
+      seen_[l] = 0;
+    }
+    return best;
+  }
+
+ private:
+  struct Edge {
+    std::uint32_t p, q, loop;
+  };
+
+  template <class F>
+  void for_each_edge(F f) const {
+    for (std::size_t l = 0; l < loops_.size(); ++l) {
+      const std::vector<std::uint32_t>& v = loops_[l].points;
+      for (std::size_t i = 0; i + 1 < v.size(); ++i) f(static_cast<std::uint32_t>(l), v[i], v[i + 1]);
+    }
+  }
+
+  std::size_t slab(double y) const {
+    if (!(y_max_ > y_min_)) return 0;
+    const double t = (y - y_min_) / (y_max_ - y_min_) * static_cast<double>(n_slabs_);
+    if (!(t > 0)) return 0;
+    return std::min(static_cast<std::size_t>(t), n_slabs_ - 1);
+  }
+
+  std::pair<std::size_t, std::size_t> slab_range(std::uint32_t p, std::uint32_t q) const {
+    const double y0 = points_[p].y, y1 = points_[q].y;
+    return {slab(std::min(y0, y1)), slab(std::max(y0, y1))};
+  }
+
+  const std::vector<Point3>& points_;
+  const std::vector<PolyLoop>& loops_;
+  double y_min_ = 0, y_max_ = 0;
+  std::size_t n_slabs_ = 1;
+  std::vector<std::size_t> start_;
+  std::vector<Edge> edges_;
+  std::vector<std::uint8_t> parity_;  // per loop: crossings so far, mod 2
+  std::vector<std::uint8_t> seen_;    // per loop: listed in touched_
+  std::vector<std::uint32_t> touched_;
+};
+
+// Reads `count`, requiring 0 <= count <= the tokens left (absurd counts fail
+// before anything is allocated).
+std::size_t read_count(TextScanner& s, const char* what, const char* noun) {
+  const long long n = s.read_integer(what);
+  if (n < 0) s.fail(std::string(noun) + " is negative (" + std::to_string(n) + ")");
+  if (static_cast<unsigned long long>(n) >= UINT32_MAX ||
+      static_cast<unsigned long long>(n) > s.max_remaining_tokens()) {
+    s.fail(std::string(noun) + " " + std::to_string(n) +
+           " is more than the rest of the file can hold");
+  }
+  return static_cast<std::size_t>(n);
+}
+
+// How many of count records, each of at least min_tokens tokens, the rest of the file can hold.
+std::size_t reservable(const TextScanner& s, std::size_t count, std::size_t min_tokens) {
+  return std::min(count, s.max_remaining_tokens() / min_tokens);
+}
+
+// Reads a 0|1 flag of the headers (boundary markers).
+bool read_flag(TextScanner& s, const char* what, const char* noun) {
+  const long long f = s.read_integer(what);
+  if (f != 0 && f != 1) s.fail(std::string(noun) + " must be 0 or 1, found " + std::to_string(f));
+  return f == 1;
+}
+
+std::string plural(std::size_t n, const char* word) {
+  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+Model read_poly_string(const std::string& text, const std::string& name) {
+  TextScanner s(text, name);
+  Model model;
+  model.source.file = name;
+  if (s.at_end()) s.fail(1, "empty file; expected the vertex header of a .poly file");
+
+  // Header: <#vertices> <dimension> <#attributes> <#boundary markers>.
+  const long long nv_raw = s.read_integer("the number of vertices");
+  if (nv_raw == 0) s.fail("vertices in a separate .node file are not supported");
+  const long long dim = s.read_integer("the dimension");
+  if (dim != 2) {
+    s.fail("dimension is " + std::to_string(dim) + "; only 2-dimensional .poly files are supported");
+  }
+  const long long n_attrs_raw = s.read_integer("the number of vertex attributes");
+  if (n_attrs_raw < 0 || static_cast<unsigned long long>(n_attrs_raw) > s.max_remaining_tokens()) {
+    s.fail("number of vertex attributes " + std::to_string(n_attrs_raw) + " is not valid");
+  }
+  const auto n_attrs = static_cast<std::size_t>(n_attrs_raw);
+  const bool vertex_markers =
+      read_flag(s, "the number of boundary markers", "the number of boundary markers");
+  if (nv_raw < 0) s.fail("number of vertices is negative (" + std::to_string(nv_raw) + ")");
+  const std::size_t per_vertex = 3 + n_attrs + (vertex_markers ? 1 : 0);
+  if (static_cast<unsigned long long>(nv_raw) >= UINT32_MAX ||
+      static_cast<unsigned long long>(nv_raw) > s.max_remaining_tokens()) {
+    s.fail("number of vertices " + std::to_string(nv_raw) +
+           " is more than the rest of the file can hold");
+  }
+  const auto nv = static_cast<std::size_t>(nv_raw);
+
+  // Vertices: <i> <x> <y> [attributes] [marker]; numbered from 0 or 1, consecutively.
+  model.points.reserve(reservable(s, nv, per_vertex));
+  model.source.point_line.reserve(reservable(s, nv, per_vertex));
+  long long base = 0;
+  s.set_section("vertices", nv);
+  for (std::size_t i = 0; i < nv; ++i) {
+    s.set_records_read(i);
+    const long long number = s.read_integer("a vertex number");
+    model.source.point_line.push_back(s.line());
+    if (i == 0) {
+      if (number != 0 && number != 1) {
+        s.fail("the first vertex is numbered " + std::to_string(number) +
+               "; numbering must start at 0 or 1");
+      }
+      base = number;
+    } else if (number != base + static_cast<long long>(i)) {
+      s.fail("vertex number " + std::to_string(number) + " is not consecutive (expected " +
+             std::to_string(base + static_cast<long long>(i)) + ")");
+    }
+    Point3& q = model.points.emplace_back();
+    q.x = s.read_double("a coordinate");
+    q.y = s.read_double("a coordinate");
+    for (std::size_t a = 0; a < n_attrs; ++a) s.read_double("a vertex attribute");
+    if (vertex_markers) s.read_integer("a boundary marker");
+  }
+  s.clear_section();
+  model.owner.assign(nv, -1);
+  const auto vertex_name = [&](std::uint32_t v) {
+    return "vertex " + std::to_string(static_cast<long long>(v) + base);
+  };
+
+  // Segments: <#segments> <#markers>, then <i> <a> <b> [marker].
+  const std::size_t n_segments = read_count(s, "the number of segments", "number of segments");
+  const long segment_header_line = s.line();
+  const bool segment_markers =
+      read_flag(s, "the number of segment markers", "the number of segment markers");
+  if (n_segments == 0) {
+    s.fail(segment_header_line,
+           "the file has no segments; the domain must be bounded by closed loops of segments");
+  }
+  std::vector<Segment> segments;
+  segments.reserve(reservable(s, n_segments, 3));
+  s.set_section("segments", n_segments);
+  for (std::size_t j = 0; j < n_segments; ++j) {
+    s.set_records_read(j);
+    Segment& seg = segments.emplace_back();
+    seg.number = s.read_integer("a segment number");
+    seg.line = s.line();
+    std::uint32_t ends[2];
+    for (std::uint32_t& e : ends) {
+      const long long v = s.read_integer("a segment endpoint");
+      if (v < base || v >= base + static_cast<long long>(nv)) {
+        s.fail("segment endpoint " + std::to_string(v) + " is not a vertex (vertices are numbered " +
+               std::to_string(base) + " to " + std::to_string(base + static_cast<long long>(nv) - 1) +
+               ")");
+      }
+      e = static_cast<std::uint32_t>(v - base);
+    }
+    seg.a = ends[0];
+    seg.b = ends[1];
+    if (seg.a == seg.b) {
+      s.fail("segment " + std::to_string(seg.number) + " has zero length (both ends are " +
+             vertex_name(seg.a) + ")");
+    }
+    if (segment_markers) s.read_integer("a segment marker");
+  }
+  s.clear_section();
+
+  // Duplicates, found by sorting the undirected pairs; report the earliest repeat.
+  {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n_segments);
+    for (std::size_t j = 0; j < n_segments; ++j) {
+      const std::uint64_t lo = std::min(segments[j].a, segments[j].b);
+      const std::uint64_t hi = std::max(segments[j].a, segments[j].b);
+      keys[j] = {(lo << 32) | hi, static_cast<std::uint32_t>(j)};
+    }
+    std::sort(keys.begin(), keys.end());
+    std::size_t first_repeat = n_segments, original = 0;
+    std::size_t run = 0;  // first entry of the run of equal pairs holding k
+    for (std::size_t k = 1; k < n_segments; ++k) {
+      if (keys[k].first != keys[run].first) {
+        run = k;
+      } else if (keys[k].second < first_repeat) {
+        first_repeat = keys[k].second;
+        original = keys[run].second;
+      }
+    }
+    if (first_repeat < n_segments) {
+      const Segment& seg = segments[first_repeat];
+      s.fail(seg.line, "segment " + std::to_string(seg.number) + " duplicates segment " +
+                           std::to_string(segments[original].number) + " (both join " +
+                           vertex_name(seg.a) + " and " + std::to_string(seg.b + base) + ")");
+    }
+  }
+
+  // Every segment vertex must be the end of exactly two segments.
+  std::vector<std::uint32_t> degree(nv, 0);
+  std::vector<std::uint32_t> incident(2 * nv, 0);  // segment ids, two per vertex
+  for (std::size_t j = 0; j < n_segments; ++j) {
+    for (std::uint32_t v : {segments[j].a, segments[j].b}) {
+      if (degree[v] < 2) incident[2 * v + degree[v]] = static_cast<std::uint32_t>(j);
+      ++degree[v];
+    }
+  }
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (degree[v] != 0 && degree[v] != 2) {
+      s.fail(model.source.point_line[v],
+             vertex_name(v) + " is the end of " + plural(degree[v], "segment") +
+                 "; segments must form closed loops");
+    }
+  }
+
+  // Holes: <#holes>, then <i> <x> <y>.
+  struct Marked {
+    double x = 0, y = 0, attribute = 0;
+    long line = 0;
+    long long number = 0;
+  };
+  const std::size_t n_holes = read_count(s, "the number of holes", "number of holes");
+  std::vector<Marked> holes;
+  holes.reserve(reservable(s, n_holes, 3));
+  s.set_section("holes", n_holes);
+  for (std::size_t h = 0; h < n_holes; ++h) {
+    s.set_records_read(h);
+    Marked& hole = holes.emplace_back();
+    hole.number = s.read_integer("a hole number");
+    hole.line = s.line();
+    hole.x = s.read_double("a coordinate");
+    hole.y = s.read_double("a coordinate");
+  }
+  s.clear_section();
+
+  // Optional regional attributes: <#regions>, then <i> <x> <y> <attribute> [<max area>].
+  std::vector<Marked> regions;
+  if (!s.at_end()) {
+    const std::size_t n_regions =
+        read_count(s, "the number of regional attributes", "number of regional attributes");
+    regions.reserve(reservable(s, n_regions, 4));
+    s.set_section("regional attributes", n_regions);
+    for (std::size_t r = 0; r < n_regions; ++r) {
+      s.set_records_read(r);
+      Marked& region = regions.emplace_back();
+      region.number = s.read_integer("a region number");
+      region.line = s.line();
+      region.x = s.read_double("a coordinate");
+      region.y = s.read_double("a coordinate");
+      region.attribute = s.read_double("a regional attribute");
+      const long attribute_line = s.line();
+      // Triangle lets the area constraint be left out; it has no use here.
+      if (!s.at_end() && s.peek_line() == attribute_line) s.read_double("a maximum area");
+      if (!(region.attribute >= INT_MIN && region.attribute <= INT_MAX)) {
+        s.fail(attribute_line, "regional attribute " + std::to_string(region.attribute) +
+                                   " does not fit a patch tag (an int)");
+      }
+    }
+    s.clear_section();
+    if (!s.at_end()) {
+      s.fail(s.peek_line(), "unexpected text " + TextScanner::quote(s.peek()) +
+                                " after the last section (regional attributes)");
+    }
+  }
+
+  // Trace the loops, in the order of their first segments.
+  std::vector<PolyLoop> loops;
+  {
+    std::vector<std::uint8_t> used(n_segments, 0);
+    for (std::size_t j0 = 0; j0 < n_segments; ++j0) {
+      if (used[j0]) continue;
+      PolyLoop loop;
+      loop.line = segments[j0].line;
+      const std::uint32_t start = segments[j0].a;
+      std::uint32_t at = segments[j0].b;
+      std::size_t via = j0;
+      used[j0] = 1;
+      loop.points = {start, at};
+      while (at != start) {
+        // Leave at by its other segment.
+        const std::uint32_t j =
+            incident[2 * at] == via ? incident[2 * at + 1] : incident[2 * at];
+        used[j] = 1;
+        at = segments[j].a == at ? segments[j].b : segments[j].a;
+        via = j;
+        loop.points.push_back(at);
+      }
+      double area2 = 0;
+      for (std::size_t i = 0; i + 1 < loop.points.size(); ++i) {
+        const Point3& p = model.points[loop.points[i]];
+        const Point3& q = model.points[loop.points[i + 1]];
+        area2 += p.x * q.y - q.x * p.y;
+      }
+      loop.signed_area = area2 / 2;
+      if (!(loop.signed_area != 0) || !std::isfinite(loop.signed_area)) {
+        s.fail(loop.line, "the loop of segments starting with segment " +
+                              std::to_string(segments[j0].number) + " encloses no area");
+      }
+      loops.push_back(std::move(loop));
+    }
+  }
+  const std::size_t n_loops = loops.size();
+
+  // Nesting: the parent of a loop is the innermost other loop around one of its vertices.
+  LoopLocator locator(model.points, loops);
+  std::vector<std::vector<std::uint32_t>> children(n_loops);
+  std::vector<long> parent(n_loops, -1);
+  for (std::size_t l = 0; l < n_loops; ++l) {
+    const Point3& p = model.points[loops[l].points[0]];
+    parent[l] = locator.innermost(p.x, p.y, static_cast<long>(l));
+    if (parent[l] >= 0) children[static_cast<std::size_t>(parent[l])].push_back(static_cast<std::uint32_t>(l));
+  }
+
+  // Region l is inside loop l and outside its children; hole points mark regions as holes.
+  std::vector<std::uint8_t> is_hole(n_loops, 0);
+  for (const Marked& h : holes) {
+    const long l = locator.innermost(h.x, h.y);
+    if (l < 0) {
+      s.fail(h.line, "hole " + std::to_string(h.number) + " lies outside every segment loop");
+    }
+    is_hole[static_cast<std::size_t>(l)] = 1;
+  }
+  std::vector<int> tag(n_loops, 0);
+  for (const Marked& r : regions) {
+    // As in Triangle, a later region point overrides an earlier one; points in
+    // holes or outside the domain have no effect.
+    const long l = locator.innermost(r.x, r.y);
+    if (l >= 0) tag[static_cast<std::size_t>(l)] = static_cast<int>(r.attribute);
+  }
+
+  // One closed curve per loop, one patch per domain region.
+  model.curves.resize(n_loops);
+  model.source.curve_line.resize(n_loops);
+  std::vector<int> patch_of(n_loops, -1);
+  for (std::size_t l = 0; l < n_loops; ++l) {
+    model.curves[l].points = loops[l].points;
+    model.source.curve_line[l] = loops[l].line;
+    if (is_hole[l]) continue;
+    patch_of[l] = static_cast<int>(model.patches.size());
+    Patch patch;
+    patch.tag = tag[l];
+    Loop outer;
+    outer.curves.push_back(CurveRef{static_cast<std::uint32_t>(l), loops[l].signed_area < 0});
+    patch.loops.push_back(std::move(outer));
+    for (std::uint32_t c : children[l]) {
+      Loop inner;
+      inner.curves.push_back(CurveRef{c, loops[c].signed_area > 0});
+      patch.loops.push_back(std::move(inner));
+    }
+    model.patches.push_back(std::move(patch));
+    model.source.patch_line.push_back(loops[l].line);
+  }
+  for (std::size_t l = 0; l < n_loops; ++l) {
+    const bool inside_used = !is_hole[l];
+    const bool outside_used = parent[l] >= 0 && !is_hole[static_cast<std::size_t>(parent[l])];
+    if (!inside_used && !outside_used) {
+      s.fail(loops[l].line, "the loop of segments starting here bounds no part of the domain "
+                            "(holes or the outside on both sides), so its vertices would not "
+                            "become mesh vertices");
+    }
+  }
+
+  // Vertices on no segment are interior points of the region around them.
+  for (std::uint32_t v = 0; v < nv; ++v) {
+    if (degree[v] != 0) continue;
+    const long l = locator.innermost(model.points[v].x, model.points[v].y);
+    if (l < 0 || is_hole[static_cast<std::size_t>(l)]) {
+      s.fail(model.source.point_line[v],
+             vertex_name(v) + (l < 0 ? " lies outside the domain" : " lies in a hole") +
+                 "; every point must become a mesh vertex");
+    }
+    model.owner[v] = patch_of[static_cast<std::size_t>(l)];
+  }
+  return model;
+}
+
+}  // namespace sdmesh

@@ -1,0 +1,3 @@
+target_sources(sdmesh PRIVATE
+  mesh.cpp
+)

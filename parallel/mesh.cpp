@@ -1,0 +1,99 @@
+#include <sdmesh/mesh.h>
+
+#include <chrono>
+#include <exception>
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <sdmesh/error.h>
+
+#include "core/plane_mesher.h"
+#include "patches/plane_domain.h"
+#include "patches/quality.h"
+
+namespace sdmesh {
+namespace {
+
+// The result of one patch, written into its own slot so that assembly in patch
+// order does not depend on which task ends first.
+struct PatchSlot {
+  std::vector<std::array<std::uint32_t, 3>> triangles;  // global indices
+  PatchReport report;
+  std::exception_ptr error;
+};
+
+void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
+  const auto t0 = std::chrono::steady_clock::now();
+  detail::PlanePatch patch = detail::make_plane_patch(model, p);
+  slot.report.n_points = patch.global.size();
+  std::vector<std::array<std::uint32_t, 3>> local;
+  try {
+    local = detail::mesh_plane(patch.problem);
+  } catch (const detail::FrontError& e) {
+    const auto& A = patch.problem.points[e.a];
+    throw MeshError(static_cast<int>(p),
+                    "front could not close at segment " + std::to_string(patch.global[e.a]) + "-" +
+                        std::to_string(patch.global[e.b]) + " near (" + std::to_string(A.x) + ", " +
+                        std::to_string(A.y) + "): " + e.what());
+  }
+  if (options.validate) {
+    slot.report.min_angle_deg = detail::min_angle_deg(patch.problem.points, local);
+    slot.report.n_delaunay_violations =
+        detail::count_delaunay_violations(patch.problem.points, local);
+  }
+  slot.triangles.reserve(local.size());
+  for (const auto& t : local)
+    slot.triangles.push_back({patch.global[t[0]], patch.global[t[1]], patch.global[t[2]]});
+  slot.report.n_triangles = slot.triangles.size();
+  slot.report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+MeshResult mesh(const Model& model, const Options& options) {
+  check_model(model);
+  if (!is_plane(model)) {
+    throw MeshError(0, "the surface algorithm (Algorithm 3) is not available in this version; "
+                       "only plane models (every z = 0) can be meshed");
+  }
+  if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
+  std::vector<PatchSlot> slots(model.patches.size());
+  auto run_all = [&] {
+    tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t p) {
+      try {
+        mesh_patch(model, p, options, slots[p]);
+      } catch (...) {
+        // Never let an exception escape a task: it becomes the patch's result.
+        slots[p].error = std::current_exception();
+      }
+    });
+  };
+  if (options.threads > 0) {
+    tbb::task_arena arena(options.threads);
+    arena.execute(run_all);
+  } else {
+    run_all();
+  }
+
+  MeshResult result;
+  for (std::size_t p = 0; p < slots.size(); ++p) {
+    if (slots[p].error) std::rethrow_exception(slots[p].error);  // first failing patch
+  }
+  std::size_t total = 0;
+  for (const auto& s : slots) total += s.triangles.size();
+  result.triangles.reserve(total);
+  result.triangle_patch.reserve(total);
+  for (std::size_t p = 0; p < slots.size(); ++p) {
+    result.triangles.insert(result.triangles.end(), slots[p].triangles.begin(),
+                            slots[p].triangles.end());
+    result.triangle_patch.insert(result.triangle_patch.end(), slots[p].triangles.size(),
+                                 static_cast<std::uint32_t>(p));
+    result.patches.push_back(slots[p].report);
+  }
+  return result;
+}
+
+}  // namespace sdmesh

@@ -1,0 +1,6 @@
+target_sources(sdmesh PRIVATE
+  model.cpp
+  plane_domain.cpp
+  validate.cpp
+  generators.cpp
+)

@@ -1,0 +1,239 @@
+#include "patches/plane_domain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <sdmesh/error.h>
+
+namespace sdmesh::detail {
+namespace {
+
+long line_of(const std::vector<long>& lines, std::size_t i) {
+  return i < lines.size() ? lines[i] : 0;
+}
+
+std::string pt(std::uint32_t i) { return "point " + std::to_string(i); }
+
+}  // namespace
+
+WindingIndex::WindingIndex(const std::vector<Vec2>& points,
+                           const std::vector<std::array<std::uint32_t, 2>>& segments)
+    : points_(points), segments_(segments) {
+  double y1 = 0;
+  bool first = true;
+  for (const auto& s : segments) {
+    for (std::uint32_t v : s) {
+      if (first) y0_ = y1 = points[v].y, first = false;
+      y0_ = std::min(y0_, points[v].y);
+      y1 = std::max(y1, points[v].y);
+    }
+  }
+  n_bands_ = static_cast<int>(std::clamp<std::size_t>(segments.size() / 2, 1, 1 << 20));
+  const double h = y1 - y0_;
+  inv_band_ = h > 0 ? n_bands_ / h : 0;
+  // Counting sort of (band, segment) items.
+  std::vector<std::uint32_t> count(n_bands_ + 1, 0);
+  auto range = [&](const std::array<std::uint32_t, 2>& s, int& b0, int& b1) {
+    const double ya = points[s[0]].y, yb = points[s[1]].y;
+    b0 = band_of(std::min(ya, yb));
+    b1 = band_of(std::max(ya, yb));
+  };
+  for (const auto& s : segments) {
+    int b0, b1;
+    range(s, b0, b1);
+    for (int b = b0; b <= b1; ++b) ++count[b + 1];
+  }
+  band_start_.assign(n_bands_ + 1, 0);
+  for (int b = 0; b < n_bands_; ++b) band_start_[b + 1] = band_start_[b] + count[b + 1];
+  band_items_.resize(band_start_[n_bands_]);
+  std::vector<std::uint32_t> fill(band_start_.begin(), band_start_.end() - 1);
+  for (std::uint32_t i = 0; i < segments.size(); ++i) {
+    int b0, b1;
+    range(segments[i], b0, b1);
+    for (int b = b0; b <= b1; ++b) band_items_[fill[b]++] = i;
+  }
+}
+
+int WindingIndex::band_of(double y) const {
+  const double b = std::floor((y - y0_) * inv_band_);
+  return static_cast<int>(std::clamp(b, 0.0, static_cast<double>(n_bands_ - 1)));
+}
+
+PlanePatch make_plane_patch(const Model& model, std::size_t p) {
+  const std::string& file = model.source.file;
+  const long patch_line = line_of(model.source.patch_line, p);
+  auto fail = [&](long line, const std::string& what) -> void {
+    throw InputError(file, line, "patch " + std::to_string(p) + ": " + what);
+  };
+
+  PlanePatch out;
+  PlaneProblem& prob = out.problem;
+  const auto loops = patch_loops(model, p);
+  std::vector<std::uint32_t> local_of(model.n_points(), ~std::uint32_t{0});
+  auto add_point = [&](std::uint32_t g) {
+    local_of[g] = static_cast<std::uint32_t>(out.global.size());
+    out.global.push_back(g);
+    prob.points.push_back({model.points[g].x, model.points[g].y});
+  };
+  for (const auto& loop : loops) {
+    std::vector<std::uint32_t> local;
+    local.reserve(loop.size());
+    for (std::uint32_t g : loop) {
+      if (local_of[g] != ~std::uint32_t{0})
+        fail(patch_line, pt(g) + " occurs twice on the patch's loops; plane loops must be simple");
+      add_point(g);
+      local.push_back(local_of[g]);
+    }
+    if (local.size() < 3) fail(patch_line, "a loop has fewer than 3 points");
+    prob.loops.push_back(std::move(local));
+  }
+  const std::uint32_t n_loop_points = static_cast<std::uint32_t>(out.global.size());
+  for (std::uint32_t g = 0; g < model.n_points(); ++g) {
+    if (model.owner[g] == static_cast<int>(p)) add_point(g);
+  }
+  const auto& P = prob.points;
+  const std::uint32_t n = static_cast<std::uint32_t>(P.size());
+
+  // Distinct points: sort by coordinates, compare neighbours.
+  {
+    std::vector<std::uint32_t> order(n);
+    for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return P[a].x != P[b].x ? P[a].x < P[b].x : (P[a].y != P[b].y ? P[a].y < P[b].y : a < b);
+    });
+    for (std::uint32_t k = 1; k < n; ++k) {
+      const std::uint32_t a = order[k - 1], b = order[k];
+      if (P[a].x == P[b].x && P[a].y == P[b].y) {
+        const std::uint32_t ga = std::min(out.global[a], out.global[b]);
+        const std::uint32_t gb = std::max(out.global[a], out.global[b]);
+        throw InputError(file, line_of(model.source.point_line, gb),
+                         pt(gb) + " has the same coordinates as " + pt(ga) +
+                             " (as seen in the plane z = 0)");
+      }
+    }
+  }
+
+  // Loop segments, and which loop each belongs to.
+  std::vector<std::array<std::uint32_t, 2>> segs;
+  std::vector<std::uint32_t> seg_loop;
+  for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+    const auto& loop = prob.loops[l];
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      segs.push_back({loop[i], loop[(i + 1) % loop.size()]});
+      seg_loop.push_back(l);
+    }
+  }
+
+  // No two loop segments cross or touch, except consecutive ones at their shared
+  // point (and those must not fold back onto each other). Grid of segment boxes.
+  {
+    double x0 = P[0].x, x1 = P[0].x, y0 = P[0].y, y1 = P[0].y, total = 0;
+    for (const auto& s : segs) {
+      for (std::uint32_t v : s) {
+        x0 = std::min(x0, P[v].x), x1 = std::max(x1, P[v].x);
+        y0 = std::min(y0, P[v].y), y1 = std::max(y1, P[v].y);
+      }
+      total += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
+    }
+    const double cell = std::max({2 * total / segs.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
+                                  1e-300});
+    const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)) + 1);
+    const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)) + 1);
+    std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * ny);
+    auto cx = [&](double x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); };
+    auto cy = [&](double y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); };
+    auto touches = [&](std::uint32_t i, std::uint32_t j) {
+      const auto &s = segs[i], &t = segs[j];
+      const Vec2 &a = P[s[0]], &b = P[s[1]], &c = P[t[0]], &d = P[t[1]];
+      const bool adjacent = s[1] == t[0] || s[0] == t[1];
+      if (adjacent) {
+        // Shared point: only a fold-back (collinear, turning back) is an overlap.
+        const Vec2& shared = s[1] == t[0] ? b : a;
+        const Vec2& sa = s[1] == t[0] ? a : b;
+        const Vec2& tb = s[1] == t[0] ? d : c;
+        if (s[1] == t[0] && s[0] == t[1]) return true;  // a two-segment loop
+        return orient2d(sa, shared, tb) == 0 && dot_sign(shared, sa, shared, tb) > 0;
+      }
+      const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+      const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+      if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+      auto on = [&](const Vec2& u, const Vec2& v, const Vec2& q, int o) {
+        return o == 0 && std::min(u.x, v.x) <= q.x && q.x <= std::max(u.x, v.x) &&
+               std::min(u.y, v.y) <= q.y && q.y <= std::max(u.y, v.y);
+      };
+      return on(a, b, c, o1) || on(a, b, d, o2) || on(c, d, a, o3) || on(c, d, b, o4);
+    };
+    std::vector<std::uint32_t> last_checked(segs.size(), ~std::uint32_t{0});
+    for (std::uint32_t i = 0; i < segs.size(); ++i) {
+      const Vec2 &a = P[segs[i][0]], &b = P[segs[i][1]];
+      const int gx0 = cx(std::min(a.x, b.x)), gx1 = cx(std::max(a.x, b.x));
+      const int gy0 = cy(std::min(a.y, b.y)), gy1 = cy(std::max(a.y, b.y));
+      for (int gy = gy0; gy <= gy1; ++gy) {
+        for (int gx = gx0; gx <= gx1; ++gx) {
+          auto& cellv = grid[static_cast<std::size_t>(gy) * nx + gx];
+          for (std::uint32_t j : cellv) {
+            if (last_checked[j] == i) continue;
+            last_checked[j] = i;
+            if (touches(i, j)) {
+              const auto &s = segs[i], &t = segs[j];
+              fail(patch_line, "loop segments " + std::to_string(out.global[s[0]]) + "-" +
+                                   std::to_string(out.global[s[1]]) + " and " +
+                                   std::to_string(out.global[t[0]]) + "-" +
+                                   std::to_string(out.global[t[1]]) +
+                                   " intersect; loops must be simple and disjoint");
+            }
+          }
+          cellv.push_back(i);
+        }
+      }
+    }
+  }
+
+  // Orientation and nesting: a counter-clockwise loop must lie outside every other
+  // loop's winding (0), a clockwise one inside exactly one more outer than holes
+  // (1), so that the domain (winding 1) lies left of every segment.
+  WindingIndex winding(P, segs);
+  double total_area = 0;
+  for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+    const auto& loop = prob.loops[l];
+    long double area2 = 0;
+    const Vec2& o = P[loop[0]];
+    for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
+      const Vec2 &u = P[loop[i]], &v = P[loop[i + 1]];
+      area2 += static_cast<long double>(u.x - o.x) * (v.y - o.y) -
+               static_cast<long double>(u.y - o.y) * (v.x - o.x);
+    }
+    if (area2 == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
+    total_area += static_cast<double>(area2 / 2);
+    bool on = false;
+    const int w = winding.winding(P[loop[0]], on, [&](std::uint32_t s) { return seg_loop[s] == l; });
+    const bool ccw = area2 > 0;
+    if (ccw && w != 0)
+      fail(patch_line, "outer (counter-clockwise) loop " + std::to_string(l + 1) +
+                           " lies inside another loop; a hole must run clockwise");
+    if (!ccw && w != 1)
+      fail(patch_line, "hole (clockwise) loop " + std::to_string(l + 1) +
+                           " lies outside its outer loop (or inside another hole); holes run clockwise inside"
+                           " a counter-clockwise outer loop");
+  }
+  out.area = total_area;
+
+  // Interior points strictly inside the domain.
+  for (std::uint32_t i = n_loop_points; i < n; ++i) {
+    bool on = false;
+    const int w = winding.winding(P[i], on, [](std::uint32_t) { return false; });
+    const std::uint32_t g = out.global[i];
+    if (on)
+      throw InputError(file, line_of(model.source.point_line, g),
+                       pt(g) + " of patch " + std::to_string(p) + " lies on a boundary segment");
+    if (w != 1)
+      throw InputError(file, line_of(model.source.point_line, g),
+                       pt(g) + " of patch " + std::to_string(p) +
+                           " lies outside the domain (outside its outer loop or inside a hole); every point"
+                           " must become a mesh vertex");
+  }
+  return out;
+}
+
+}  // namespace sdmesh::detail

@@ -1,0 +1,184 @@
+#include <sdmesh/validate.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/predicates.h"
+#include "patches/quality.h"
+
+namespace sdmesh {
+namespace detail {
+namespace {
+
+// One directed edge occurrence: (min, max) endpoints, the triangle, and whether
+// it runs min -> max inside that triangle.
+struct EdgeUse {
+  std::uint32_t lo, hi, tri;
+  bool forward;
+  std::uint32_t opposite;
+};
+
+std::vector<EdgeUse> sorted_edge_uses(const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  std::vector<EdgeUse> uses;
+  uses.reserve(tris.size() * 3);
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3], c = tris[t][(k + 2) % 3];
+      uses.push_back({std::min(a, b), std::max(a, b), t, a < b, c});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri);
+  });
+  return uses;
+}
+
+}  // namespace
+
+double min_angle_deg(const std::vector<Vec2>& P,
+                     const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  double best = tris.empty() ? 0 : 180;
+  for (const auto& t : tris) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec2 &a = P[t[k]], &b = P[t[(k + 1) % 3]], &c = P[t[(k + 2) % 3]];
+      const double ux = b.x - a.x, uy = b.y - a.y, vx = c.x - a.x, vy = c.y - a.y;
+      const double ang = std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+      best = std::min(best, ang * 180.0 / M_PI);
+    }
+  }
+  return best;
+}
+
+std::size_t count_delaunay_violations(const std::vector<Vec2>& P,
+                                      const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  const auto uses = sorted_edge_uses(tris);
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i + 1 < uses.size(); ++i) {
+    const EdgeUse &x = uses[i], &y = uses[i + 1];
+    if (x.lo != y.lo || x.hi != y.hi) continue;
+    const auto& t = tris[x.tri];
+    // Orientation-independent: incircle's sign flips with the triangle's turn.
+    const int turn = orient2d(P[t[0]], P[t[1]], P[t[2]]);
+    if (turn != 0 && incircle(P[t[0]], P[t[1]], P[t[2]], P[y.opposite]) * turn > 0) ++bad;
+  }
+  return bad;
+}
+
+}  // namespace detail
+
+bool ValidationReport::area_matches() const {
+  const double scale = std::max(std::abs(area_domain), std::abs(area_mesh));
+  return std::abs(area_mesh - area_domain) <= 1e-9 * scale;
+}
+
+ValidationReport validate(const Model& model, const MeshResult& result) {
+  using detail::EdgeUse;
+  using detail::Vec2;
+  ValidationReport rep;
+  auto note = [&](const std::string& m) {
+    if (rep.messages.size() < 20) rep.messages.push_back(m);
+  };
+  const bool plane = is_plane(model);
+  std::vector<Vec2> P(model.n_points());
+  for (std::size_t i = 0; i < P.size(); ++i) P[i] = {model.points[i].x, model.points[i].y};
+  const auto& tris = result.triangles;
+
+  std::vector<char> used(model.n_points(), 0);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    bool in_range = true;
+    for (std::uint32_t v : tris[t]) {
+      if (v >= model.n_points()) in_range = false;
+      else used[v] = 1;
+    }
+    if (!in_range) {
+      ++rep.n_nonmanifold_edges;
+      note("triangle " + std::to_string(t) + " has a vertex out of range");
+      return rep;
+    }
+  }
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (!used[i]) {
+      ++rep.n_lost_points;
+      note("point " + std::to_string(i) + " is in no triangle");
+    }
+  }
+
+  long double area = 0;
+  if (plane) {
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const Vec2 &a = P[tris[t][0]], &b = P[tris[t][1]], &c = P[tris[t][2]];
+      if (detail::orient2d(a, b, c) <= 0) {
+        ++rep.n_bad_orientation;
+        note("triangle " + std::to_string(t) + " is not counter-clockwise");
+      }
+      area += (static_cast<long double>(b.x - a.x) * (c.y - a.y) -
+               static_cast<long double>(b.y - a.y) * (c.x - a.x)) / 2;
+    }
+  }
+  rep.area_mesh = static_cast<double>(area);
+
+  // Loop segments (directed as the patch uses them) and the domain's area.
+  std::vector<std::pair<std::uint64_t, bool>> boundary;  // key(lo,hi), forward
+  long double domain = 0;
+  for (std::size_t p = 0; p < model.patches.size(); ++p) {
+    for (const auto& loop : patch_loops(model, p)) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        boundary.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), a < b});
+        domain += (static_cast<long double>(P[a].x) * P[b].y -
+                   static_cast<long double>(P[b].x) * P[a].y) / 2;
+      }
+    }
+  }
+  rep.area_domain = plane ? static_cast<double>(domain) : 0;
+  std::sort(boundary.begin(), boundary.end());
+
+  const auto uses = detail::sorted_edge_uses(tris);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
+    const EdgeUse& e = uses[i];
+    const std::uint64_t key = (std::uint64_t{e.lo} << 32) | e.hi;
+    auto bit = std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(key, false));
+    const bool on_boundary = bit != boundary.end() && bit->first == key;
+    const std::string name = std::to_string(e.lo) + "-" + std::to_string(e.hi);
+    if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
+      ++rep.n_nonmanifold_edges;
+      note("edge " + name + " is used " + std::to_string(j - i) + " times or twice the same way");
+    } else if (j - i == 1) {
+      // A free edge must be a loop segment used by one loop, in its direction.
+      const bool seam = on_boundary && bit + 1 != boundary.end() && (bit + 1)->first == key;
+      if (!on_boundary || seam || bit->second != e.forward) {
+        ++rep.n_open_interior_edges;
+        note("edge " + name + " has one triangle but is not a loop segment in that direction");
+      }
+    } else if (plane) {
+      const auto& t = tris[uses[i].tri];
+      const int turn = detail::orient2d(P[t[0]], P[t[1]], P[t[2]]);
+      if (turn != 0 &&
+          detail::incircle(P[t[0]], P[t[1]], P[t[2]], P[uses[i + 1].opposite]) * turn > 0) {
+        ++rep.n_delaunay_violations;
+        note("edge " + name + " is not locally Delaunay");
+      }
+    }
+    i = j;
+  }
+  // Every loop segment must be an edge.
+  for (std::size_t k = 0; k < boundary.size(); ++k) {
+    const std::uint64_t key = boundary[k].first;
+    const std::uint32_t lo = static_cast<std::uint32_t>(key >> 32), hi = static_cast<std::uint32_t>(key);
+    auto it = std::lower_bound(uses.begin(), uses.end(), std::make_pair(lo, hi),
+                               [](const EdgeUse& u, const std::pair<std::uint32_t, std::uint32_t>& q) {
+                                 return u.lo != q.first ? u.lo < q.first : u.hi < q.second;
+                               });
+    if (it == uses.end() || it->lo != lo || it->hi != hi) {
+      ++rep.n_missing_boundary;
+      note("loop segment " + std::to_string(lo) + "-" + std::to_string(hi) + " is not an edge");
+    }
+  }
+  rep.min_angle_deg = plane ? detail::min_angle_deg(P, tris) : 0;
+  return rep;
+}
+
+}  // namespace sdmesh

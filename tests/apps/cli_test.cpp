@@ -1,0 +1,338 @@
+// End-to-end tests of the sdmesh CLI (apps/cli.h): each runs the built binary in a
+// fresh temporary folder and checks exit codes, messages and the files left behind.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include <sdmesh/version.h>
+
+#ifndef SDMESH_CLI_PATH
+#error "SDMESH_CLI_PATH must name the sdmesh binary"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+}
+
+/// What one run of the CLI did.
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+/// A fresh folder holding work/ (the CLI's current folder, so it holds only what
+/// the test and the CLI put there) and the captured stdout and stderr beside it.
+class Sandbox {
+ public:
+  Sandbox() {
+    static std::atomic<int> counter{0};
+    root_ = fs::temp_directory_path() /
+            ("sdmesh-cli-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::remove_all(root_);
+    fs::create_directories(work());
+  }
+  ~Sandbox() {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  Sandbox(const Sandbox&) = delete;
+  Sandbox& operator=(const Sandbox&) = delete;
+
+  fs::path work() const { return root_ / "work"; }
+  fs::path at(const std::string& name) const { return work() / name; }
+
+  /// Runs `sdmesh ARGS` (args already shell-quoted where needed) inside work().
+  RunResult run(const std::string& args) const {
+    const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
+    const std::string command = "cd " + shell_quote(work().string()) + " && " +
+                                shell_quote(SDMESH_CLI_PATH) + " " + args + " >" +
+                                shell_quote(out.string()) + " 2>" + shell_quote(err.string());
+    const int status = std::system(command.c_str());
+    RunResult r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    r.out = read_text(out);
+    r.err = read_text(err);
+    return r;
+  }
+
+  /// The names in work().
+  std::set<std::string> files() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(work())) names.insert(e.path().filename().string());
+    return names;
+  }
+
+ private:
+  fs::path root_;
+};
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+/// The number of lines of text that start with prefix.
+std::size_t count_lines_starting(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);)
+    if (starts_with(line, prefix)) ++n;
+  return n;
+}
+
+/// N from the "points N" line of MPC text (0 when absent).
+std::size_t mpc_point_count(const std::string& text) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string key;
+    std::size_t n = 0;
+    if (words >> key >> n && key == "points") return n;
+  }
+  return 0;
+}
+
+/// Checks the shape of a usage or input error: exit 2, one "sdmesh: error: " message.
+void require_bad_input(const RunResult& r) {
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 2);
+  REQUIRE(starts_with(r.err, "sdmesh: error: "));
+}
+
+const char* const kSquareMpc =
+    "mpc 1\n"
+    "points 5\n"
+    "0 0 0 -1\n"
+    "1 0 0 -1\n"
+    "1 1 0 -1\n"
+    "0 1 0 -1\n"
+    "0.5 0.4 0 0\n"
+    "curves 1\n"
+    "5 0 1 2 3 0\n"
+    "patches 1\n"
+    "7 1  1 1\n";
+
+}  // namespace
+
+TEST_CASE("cli: --version and --help exit 0", "[cli]") {
+  const Sandbox box;
+  const RunResult v = box.run("--version");
+  CAPTURE(v.err);
+  REQUIRE(v.code == 0);
+  REQUIRE(v.out == std::string("sdmesh ") + sdmesh::kVersion + "\n");
+
+  for (const char* args : {"--help", "-h", "help"}) {
+    CAPTURE(args);
+    const RunResult h = box.run(args);
+    CAPTURE(h.err);
+    REQUIRE(h.code == 0);
+    for (const char* word : {"mesh", "generate", "demo", "--threads", "--report", "--rho", "--seed", ".mpc",
+                             ".poly", ".obj", ".off", "Exit codes"})
+      CHECK(contains(h.out, word));
+  }
+  for (const char* args : {"mesh --help", "generate --help", "demo --help", "help mesh"}) {
+    CAPTURE(args);
+    const RunResult h = box.run(args);
+    REQUIRE(h.code == 0);
+    REQUIRE(contains(h.out, "Usage"));
+  }
+  REQUIRE(box.files().empty());
+}
+
+TEST_CASE("cli: usage errors exit 2 with a message", "[cli]") {
+  const Sandbox box;
+  write_text(box.at("in.mpc"), kSquareMpc);
+  for (const char* args : {"", "frobnicate", "help frobnicate", "mesh", "mesh in.mpc", "mesh in.mpc -o",
+                           "mesh in.mpc -o out.obj --bogus", "mesh in.mpc -o out.obj --threads",
+                           "mesh in.mpc -o out.obj --threads many", "mesh in.mpc -o out.obj --threads 2x",
+                           "mesh in.mpc -o out.obj --threads -1", "mesh in.mpc -o out.obj --threads ''",
+                           "mesh in.mpc other.mpc -o out.obj", "mesh in.mpc -o out.txt",
+                           "generate", "generate plane-holes", "generate circle -o c.mpc",
+                           "generate plane-holes --rho abc -o c.mpc", "generate plane-holes --rho 0 -o c.mpc",
+                           "generate plane-holes --rho nan -o c.mpc", "generate plane-holes --seed -3 -o c.mpc",
+                           "generate plane-holes --n 5 -o c.mpc", "generate square-lattice --n 0 -o c.mpc",
+                           "generate hex-lattice --h -1 -o c.mpc", "generate hex-lattice --rho 1 -o c.mpc",
+                           "demo extra"}) {
+    CAPTURE(args);
+    require_bad_input(box.run(args));
+  }
+  const RunResult r = box.run("frobnicate");
+  REQUIRE(contains(r.err, "frobnicate"));
+  REQUIRE(box.files() == std::set<std::string>{"in.mpc"});
+}
+
+TEST_CASE("cli: a missing input file exits 2 and names the file", "[cli]") {
+  const Sandbox box;
+  const RunResult r = box.run("mesh no-such-input.mpc -o out.obj");
+  require_bad_input(r);
+  REQUIRE(contains(r.err, "no-such-input.mpc"));
+  REQUIRE(box.files().empty());
+}
+
+TEST_CASE("cli: malformed MPC exits 2, names file and line, writes nothing", "[cli]") {
+  const std::pair<const char*, const char*> bad[] = {
+      {"bad-magic.mpc", "mpx 1\npoints 1\n0 0 0 -1\ncurves 0\npatches 0\n"},
+      {"bad-nan.mpc",
+       "mpc 1\npoints 5\n0 0 0 -1\n1 0 0 -1\nnan 1 0 -1\n0 1 0 -1\n0.5 0.4 0 0\n"
+       "curves 1\n5 0 1 2 3 0\npatches 1\n7 1  1 1\n"},
+      {"bad-index.mpc",
+       "mpc 1\npoints 5\n0 0 0 -1\n1 0 0 -1\n1 1 0 -1\n0 1 0 -1\n0.5 0.4 0 0\n"
+       "curves 1\n5 0 1 2 9 0\npatches 1\n7 1  1 1\n"},
+      {"bad-truncated.mpc", "mpc 1\npoints 5\n0 0 0 -1\n1 0 0 -1\n1 1"},
+  };
+  for (const auto& [name, text] : bad) {
+    const Sandbox box;
+    write_text(box.at(name), text);
+    const RunResult r = box.run(std::string("mesh ") + name + " -o out.obj --report r.json");
+    CAPTURE(name, r.err);
+    require_bad_input(r);
+    CHECK(contains(r.err, name));
+    CHECK(contains(r.err, "line"));
+    // Neither the outputs nor any temporary of them exist afterwards.
+    REQUIRE(box.files() == std::set<std::string>{name});
+  }
+}
+
+TEST_CASE("cli: generate then mesh writes one OBJ vertex per point and a report", "[cli]") {
+  const Sandbox box;
+  const RunResult g = box.run("generate plane-holes --rho 0.05 --seed 3 -o x.mpc");
+  CAPTURE(g.out, g.err);
+  REQUIRE(g.code == 0);
+  const std::size_t n_points = mpc_point_count(read_text(box.at("x.mpc")));
+  REQUIRE(n_points > 100);
+
+  const RunResult m = box.run("mesh x.mpc -o x.obj --report r.json");
+  CAPTURE(m.out, m.err);
+  REQUIRE(m.code == 0);
+  REQUIRE(contains(m.out, std::to_string(n_points) + " points"));
+  const std::string obj = read_text(box.at("x.obj"));
+  REQUIRE(count_lines_starting(obj, "v ") == n_points);
+  // A triangulation of a domain with h holes has 2n - b + 2h - 2 triangles > n.
+  REQUIRE(count_lines_starting(obj, "f ") > n_points);
+
+  const std::string report = read_text(box.at("r.json"));
+  for (const char* key : {"\"input\"", "\"output\"", "\"input_points\"", "\"patches\"", "\"triangles\"",
+                          "\"seconds\"", "\"read\"", "\"mesh\"", "\"validate\"", "\"write\"", "\"total\"",
+                          "\"min_angle_deg\"", "\"delaunay_violations\"", "\"validation\"", "\"ok\": true",
+                          "\"tag\": 1"})
+    CHECK(contains(report, key));
+  REQUIRE(contains(report, "\"input_points\": " + std::to_string(n_points)));
+  REQUIRE(box.files() == std::set<std::string>{"x.mpc", "x.obj", "r.json"});
+}
+
+TEST_CASE("cli: lattices and OFF output", "[cli]") {
+  const Sandbox box;
+  for (const char* kind : {"square-lattice", "hex-lattice"}) {
+    CAPTURE(kind);
+    const RunResult g = box.run(std::string("generate ") + kind + " --n 6 --h 0.5 -o l.mpc");
+    CAPTURE(g.err);
+    REQUIRE(g.code == 0);
+    const std::size_t n_points = mpc_point_count(read_text(box.at("l.mpc")));
+    REQUIRE(n_points == (std::string(kind) == "square-lattice" ? 49u : 127u));
+    const RunResult m = box.run("mesh l.mpc -o l.off --threads 1");
+    CAPTURE(m.err);
+    REQUIRE(m.code == 0);
+    std::istringstream off(read_text(box.at("l.off")));
+    std::string magic;
+    std::size_t nv = 0, nf = 0;
+    off >> magic >> nv >> nf;
+    REQUIRE(magic == "OFF");
+    REQUIRE(nv == n_points);
+    REQUIRE(nf > 0);
+  }
+}
+
+TEST_CASE("cli: the same seed gives byte-identical files", "[cli]") {
+  const Sandbox box;
+  REQUIRE(box.run("generate plane-holes --rho 0.05 --seed 3 -o a.mpc").code == 0);
+  REQUIRE(box.run("generate plane-holes --rho=0.05 --seed=3 --output b.mpc").code == 0);
+  REQUIRE(box.run("generate plane-holes --rho 0.05 --seed 4 -o c.mpc").code == 0);
+  const std::string a = read_text(box.at("a.mpc"));
+  REQUIRE(!a.empty());
+  REQUIRE(a == read_text(box.at("b.mpc")));
+  REQUIRE(a != read_text(box.at("c.mpc")));
+
+  // The mesh does not depend on the thread count either.
+  REQUIRE(box.run("mesh a.mpc -o one.obj --threads 1").code == 0);
+  REQUIRE(box.run("mesh a.mpc -o four.obj --threads 4").code == 0);
+  REQUIRE(read_text(box.at("one.obj")) == read_text(box.at("four.obj")));
+}
+
+TEST_CASE("cli: output into a missing folder fails and creates nothing", "[cli]") {
+  const Sandbox box;
+  write_text(box.at("in.mpc"), kSquareMpc);
+  for (const char* args : {"mesh in.mpc -o nowhere/out.obj", "mesh in.mpc -o out.obj --report nowhere/r.json",
+                           "generate plane-holes --rho 0.1 -o nowhere/x.mpc",
+                           "generate hex-lattice --n 3 -o nowhere/x.mpc"}) {
+    CAPTURE(args);
+    const RunResult r = box.run(args);
+    CAPTURE(r.err);
+    REQUIRE(r.code != 0);
+    REQUIRE(starts_with(r.err, "sdmesh: error: "));
+    REQUIRE(contains(r.err, "nowhere"));
+    REQUIRE(box.files() == std::set<std::string>{"in.mpc"});
+  }
+}
+
+TEST_CASE("cli: the MPC example and a .poly square mesh", "[cli]") {
+  const Sandbox box;
+  write_text(box.at("square.mpc"), kSquareMpc);
+  RunResult r = box.run("mesh square.mpc -o square.obj");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  const std::string obj = read_text(box.at("square.obj"));
+  REQUIRE(count_lines_starting(obj, "v ") == 5);
+  REQUIRE(count_lines_starting(obj, "f ") == 4);
+
+  write_text(box.at("square.poly"),
+             "5 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n5 0.5 0.4\n"
+             "4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n");
+  r = box.run("mesh square.poly -o square.off");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  std::istringstream off(read_text(box.at("square.off")));
+  std::string magic;
+  std::size_t nv = 0, nf = 0;
+  off >> magic >> nv >> nf;
+  REQUIRE(nv == 5);
+  REQUIRE(nf == 4);
+}
+
+TEST_CASE("cli: demo meshes every example and passes its checks", "[cli][slow]") {
+  const Sandbox box;
+  const RunResult r = box.run("demo --out demo-out");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(!contains(r.out, "FAIL"));
+  for (const char* name : {"plane-holes-0.05", "plane-holes-0.005", "square-lattice-100", "hex-lattice-40"}) {
+    CAPTURE(name);
+    REQUIRE(contains(r.out, name));
+    REQUIRE(fs::is_regular_file(box.at("demo-out") / (std::string(name) + ".mpc")));
+    REQUIRE(fs::is_regular_file(box.at("demo-out") / (std::string(name) + ".obj")));
+  }
+}

@@ -1,0 +1,4 @@
+target_sources(sdmesh_tests PRIVATE
+  predicates_test.cpp
+  plane_mesher_test.cpp
+)

@@ -1,0 +1,5 @@
+target_sources(sdmesh_tests PRIVATE
+  read_mpc_test.cpp
+  read_poly_test.cpp
+  write_mesh_test.cpp
+)

@@ -1,0 +1,4 @@
+target_sources(sdmesh_tests PRIVATE
+  model_test.cpp
+  plane_domain_test.cpp
+)

@@ -1,0 +1,78 @@
+// Geometric preconditions of Theorem 4, checked before meshing: each bad domain
+// is an InputError naming the line of the offending record.
+#include <catch2/catch.hpp>
+
+#include <sdmesh/error.h>
+#include <sdmesh/io.h>
+#include <sdmesh/mesh.h>
+
+using namespace sdmesh;
+
+namespace {
+
+// Meshes MPC text and returns the InputError's message (fails if none is thrown).
+std::string input_error(const std::string& text, long expected_line) {
+  const Model m = read_mpc_string(text, "bad.mpc");
+  try {
+    mesh(m);
+  } catch (const InputError& e) {
+    CHECK(e.file() == "bad.mpc");
+    CHECK(e.line() == expected_line);
+    return e.what();
+  }
+  FAIL("no InputError");
+  return {};
+}
+
+const char* kSquareHead =
+    "mpc 1\n"
+    "points 9\n"
+    "0 0 0 -1\n"      // line 3: point 0
+    "4 0 0 -1\n"
+    "4 4 0 -1\n"
+    "0 4 0 -1\n";
+
+}  // namespace
+
+TEST_CASE("self-intersecting loop", "[plane][bad]") {
+  const std::string text =
+      "mpc 1\npoints 4\n0 0 0 -1\n4 4 0 -1\n4 0 0 -1\n0 4 0 -1\n"
+      "curves 1\n5 0 1 2 3 0\npatches 1\n1 1 1 1\n";
+  const std::string what = input_error(text, 10);
+  CHECK(what.find("intersect") != std::string::npos);
+}
+
+TEST_CASE("hole outside its outer loop", "[plane][bad]") {
+  const std::string text = std::string(kSquareHead) +
+                           "10 1 0 -1\n10 2 0 -1\n11 2 0 -1\n11 1 0 -1\n2 2 0 0\n"
+                           "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
+  const std::string what = input_error(text, 16);
+  CHECK(what.find("outside its outer loop") != std::string::npos);
+}
+
+TEST_CASE("hole running counter-clockwise", "[plane][bad]") {
+  const std::string text = std::string(kSquareHead) +
+                           "1 1 0 -1\n2 1 0 -1\n2 2 0 -1\n1 2 0 -1\n3 3 0 0\n"
+                           "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
+  const std::string what = input_error(text, 16);
+  CHECK(what.find("inside another loop") != std::string::npos);
+}
+
+TEST_CASE("duplicate points", "[plane][bad]") {
+  const std::string text = std::string(kSquareHead) +
+                           "1 1 0 -1\n1 2 0 -1\n2 2 0 -1\n2 1 0 -1\n1 2 0 0\n"
+                           "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
+  const std::string what = input_error(text, 11);  // point 8 duplicates point 5
+  CHECK(what.find("same coordinates") != std::string::npos);
+}
+
+TEST_CASE("interior point outside the domain or in a hole or on the boundary", "[plane][bad]") {
+  const std::string loops = "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
+  const std::string hole = "1 1 0 -1\n1 2 0 -1\n2 2 0 -1\n2 1 0 -1\n";
+  CHECK(input_error(std::string(kSquareHead) + hole + "5 5 0 0\n" + loops, 11)
+            .find("outside the domain") != std::string::npos);
+  CHECK(input_error(std::string(kSquareHead) + hole + "1.5 1.5 0 0\n" + loops, 11)
+            .find("outside the domain") != std::string::npos);
+  CHECK(input_error(std::string(kSquareHead) + hole + "4 3 0 0\n" + loops, 11)
+            .find("on a boundary segment") != std::string::npos);
+}

@@ -1,0 +1,137 @@
+#pragma once
+// Builders of in-memory plane models for tests (fixed seeds only).
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <sdmesh/model.h>
+
+namespace sdmesh::test {
+
+struct XY {
+  double x, y;
+};
+
+// A deterministic generator (splitmix64), independent of the standard library's
+// distributions so that test inputs are the same everywhere.
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return (next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  double uniform(double a, double b) { return a + (b - a) * uniform(); }
+
+ private:
+  std::uint64_t s_;
+};
+
+// A one-patch plane model: loops[0] counter-clockwise outer, the rest clockwise
+// holes (as given), each one closed curve; interior points owned by patch 0.
+inline Model plane_model(const std::vector<std::vector<XY>>& loops, const std::vector<XY>& interior,
+                         int tag = 1) {
+  Model m;
+  Patch patch;
+  patch.tag = tag;
+  for (const auto& loop : loops) {
+    Curve c;
+    const auto first = static_cast<std::uint32_t>(m.points.size());
+    for (const XY& p : loop) {
+      c.points.push_back(static_cast<std::uint32_t>(m.points.size()));
+      m.points.push_back({p.x, p.y, 0});
+      m.owner.push_back(-1);
+    }
+    c.points.push_back(first);
+    Loop l;
+    l.curves.push_back({static_cast<std::uint32_t>(m.curves.size()), false});
+    m.curves.push_back(std::move(c));
+    patch.loops.push_back(std::move(l));
+  }
+  for (const XY& p : interior) {
+    m.points.push_back({p.x, p.y, 0});
+    m.owner.push_back(0);
+  }
+  m.patches.push_back(std::move(patch));
+  return m;
+}
+
+// A star-shaped polygon around (cx, cy) with n vertices at radii in [r0, r1],
+// counter-clockwise (or clockwise when cw).
+inline std::vector<XY> star_polygon(Rng& rng, double cx, double cy, double r0, double r1, int n,
+                                    bool cw) {
+  std::vector<XY> p;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * (i + rng.uniform(0.1, 0.9)) / n;
+    const double r = rng.uniform(r0, r1);
+    p.push_back({cx + r * std::cos(t), cy + r * std::sin(t)});
+  }
+  if (cw) std::vector<XY>(p.rbegin(), p.rend()).swap(p);
+  return p;
+}
+
+// Plain double point-in-polygon (even-odd), for choosing test points well away
+// from the boundary; never used to judge results.
+inline bool inside(const std::vector<XY>& poly, XY q) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const XY &a = poly[i], &b = poly[j];
+    if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) in = !in;
+  }
+  return in;
+}
+
+inline double segment_distance(XY a, XY b, XY q) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  double t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / (dx * dx + dy * dy);
+  t = std::fmin(1, std::fmax(0, t));
+  return std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y);
+}
+
+inline double boundary_distance(const std::vector<std::vector<XY>>& loops, XY q) {
+  double d = INFINITY;
+  for (const auto& l : loops)
+    for (std::size_t i = 0; i < l.size(); ++i)
+      d = std::fmin(d, segment_distance(l[i], l[(i + 1) % l.size()], q));
+  return d;
+}
+
+// A random domain: star-shaped outer polygon, up to 5 star-shaped holes in
+// disjoint slots, interior points; with snap > 0 every coordinate is rounded to
+// a multiple of snap (lattice-like, many co-circular and collinear sets).
+inline Model random_domain(std::uint64_t seed, int n_interior, double snap, double margin = 0.01) {
+  Rng rng(seed);
+  auto round = [&](XY p) {
+    if (snap > 0) p = {std::round(p.x / snap) * snap, std::round(p.y / snap) * snap};
+    return p;
+  };
+  std::vector<std::vector<XY>> loops;
+  auto outer = star_polygon(rng, 0, 0, 0.8, 1.0, 8 + static_cast<int>(rng.next() % 40), false);
+  for (auto& p : outer) p = round(p);
+  loops.push_back(outer);
+  const XY slots[] = {{-0.3, -0.3}, {0.3, -0.3}, {0.0, 0.05}, {-0.3, 0.35}, {0.3, 0.35}};
+  for (const XY& s : slots) {
+    if (rng.uniform() < 0.35) continue;
+    auto hole = star_polygon(rng, s.x, s.y, 0.05, 0.14, 3 + static_cast<int>(rng.next() % 12), true);
+    for (auto& p : hole) p = round(p);
+    loops.push_back(hole);
+  }
+  std::vector<XY> pts;
+  for (int tries = 0; static_cast<int>(pts.size()) < n_interior && tries < 50 * n_interior + 100;
+       ++tries) {
+    XY q = round({rng.uniform(-1, 1), rng.uniform(-1, 1)});
+    if (!inside(loops[0], q)) continue;
+    bool in_hole = false;
+    for (std::size_t h = 1; h < loops.size(); ++h) in_hole = in_hole || inside(loops[h], q);
+    if (in_hole || boundary_distance(loops, q) < margin) continue;
+    bool dup = false;
+    for (const XY& r : pts) dup = dup || (r.x == q.x && r.y == q.y);
+    if (!dup) pts.push_back(q);
+  }
+  return plane_model(loops, pts);
+}
+
+}  // namespace sdmesh::test
