@@ -15,12 +15,12 @@
 
 namespace {
 
-// The generator makes about 1.2 / rho^2 points.
+// The generator makes about 0.985 / rho^2 points.
 const sdmesh::Model& model_of_size(std::int64_t n) {
   static std::map<std::int64_t, sdmesh::Model> cache;
   auto it = cache.find(n);
   if (it == cache.end())
-    it = cache.emplace(n, sdmesh::generate_plane_holes(std::sqrt(1.2 / n), 1)).first;
+    it = cache.emplace(n, sdmesh::generate_plane_holes(std::sqrt(0.985 / n), 1)).first;
   return it->second;
 }
 

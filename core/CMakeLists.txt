@@ -4,3 +4,5 @@ target_sources(sdmesh PRIVATE
   front.cpp
   plane_mesher.cpp
 )
+# Exact arithmetic needs every product rounded on its own: no fused multiply-add.
+set_source_files_properties(predicates.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -35,22 +35,6 @@ Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
   cells_.resize(static_cast<std::size_t>(nx_) * ny_);
 }
 
-void Front::cell_range(double x0, double y0, double x1, double y1, int& cx0, int& cy0, int& cx1,
-                       int& cy1) const {
-  auto clamp_x = [&](double v) {
-    const double c = std::floor((v - origin_.x) * inv_cell_);
-    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(nx_ - 1)));
-  };
-  auto clamp_y = [&](double v) {
-    const double c = std::floor((v - origin_.y) * inv_cell_);
-    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(ny_ - 1)));
-  };
-  cx0 = clamp_x(x0);
-  cx1 = clamp_x(x1);
-  cy0 = clamp_y(y0);
-  cy1 = clamp_y(y1);
-}
-
 template <class F>
 void Front::for_each_cell(const Segment& s, F&& f) const {
   const Vec2& p = points_[s.a];
@@ -79,10 +63,8 @@ void Front::for_each_cell(const Segment& s, F&& f) const {
       xb = p.x + (q.x - p.x) * t1;
       if (xa > xb) std::swap(xa, xb);
     }
-    int a0, b0, a1, b1;
-    cell_range(xa, 0, xb, 0, a0, b0, a1, b1);
-    a0 = std::max(cx0, a0 - 1);
-    a1 = std::min(cx1, a1 + 1);
+    const int a0 = std::max(cx0, column(xa) - 1);
+    const int a1 = std::min(cx1, column(xb) + 1);
     for (int cx = a0; cx <= a1; ++cx) f(static_cast<std::size_t>(cy) * nx_ + cx);
   }
 }

@@ -44,8 +44,19 @@ class Front {
   void for_each_near(const Vec2& lo, const Vec2& hi, F&& f);
 
  private:
+  // Grid column / row of a coordinate, clamped to the grid.
+  int column(double x) const {
+    const double t = (x - origin_.x) * inv_cell_;
+    return t < 0 ? 0 : (t < nx_ ? static_cast<int>(t) : nx_ - 1);
+  }
+  int row(double y) const {
+    const double t = (y - origin_.y) * inv_cell_;
+    return t < 0 ? 0 : (t < ny_ ? static_cast<int>(t) : ny_ - 1);
+  }
   void cell_range(double x0, double y0, double x1, double y1, int& cx0, int& cy0, int& cx1,
-                  int& cy1) const;
+                  int& cy1) const {
+    cx0 = column(x0), cx1 = column(x1), cy0 = row(y0), cy1 = row(y1);
+  }
   // Visits every cell a segment is registered in (the same set on insert and erase).
   template <class F>
   void for_each_cell(const Segment& s, F&& f) const;

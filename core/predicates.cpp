@@ -44,7 +44,7 @@
 #error "core/predicates.cpp must not be compiled with -ffast-math (it needs exact IEEE rounding)"
 #endif
 #if !defined(FLT_EVAL_METHOD) || FLT_EVAL_METHOD != 0
-#error "core/predicates.cpp needs doubles evaluated in double precision (FLT_EVAL_METHOD == 0; use SSE2, not x87)"
+#error "core/predicates.cpp needs FLT_EVAL_METHOD == 0 (SSE2 doubles, not x87)"
 #endif
 static_assert(std::numeric_limits<double>::is_iec559, "exact predicates need IEEE-754 doubles");
 static_assert(std::numeric_limits<double>::digits == 53, "exact predicates need 53-bit doubles");
@@ -70,9 +70,10 @@ namespace {
 // P = fl(|L| + |R|) carries at least four factors (1-eps) on the same
 // monomials, so
 //   |det - T| <= gamma_4 / (1-eps)^4 * P + 2 eta (1+eps) + O(eps eta),
-// with gamma_k = k eps / (1 - k eps); numerically (4 eps + 20 eps^2) P + 2.01 eta.
-// The bound is itself computed in floating point, B = fl(fl(k*P) + g), which
-// loses at most a factor (1-eps)^2 and one eta, so k = (4 + 256 eps) eps and
+// with gamma_k = k eps / (1 - k eps); numerically about (4 eps + 32 eps^2) P
+// + 2.01 eta. The bound is itself computed in floating point,
+// B = fl(fl(k*P) + g), which loses at most a factor (1-eps)^2 and one eta,
+// so k = (4 + 256 eps) eps (above the needed 4 eps + 40 eps^2) and
 // g = 2^-1022 (far above the few eta terms) give B >= |det - T|. Returning
 // sign(det) only when |det| > B is therefore correct. g also means any
 // |det| <= 2^-1022 falls through, which is where underflow could hide errors.
@@ -81,14 +82,21 @@ namespace {
 // Every one of its degree-4 monomials carries at most 11 rounding factors
 // (adx twice, adx*adx, the lift sum, bdx, cdy, bdx*cdy, the minor, the
 // product with the lift, two final sums) and the permanent carries at least
-// that many (1-eps) factors, giving (11 eps + 264 eps^2) P for the rounding
-// part. Underflow is worse here than for degree two: an eta lost in adx*adx
-// is multiplied by the minor bc, which may be huge. Tracking the eta terms,
+// that many (1-eps) factors, giving gamma_11 / (1-eps)^11 P, about
+// (11 eps + 242 eps^2) P, for the rounding part; with the two roundings of B
+// k must exceed 11 eps + 264 eps^2, and k = (11 + 1024 eps) eps. Underflow
+// is worse here than for degree two: an eta lost in adx*adx is multiplied by
+// the minor bc, which may be huge. Tracking the eta terms,
 //   |eta error| <= 2 eta (|bc| + |ca| + |ab|) + 2 eta (alift + blift + clift) + 3 eta
 //               <= 6.01 eta S + 3.01 eta,   S = alift + blift + clift,
-// using |bdx*cdy| <= (bdx^2 + cdy^2) / 2 <= (blift + clift) / 2. So the bound
-// gets the extra absolute term 16 eta S + g (margin > 2x), which costs three
-// flops and is negligible unless the permanent is below ~2^-1019 S.
+// using |bdx*cdy| <= (bdx^2 + cdy^2) / 2 <= (blift + clift) / 2 (the eta
+// errors of the permanent itself only enter multiplied by 11 eps). So the bound
+// needs an extra absolute term c S + g with c >= 16 eta (margin > 2x). Any
+// larger c is also correct; we take c = 2^-700 because c S must not be a
+// subnormal number (x86 takes a ~100-cycle assist on subnormal results, which
+// made the filter about 3x slower with c = 16 eta). c S is normal for every
+// S above 2^-322, and the term only costs sharpness when perm < 2^-650 S,
+// i.e. for configurations degenerate far beyond double precision anyway.
 //
 // Overflow: every computed value appears (in absolute value, with rounding
 // that is monotone) inside the permanent, so if det is +-inf or NaN then P
@@ -98,7 +106,7 @@ constexpr double kEps = 0x1p-53;
 constexpr double kDet2ErrBound = (4.0 + 256.0 * kEps) * kEps;
 constexpr double kIncircleErrBound = (11.0 + 1024.0 * kEps) * kEps;
 constexpr double kUnderflowGuard = 0x1p-1022;
-constexpr double kIncircleLiftGuard = 0x1p-1071;  // 16 eta
+constexpr double kIncircleLiftGuard = 0x1p-700;  // >= 16 eta, see above
 
 // ---------------------------------------------------------------------------
 // Stage 3 boundary: the exponent range where expansions are exact.
@@ -117,13 +125,14 @@ constexpr double kIncircleLiftGuard = 0x1p-1071;  // 16 eta
 // input grid) every component of a degree-k intermediate is a nonzero multiple
 // of 2^(-k(L+52)), so e >= -k(L+52).
 //  * Degree 2 (orient2d, cross_sign, dot_sign) multiplies degree-1 components:
-//    needs -2(L+52) >= -970, L <= 433. Upper side: with |x| <= 2^M all sums of
-//    absolute values stay below ~2^(2M+5), needing M <= 1017 - a bit; splits
-//    act on degree-1 values < 2^(M+2).
+//    needs -2(L+52) >= -970, L <= 433. Upper side: with |x| <= 2^M every
+//    component stays (up to a factor 1 + tiny) below the permanent of the
+//    absolute values, < 2^(2M+5), which needs M <= 508; splits act on
+//    degree-1 values < 2^(M+2) < 2^995.
 //    We use [2^-400, 2^400].
 //  * Degree 4 (incircle) multiplies degree-2 components (lift times minor):
-//    needs -4(L+52) >= -970, L <= 190; intermediate magnitudes stay below
-//    ~2^(4M+10) and splits act on degree-2 values < 2^(2M+5).
+//    needs -4(L+52) >= -970, L <= 190. Components stay below ~2^(4M+10),
+//    which needs M <= 253, and splits act on degree-2 values < 2^(2M+5).
 //    We use [2^-180, 2^180] (a few bits of margin on the tight side).
 // Zero coordinates are always fine. The range is tested only after the filter
 // failed, so it costs nothing on the common path.
@@ -181,8 +190,7 @@ inline void split(double a, double& hi, double& lo) {
 }
 
 /// p + e == a * b exactly, with b already split into bhi + blo (Dekker).
-inline void two_product_presplit(double a, double b, double bhi, double blo, double& p,
-                                 double& e) {
+inline void two_product_presplit(double a, double b, double bhi, double blo, double& p, double& e) {
   p = a * b;
   double ahi, alo;
   split(a, ahi, alo);
@@ -466,8 +474,8 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
 // ---------------------------------------------------------------------------
 // Slow paths (stages 2 and 3), kept out of line so the filters stay small.
 
-[[gnu::noinline]] int cross_sign_slow(const Vec2& a, const Vec2& b, const Vec2& c,
-                                      const Vec2& d) {
+/// cross_sign stages 2 and 3.
+[[gnu::noinline]] int cross_sign_slow(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (!all_in_range({&a, &b, &c, &d}, kDet2MinAbs, kDet2MaxAbs)) {
     return reference::cross_sign(a, b, c, d);
   }
@@ -475,6 +483,7 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
                          exact_diff(d.x, c.x));
 }
 
+/// dot_sign stages 2 and 3.
 [[gnu::noinline]] int dot_sign_slow(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (!all_in_range({&a, &b, &c, &d}, kDet2MinAbs, kDet2MaxAbs)) {
     return reference::dot_sign(a, b, c, d);
@@ -484,6 +493,7 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
                          exact_diff(c.y, d.y));
 }
 
+/// orient2d stages 2 and 3.
 [[gnu::noinline]] int orient2d_slow(const Vec2& a, const Vec2& b, const Vec2& c) {
   if (!all_in_range({&a, &b, &c}, kDet2MinAbs, kDet2MaxAbs)) {
     return reference::orient2d(a, b, c);
@@ -492,6 +502,7 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
                          exact_diff(c.x, a.x));
 }
 
+/// incircle stages 2 and 3; the quick case needs all six differences exact.
 [[gnu::noinline]] int incircle_slow(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   if (!all_in_range({&a, &b, &c, &d}, kIncircleMinAbs, kIncircleMaxAbs)) {
     return reference::incircle(a, b, c, d);
@@ -510,9 +521,8 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
 /// +-1 when certain, 0 when the exact stages must decide.
 inline int det2_filter(double det, double perm) {
   const double bound = kDet2ErrBound * perm + kUnderflowGuard;
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return 0;
+  // Branch-free: the sign itself is unpredictable, the fall-through is rare.
+  return static_cast<int>(det > bound) - static_cast<int>(-det > bound);
 }
 
 }  // namespace
@@ -554,17 +564,15 @@ int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const double clift = cdx * cdx + cdy * cdy;
 
   // Evaluation order matters for the bound above: left to right.
-  const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) +
-                     clift * (adxbdy - bdxady);
+  const double det =
+      alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
   const double perm = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
                       (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                       (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
   const double lifts = alift + blift + clift;
-  const double bound =
-      kIncircleErrBound * perm + (kIncircleLiftGuard * lifts + kUnderflowGuard);
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return incircle_slow(a, b, c, d);
+  const double bound = kIncircleErrBound * perm + (kIncircleLiftGuard * lifts + kUnderflowGuard);
+  const int s = static_cast<int>(det > bound) - static_cast<int>(-det > bound);
+  return s != 0 ? s : incircle_slow(a, b, c, d);
 }
 
 namespace exact {
@@ -653,6 +661,8 @@ Limbs mul_mag(const Limbs& a, const Limbs& b) {
   if (a.empty() || b.empty()) return {};
   Limbs r(a.size() + b.size(), 0);
   for (std::size_t i = 0; i < a.size(); ++i) {
+    // Shifted mantissas are mostly zero limbs; skipping them is a big saving.
+    if (a[i] == 0) continue;
     std::uint64_t carry = 0;
     for (std::size_t j = 0; j < b.size(); ++j) {
       const std::uint64_t t = static_cast<std::uint64_t>(a[i]) * b[j] + r[i + j] + carry;
@@ -772,16 +782,14 @@ BigPoint to_big(const Vec2& p, int emin) { return {to_big(p.x, emin), to_big(p.y
 
 int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const int emin = min_exponent({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y});
-  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin),
-                 D = to_big(d, emin);
+  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin), D = to_big(d, emin);
   const BigInt det = sub(mul(sub(B.x, A.x), sub(D.y, C.y)), mul(sub(B.y, A.y), sub(D.x, C.x)));
   return det.sign;
 }
 
 int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const int emin = min_exponent({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y});
-  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin),
-                 D = to_big(d, emin);
+  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin), D = to_big(d, emin);
   const BigInt det = add(mul(sub(B.x, A.x), sub(D.x, C.x)), mul(sub(B.y, A.y), sub(D.y, C.y)));
   return det.sign;
 }
@@ -792,8 +800,7 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   const int emin = min_exponent({a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y});
-  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin),
-                 D = to_big(d, emin);
+  const BigPoint A = to_big(a, emin), B = to_big(b, emin), C = to_big(c, emin), D = to_big(d, emin);
   const BigInt adx = sub(A.x, D.x), ady = sub(A.y, D.y);
   const BigInt bdx = sub(B.x, D.x), bdy = sub(B.y, D.y);
   const BigInt cdx = sub(C.x, D.x), cdy = sub(C.y, D.y);

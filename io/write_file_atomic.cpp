@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <system_error>
@@ -16,31 +17,6 @@ namespace sdmesh {
 namespace {
 
 std::string error_text(int err) { return std::system_category().message(err); }
-
-// Writes everything and flushes it to the device; returns 0 or an errno value.
-int write_all(int fd, std::string_view contents) {
-  const char* p = contents.data();
-  std::size_t left = contents.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    if (n == 0) return EIO;
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  // Some file systems report a full disk only here. Special files cannot sync.
-  if (::fsync(fd) != 0 && errno != EINVAL && errno != EROFS && errno != ENOTSUP) return errno;
-  return 0;
-}
-
-// Closes fd; returns err, or the close's errno when err is 0.
-int close_keeping_error(int fd, int err) {
-  if (::close(fd) != 0 && err == 0) err = errno;
-  return err;
-}
 
 }  // namespace
 
@@ -57,41 +33,89 @@ std::string lowercase_extension(const std::string& path) {
   return ext;
 }
 
-void write_file_direct(const std::string& path, std::string_view contents) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) throw IoError(path, "cannot open for writing: " + error_text(errno));
-  const int err = close_keeping_error(fd, write_all(fd, contents));
-  if (err != 0) throw IoError(path, "cannot write: " + error_text(err));
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // Renaming onto a device or pipe would replace the special file itself.
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
+    fd_ = ::open(path_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+    if (fd_ < 0) throw IoError(path_, "cannot open for writing: " + error_text(errno));
+    return;
+  }
+  // A unique temporary: O_EXCL picks a free name without any shared state.
+  const std::string stem = path_ + ".tmp." + std::to_string(::getpid()) + ".";
+  for (int attempt = 0; attempt < 1000 && fd_ < 0; ++attempt) {
+    temp_ = stem + std::to_string(attempt);
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd_ < 0 && errno != EEXIST) break;
+  }
+  if (fd_ < 0) {
+    const int err = errno;
+    temp_.clear();
+    throw IoError(path_, "cannot create a temporary file beside it: " + error_text(err));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+}
+
+void AtomicFile::fail(int err) {
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  if (!temp_.empty()) ::unlink(temp_.c_str());
+  temp_.clear();
+  throw IoError(path_, "cannot write: " + error_text(err));
+}
+
+void AtomicFile::write(std::string_view data) {
+  if (fd_ < 0) throw IoError(path_, "cannot write: the file is closed");
+  const char* p = data.data();
+  std::size_t left = data.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(errno);
+    }
+    if (n == 0) fail(EIO);
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+void AtomicFile::commit() {
+  if (fd_ < 0) throw IoError(path_, "cannot write: the file is closed");
+  // Some file systems report a full disk or quota only here; devices cannot sync.
+  if (::fsync(fd_) != 0 && errno != EINVAL && errno != EROFS && errno != ENOTSUP) fail(errno);
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) fail(errno);
+  if (!temp_.empty() && ::rename(temp_.c_str(), path_.c_str()) != 0) fail(errno);
+  committed_ = true;
+}
+
+void TextWriter::put(std::string_view s) {
+  while (!s.empty()) {
+    if (used_ == buffer_.size()) flush();
+    const std::size_t n = std::min(s.size(), buffer_.size() - used_);
+    s.copy(&buffer_[used_], n);
+    used_ += n;
+    s.remove_prefix(n);
+  }
+}
+
+void TextWriter::flush() {
+  file_.write(std::string_view(buffer_.data(), used_));
+  used_ = 0;
 }
 
 }  // namespace detail
 
 void write_file_atomic(const std::string& path, const std::string& contents) {
-  // A device or pipe (/dev/null, /dev/stdout) is written in place: renaming onto
-  // it would replace the special file itself.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) {
-    detail::write_file_direct(path, contents);
-    return;
-  }
-  // A unique temporary beside path: O_EXCL picks a free name without shared state.
-  const std::string stem = path + ".tmp." + std::to_string(::getpid()) + ".";
-  std::string temp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 1000 && fd < 0; ++attempt) {
-    temp = stem + std::to_string(attempt);
-    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) break;
-  }
-  if (fd < 0) {
-    throw IoError(path, "cannot create a temporary file beside it: " + error_text(errno));
-  }
-  int err = close_keeping_error(fd, write_all(fd, contents));
-  if (err == 0 && ::rename(temp.c_str(), path.c_str()) != 0) err = errno;
-  if (err != 0) {
-    ::unlink(temp.c_str());
-    throw IoError(path, "cannot write: " + error_text(err));
-  }
+  detail::AtomicFile file(path);
+  file.write(contents);
+  file.commit();
 }
 
 }  // namespace sdmesh

@@ -10,25 +10,23 @@ namespace sdmesh {
 
 namespace {
 
-using detail::append_double;
-using detail::append_integer;
-
-void append_point(std::string& out, const Point3& p) {
-  append_double(out, p.x);
-  out += ' ';
-  append_double(out, p.y);
-  out += ' ';
-  append_double(out, p.z);
-  out += '\n';
+void put_point(detail::TextWriter& out, const Point3& p) {
+  out.put_double(p.x);
+  out.put(' ');
+  out.put_double(p.y);
+  out.put(' ');
+  out.put_double(p.z);
+  out.put('\n');
 }
 
-void append_triangle(std::string& out, const std::array<std::uint32_t, 3>& t, long long first) {
-  append_integer(out, t[0] + first);
-  out += ' ';
-  append_integer(out, t[1] + first);
-  out += ' ';
-  append_integer(out, t[2] + first);
-  out += '\n';
+void put_triangle(detail::TextWriter& out, const std::array<std::uint32_t, 3>& t,
+                  long long first) {
+  out.put_integer(t[0] + first);
+  out.put(' ');
+  out.put_integer(t[1] + first);
+  out.put(' ');
+  out.put_integer(t[2] + first);
+  out.put('\n');
 }
 
 }  // namespace
@@ -50,31 +48,31 @@ void write_mesh(const std::string& path, const Model& model, const MeshResult& r
     }
   }
 
-  // Each point takes at most 3 * 24 characters and separators; each face at most 36.
-  std::string out;
-  out.reserve(64 + n_points * 76 + result.triangles.size() * 40);
+  detail::AtomicFile file(path);
+  detail::TextWriter out(file);
   if (obj) {
     for (const Point3& p : model.points) {
-      out += "v ";
-      append_point(out, p);
+      out.put("v ");
+      put_point(out, p);
     }
     for (const auto& t : result.triangles) {
-      out += "f ";
-      append_triangle(out, t, 1);
+      out.put("f ");
+      put_triangle(out, t, 1);
     }
   } else {
-    out += "OFF\n";
-    append_integer(out, static_cast<long long>(n_points));
-    out += ' ';
-    append_integer(out, static_cast<long long>(result.triangles.size()));
-    out += " 0\n";
-    for (const Point3& p : model.points) append_point(out, p);
+    out.put("OFF\n");
+    out.put_integer(static_cast<long long>(n_points));
+    out.put(' ');
+    out.put_integer(static_cast<long long>(result.triangles.size()));
+    out.put(" 0\n");
+    for (const Point3& p : model.points) put_point(out, p);
     for (const auto& t : result.triangles) {
-      out += "3 ";
-      append_triangle(out, t, 0);
+      out.put("3 ");
+      put_triangle(out, t, 0);
     }
   }
-  write_file_atomic(path, out);
+  out.flush();
+  file.commit();
 }
 
 }  // namespace sdmesh

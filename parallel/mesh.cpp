@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <memory>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -72,6 +73,14 @@ MeshResult mesh(const Model& model, const Options& options) {
     });
   };
   if (options.threads > 0) {
+    // An arena wider than the machine needs the process-wide limit raised for the
+    // duration of the call (otherwise TBB caps it and prints a warning).
+    std::unique_ptr<tbb::global_control> limit;
+    if (static_cast<std::size_t>(options.threads) >
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) {
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    static_cast<std::size_t>(options.threads));
+    }
     tbb::task_arena arena(options.threads);
     arena.execute(run_all);
   } else {

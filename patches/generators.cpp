@@ -206,13 +206,15 @@ Model generate_plane_holes(double rho, std::uint64_t seed) {
   std::vector<std::uint32_t> near_edges(bx * by, 0);
   std::vector<std::int8_t> bucket_inside(bx * by, -1);  // -1: not yet known
   const double half_diag = 0.5 * std::hypot(bw, bh);
+  // Every point of a bucket lies within half_diag of its centre (jitter < half a cell).
+  const double reach = min_dist + half_diag;
+  const auto clamp_index = [](double v, std::size_t n) {
+    return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
+  };
+  // 20 edges: the masks fit in 32 bits.
   for (std::size_t e = 0; e < edges.size(); ++e) {
     const Xy a = edges[e][0], b = edges[e][1];
-    // Only buckets meeting the edge's bounding box (grown by reach) can be near it.
-    const double reach = min_dist + half_diag + jitter;
-    const auto clamp_index = [](double v, std::size_t n) {
-      return static_cast<std::size_t>(std::clamp(v, 0.0, static_cast<double>(n - 1)));
-    };
+    // Only buckets meeting the edge's bounding box grown by reach can be near it.
     const std::size_t i0 = clamp_index((std::min(a.x, b.x) - reach) / bw, bx);
     const std::size_t i1 = clamp_index((std::max(a.x, b.x) + reach) / bw, bx);
     const std::size_t j0 = clamp_index((std::min(a.y, b.y) - reach) / bh, by);
@@ -291,22 +293,27 @@ Model generate_hex_lattice(int n, double h) {
   check_lattice_args(n, h, 3 * nd * (nd + 1) + 1, "hex-lattice");
   // Axial coordinates (i, j): point h*(i + j/2, j*sqrt(3)/2); the hexagon of side n
   // is |i| <= n, |j| <= n, |i + j| <= n, and its perimeter is where one of them is n.
-  const int w = 2 * n + 1;
-  std::vector<std::uint32_t> index(static_cast<std::size_t>(w) * w, 0);
-  const auto slot = [n, w](int i, int j) { return static_cast<std::size_t>(j + n) * w + (i + n); };
+  // Points go row by row (j from -n to n, i increasing); row j holds i from
+  // first_i(j), and row_start[j + n] is the index of its first point.
+  const auto first_i = [n](int j) { return std::max(-n, -n - j); };
+  std::vector<std::uint32_t> row_start(2 * static_cast<std::size_t>(n) + 1);
+  const auto index = [&](int i, int j) {
+    return row_start[static_cast<std::size_t>(j + n)] + static_cast<std::uint32_t>(i - first_i(j));
+  };
   const double y_step = h * (std::sqrt(3.0) / 2);
 
   Model model = one_patch_model("hex-lattice");
   const std::size_t count = 3 * static_cast<std::size_t>(n) * (n + 1) + 1;
   model.points.reserve(count);
   model.owner.reserve(count);
-  for (int j = -n; j <= n; ++j)
-    for (int i = std::max(-n, -n - j); i <= std::min(n, n - j); ++i) {
-      index[slot(i, j)] = static_cast<std::uint32_t>(model.points.size());
+  for (int j = -n; j <= n; ++j) {
+    row_start[static_cast<std::size_t>(j + n)] = static_cast<std::uint32_t>(model.points.size());
+    for (int i = first_i(j); i <= std::min(n, n - j); ++i) {
       model.points.push_back({h * (i + 0.5 * j), y_step * j, 0.0});
       const bool border = std::abs(i) == n || std::abs(j) == n || std::abs(i + j) == n;
       model.owner.push_back(border ? -1 : 0);
     }
+  }
 
   // The perimeter counter-clockwise from corner (n, 0): six sides of n steps each.
   const std::array<std::array<int, 2>, 6> steps = {
@@ -316,7 +323,7 @@ Model generate_hex_lattice(int n, double h) {
   int i = n, j = 0;
   for (const auto& s : steps)
     for (int k = 0; k < n; ++k) {
-      border.points.push_back(index[slot(i, j)]);
+      border.points.push_back(index(i, j));
       i += s[0];
       j += s[1];
     }

@@ -9,7 +9,7 @@ namespace sdmesh {
 
 /// A plane domain: an outer polygon (counter-clockwise) with three polygonal holes
 /// (clockwise), boundary points at spacing about rho, interior points on a jittered
-/// grid of spacing about rho. One patch, tag 1. About 1.2 / rho^2 points; rho is
+/// grid of spacing about rho. One patch, tag 1. About 0.985 / rho^2 points; rho is
 /// validated (InputError for rho <= 0 or a size beyond 2e7 points).
 Model generate_plane_holes(double rho, std::uint64_t seed);
 

@@ -5,9 +5,8 @@
 
 #include "core/predicates.h"
 
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -97,8 +96,8 @@ struct Tally {
     ++cases;
     if (got == want) return;
     if (mismatches++ == 0) {
-      first = std::string(what) + " got " + std::to_string(got) + " want " +
-              std::to_string(want) + " at";
+      first = std::string(what) + " got " + std::to_string(got) + " want " + std::to_string(want) +
+              " at";
       for (const Vec2& p : pts) first += " " + show(p);
     }
   }
@@ -125,8 +124,8 @@ void check_all_against_reference(Tally& t, const Vec2& a, const Vec2& b, const V
 
 /// Moves v by k units in the last place (k may be negative).
 double ulps(double v, int k) {
-  const double toward = k > 0 ? std::numeric_limits<double>::infinity()
-                              : -std::numeric_limits<double>::infinity();
+  const double toward =
+      k > 0 ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
   for (int i = 0; i < std::abs(k); ++i) v = std::nextafter(v, toward);
   return v;
 }
@@ -151,8 +150,8 @@ TEST_CASE("reference predicates agree with 128-bit integer arithmetic", "[predic
     std::uniform_int_distribution<int> shift(0, small ? 2 : 40);
     std::array<IPoint, 4> ip;
     for (IPoint& p : ip) {
-      p.x = coord(rng) << shift(rng);
-      p.y = coord(rng) << shift(rng);
+      p.x = coord(rng) * (std::int64_t{1} << shift(rng));
+      p.y = coord(rng) * (std::int64_t{1} << shift(rng));
     }
     std::array<Vec2, 4> v;
     for (int k = 0; k < 4; ++k) {
@@ -162,7 +161,8 @@ TEST_CASE("reference predicates agree with 128-bit integer arithmetic", "[predic
     t.check("ref::orient2d", ref::orient2d(v[0], v[1], v[2]), o, {v[0], v[1], v[2]});
     t.check("orient2d", pred::orient2d(v[0], v[1], v[2]), o, {v[0], v[1], v[2]});
     const int x = int_cross(ip[0], ip[1], ip[2], ip[3]);
-    t.check("ref::cross_sign", ref::cross_sign(v[0], v[1], v[2], v[3]), x, {v[0], v[1], v[2], v[3]});
+    t.check("ref::cross_sign", ref::cross_sign(v[0], v[1], v[2], v[3]), x,
+            {v[0], v[1], v[2], v[3]});
     t.check("cross_sign", pred::cross_sign(v[0], v[1], v[2], v[3]), x, {v[0], v[1], v[2], v[3]});
     const int p = int_dot(ip[0], ip[1], ip[2], ip[3]);
     t.check("ref::dot_sign", ref::dot_sign(v[0], v[1], v[2], v[3]), p, {v[0], v[1], v[2], v[3]});
@@ -173,8 +173,8 @@ TEST_CASE("reference predicates agree with 128-bit integer arithmetic", "[predic
                                                        small ? 6 : (1 << 12));
     std::uniform_int_distribution<int> ishift(0, small ? 2 : 16);
     for (IPoint& q : ip) {
-      q.x = icoord(rng) << ishift(rng);
-      q.y = icoord(rng) << ishift(rng);
+      q.x = icoord(rng) * (std::int64_t{1} << ishift(rng));
+      q.y = icoord(rng) * (std::int64_t{1} << ishift(rng));
     }
     for (int k = 0; k < 4; ++k) {
       v[k] = {std::ldexp(double(ip[k].x), scale), std::ldexp(double(ip[k].y), scale)};
@@ -314,8 +314,7 @@ TEST_CASE("near-cocircular quadruples", "[predicates]") {
     naive_wrong_square += naive_incircle(a, b, c, d) != want;
     ++square_cases;
   }
-  CAPTURE(naive_wrong_circle, circle_cases, naive_wrong_square, square_cases,
-          naive_nonzero_exact);
+  CAPTURE(naive_wrong_circle, circle_cases, naive_wrong_square, square_cases, naive_nonzero_exact);
   CHECK(naive_wrong_circle > circle_cases / 40);
   CHECK(naive_wrong_square > square_cases / 20);
   CHECK(naive_nonzero_exact > square_cases / 20);
@@ -415,9 +414,9 @@ TEST_CASE("extreme magnitudes, subnormals and mixed exponents", "[predicates]") 
   CAPTURE(seed);
   std::mt19937_64 rng(seed);
   const double denorm = std::numeric_limits<double>::denorm_min();
-  const std::array<double, 16> special = {0.0,    1e-300, 1e300,  denorm,  2 * denorm, 3 * denorm,
-                                          1e-310, 2.2250738585072014e-308, 1.0,   1e-160,
-                                          1e160,  1e-200, 1e200,  0x1p-190, 0x1p190, 1e308};
+  const std::array<double, 16> special = {
+      0.0, 1e-300, 1e300, denorm, 2 * denorm, 3 * denorm, 1e-310,  2.2250738585072014e-308,
+      1.0, 1e-160, 1e160, 1e-200, 1e200,      0x1p-190,   0x1p190, 1e308};
   std::uniform_int_distribution<int> pick(0, special.size() - 1), coin(0, 1), exponent(-1074, 1020);
   std::uniform_real_distribution<double> mant(0.5, 1.0);
   Tally t;
@@ -444,7 +443,9 @@ TEST_CASE("extreme magnitudes, subnormals and mixed exponents", "[predicates]") 
     const IPoint dir{coord(rng) / 64, coord(rng) / 64};
     const IPoint b{a.x + dir.x, a.y + dir.y};
     const IPoint c{a.x + k * dir.x + nudge(rng), a.y + k * dir.y + nudge(rng)};
-    auto to_vec = [&](IPoint p) { return Vec2{std::ldexp(double(p.x), scale), std::ldexp(double(p.y), scale)}; };
+    auto to_vec = [&](IPoint p) {
+      return Vec2{std::ldexp(double(p.x), scale), std::ldexp(double(p.y), scale)};
+    };
     const Vec2 A = to_vec(a), B = to_vec(b), C = to_vec(c);
     t.check("orient2d scaled", pred::orient2d(A, B, C), int_orient2d(a, b, c), {A, B, C});
     // A rotated square (co-circular) with a nudged vertex, for incircle.

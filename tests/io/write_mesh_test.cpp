@@ -209,16 +209,57 @@ TEST_CASE("write_file_atomic replaces files and fails cleanly", "[io][write]") {
 TEST_CASE("writing to a full device throws IoError", "[io][write]") {
   struct stat st {};
   if (::stat("/dev/full", &st) != 0 || !S_ISCHR(st.st_mode)) return;
-  // Every write is checked: /dev/full accepts the open and fails the write.
-  CHECK_THROWS_AS(detail::write_file_direct("/dev/full", "some text"), IoError);
-  CHECK_THROWS_WITH(detail::write_file_direct("/dev/full", std::string(1 << 20, 'x')),
-                    Catch::Contains("/dev/full: cannot write"));
-  // A special file is written in place, never replaced by a rename.
-  CHECK_THROWS_AS(write_file_atomic("/dev/full", "x"), IoError);
+  // A device is written in place (never replaced by a rename), and every write
+  // is checked: /dev/full accepts the open and fails the write.
+  CHECK_THROWS_AS(write_file_atomic("/dev/full", "some text"), IoError);
+  CHECK_THROWS_WITH(write_file_atomic("/dev/full", std::string(3 << 20, 'x')),
+                    Catch::Contains("/dev/full: cannot write: No space left on device"));
+  {
+    detail::AtomicFile file("/dev/full");
+    detail::TextWriter out(file);
+    for (int i = 0; i < 1000; ++i) out.put_double(0.1 * i);
+    CHECK_THROWS_AS(out.flush(), IoError);
+    CHECK_THROWS_AS(file.commit(), IoError);  // closed after the failure
+  }
   REQUIRE(::stat("/dev/full", &st) == 0);
   CHECK(S_ISCHR(st.st_mode));
-  // An empty write succeeds even there.
-  CHECK_NOTHROW(detail::write_file_direct("/dev/full", ""));
+  // Writing nothing succeeds even there.
+  CHECK_NOTHROW(write_file_atomic("/dev/full", ""));
+}
+
+TEST_CASE("AtomicFile removes its temporary unless committed", "[io][write]") {
+  const std::string dir = temp_dir();
+  const std::string path = dir + "/a.txt";
+  {
+    detail::AtomicFile file(path);
+    detail::TextWriter out(file);
+    out.put("hello ");
+    out.put_integer(-42);
+    out.put(' ');
+    out.put_double(0.1);
+    out.flush();
+    CHECK(list_dir(dir).size() == 1);  // the temporary
+    CHECK(list_dir(dir) != std::vector<std::string>{"a.txt"});
+  }
+  CHECK(list_dir(dir).empty());
+  {
+    detail::AtomicFile file(path);
+    detail::TextWriter out(file);
+    // More than one block, to cross the buffer boundary in put(string_view).
+    const std::string line(1000, 'y');
+    for (int i = 0; i < 3000; ++i) {
+      out.put(line);
+      out.put('\n');
+    }
+    out.flush();
+    file.commit();
+  }
+  CHECK(read_text(path).size() == 3000u * 1001u);
+  CHECK(list_dir(dir) == std::vector<std::string>{"a.txt"});
+  CHECK(detail::lowercase_extension("/a.b/c.OBJ") == ".obj");
+  CHECK(detail::lowercase_extension("/a.b/c").empty());
+  CHECK(detail::lowercase_extension("/a/.off").empty());
+  remove_dir(dir);
 }
 
 TEST_CASE("write_mpc writes the layout of the spec", "[io][write]") {
