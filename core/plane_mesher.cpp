@@ -16,9 +16,6 @@ constexpr double kQueryInflation = 1e-6;
 // Definition 3's r at the first try, in units of |AB| (the paper: a multiple of
 // |AB|). Smaller disks return fewer points; most Delaunay circles fit.
 constexpr double kInitialRadius = 0.8;
-// The k-d tree is asked for a disk this many times larger than D_r, and the
-// answer reused while later disks fit inside (see gather()).
-constexpr double kCacheRadius = 2.5;
 
 class PlaneMesher {
  public:
@@ -107,26 +104,6 @@ class PlaneMesher {
     return best;
   }
 
-  // Every point closer than radius to c (a superset of the disk, see
-  // kQueryInflation). Consecutive front steps work in the same neighbourhood, so
-  // one k-d tree query of a larger disk serves every later disk inside it: the
-  // point set is static, and availability is checked by the caller.
-  void gather(const Vec2& c, double radius, std::vector<std::uint32_t>& out) {
-    const double dx = c.x - cache_center_.x, dy = c.y - cache_center_.y;
-    const double reach = std::sqrt(dx * dx + dy * dy) + radius;
-    if (!(reach <= cache_radius_ * (1 - 1e-9) - tiny_)) {
-      cache_center_ = c;
-      cache_radius_ = kCacheRadius * radius;
-      cache_.clear();
-      index_.radius_query(c, cache_radius_, cache_);
-    }
-    const double r2 = radius * radius;
-    for (std::uint32_t q : cache_) {
-      const double ex = pts_[q].x - c.x, ey = pts_[q].y - c.y;
-      if (ex * ex + ey * ey < r2) out.push_back(q);
-    }
-  }
-
   // Conditions 12-13, made complete: no available point in the closed triangle
   // ABP except its corners, and no front segment crossing AP or BP.
   bool acceptable(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
@@ -174,7 +151,7 @@ class PlaneMesher {
                               : Vec2{0.5 * (A.x + B.x) + nx * v_r, 0.5 * (A.y + B.y) + ny * v_r};
       const double radius = complete ? diameter_ : r;
       seen_.clear();
-      gather(c, radius * (1 + kQueryInflation) + tiny_, seen_);
+      index_.radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
       // seen_: every available point left of AB (Definition 3); cand_: those not yet refused.
       std::size_t k = 0;
       for (std::uint32_t q : seen_) {
@@ -225,9 +202,6 @@ class PlaneMesher {
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
-  std::vector<std::uint32_t> cache_;  // points within cache_radius_ of cache_center_
-  Vec2 cache_center_;
-  double cache_radius_ = -1;
 };
 
 }  // namespace
