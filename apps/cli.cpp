@@ -657,9 +657,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     err << kPrefix << e.what() << "\n";
     return e.code();
   } catch (const InputError& e) {
-    err << kPrefix << e.what();
-    if (e.line() > 0) err << " (line " << e.line() << ")";
-    err << "\n";
+    err << kPrefix << e.what() << "\n";  // "file: line N: problem"
     return kExitBadInput;
   } catch (const MeshError& e) {
     err << kPrefix << "meshing failed: " << e.what() << "\n";

@@ -28,7 +28,7 @@ class InputError : public Error {
  private:
   static std::string format(const std::string& file, long line, long offset, const std::string& p) {
     std::string s = file.empty() ? std::string("<model>") : file;
-    if (line > 0) s += ":" + std::to_string(line);
+    if (line > 0) s += ": line " + std::to_string(line);
     if (offset >= 0) s += ": byte " + std::to_string(offset);
     return s + ": " + p;
   }

@@ -331,7 +331,7 @@ TEST_CASE("TextScanner tracks lines and parses numbers strictly", "[io][scanner]
     FAIL("no InputError");
   } catch (const InputError& e) {
     CHECK(e.line() == 4);
-    CHECK(std::string(e.what()) == "s.txt:4: unexpected end of file, expected a word");
+    CHECK(std::string(e.what()) == "s.txt: line 4: unexpected end of file, expected a word");
   }
   CHECK(detail::TextScanner::quote(std::string("a\tb")) == "'a\\x09b'");
   CHECK(detail::TextScanner::quote(std::string(50, 'x')) == "'" + std::string(40, 'x') + "...'");
