@@ -473,13 +473,18 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
   Options options;
   options.threads = threads;
+  options.validate = false;  // validate() below checks everything once, per patch too
   Clock::time_point stage = Clock::now();
-  const MeshResult result = mesh_checked(model, options);
+  MeshResult result = mesh_checked(model, options);
   t.mesh = seconds_since(stage);
 
   stage = Clock::now();
   const ValidationReport v = validate(model, result);
   t.validate = seconds_since(stage);
+  for (std::size_t p = 0; p < result.patches.size(); ++p) {
+    result.patches[p].min_angle_deg = v.patch_min_angle_deg[p];
+    result.patches[p].n_delaunay_violations = v.patch_delaunay_violations[p];
+  }
   if (!v.ok()) {
     print_validation_failure(err, input, v);
     return kExitMeshFailed;

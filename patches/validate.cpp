@@ -84,6 +84,13 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   for (std::size_t i = 0; i < P.size(); ++i) P[i] = {model.points[i].x, model.points[i].y};
   const auto& tris = result.triangles;
 
+  rep.patch_min_angle_deg.assign(model.patches.size(), 0);
+  rep.patch_delaunay_violations.assign(model.patches.size(), 0);
+  auto patch_of = [&](std::uint32_t t) -> std::size_t {
+    return t < result.triangle_patch.size() && result.triangle_patch[t] < model.patches.size()
+               ? result.triangle_patch[t]
+               : 0;
+  };
   std::vector<char> used(model.n_points(), 0);
   for (std::size_t t = 0; t < tris.size(); ++t) {
     bool in_range = true;
@@ -159,6 +166,7 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       if (turn != 0 &&
           detail::incircle(P[t[0]], P[t[1]], P[t[2]], P[uses[i + 1].opposite]) * turn > 0) {
         ++rep.n_delaunay_violations;
+        if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(uses[i].tri)];
         note("edge " + name + " is not locally Delaunay");
       }
     }
@@ -177,7 +185,14 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       note("loop segment " + std::to_string(lo) + "-" + std::to_string(hi) + " is not an edge");
     }
   }
-  rep.min_angle_deg = plane ? detail::min_angle_deg(P, tris) : 0;
+  if (plane) {
+    rep.min_angle_deg = detail::min_angle_deg(P, tris);
+    std::vector<std::vector<std::array<std::uint32_t, 3>>> by_patch(model.patches.size());
+    for (std::uint32_t t = 0; t < tris.size() && !by_patch.empty(); ++t)
+      by_patch[patch_of(t)].push_back(tris[t]);
+    for (std::size_t p = 0; p < by_patch.size(); ++p)
+      rep.patch_min_angle_deg[p] = detail::min_angle_deg(P, by_patch[p]);
+  }
   return rep;
 }
 

@@ -20,6 +20,8 @@ struct ValidationReport {
   double area_mesh = 0;                   ///< sum of triangle areas (plane)
   double area_domain = 0;                 ///< area enclosed by the loops (plane)
   double min_angle_deg = 0;
+  std::vector<double> patch_min_angle_deg;             ///< per patch (plane)
+  std::vector<std::size_t> patch_delaunay_violations;  ///< per patch (plane)
   std::vector<std::string> messages;      ///< first few findings, human readable
 
   bool area_matches() const;
