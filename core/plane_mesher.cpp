@@ -21,10 +21,15 @@ class PlaneMesher {
  public:
   PlaneMesher(const PlaneProblem& problem, PlaneStats& stats)
       : pts_(problem.points),
-        index_(problem.points),
-        front_(problem.points, 64 + 4 * static_cast<std::size_t>(std::sqrt(problem.points.size()))),
-        ever_on_front_(problem.points.size(), 0),
+        index_(pts_),
+        original_(index_.reorder_to_tree(pts_)),
+        front_(pts_, 64 + 4 * static_cast<std::size_t>(std::sqrt(pts_.size()))),
+        ever_on_front_(pts_.size(), 0),
         stats_(stats) {
+    // Work in the k-d tree's leaf order (queries then read neighbouring memory);
+    // original_ maps back, and ties are broken by the original index.
+    std::vector<std::uint32_t> renamed(pts_.size());
+    for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
     if (!pts_.empty()) {
       x0 = x1 = pts_[0].x;
@@ -42,7 +47,7 @@ class PlaneMesher {
             std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1), diameter_});
     for (const auto& loop : problem.loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
-        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        const std::uint32_t a = renamed[loop[i]], b = renamed[loop[(i + 1) % loop.size()]];
         front_.insert(a, b, /*delaunay=*/false);  // (4): S_ND^0 = S
         ever_on_front_[a] = ever_on_front_[b] = 1;
       }
@@ -58,8 +63,11 @@ class PlaneMesher {
       ++stats_.n_steps;
       step(s.a, s.b);
       if (triangles_.size() > max_triangles)
-        throw FrontError(s.a, s.b, "more triangles than a triangulation of the points can have");
+        throw FrontError(original_[s.a], original_[s.b],
+                         "more triangles than a triangulation of the points can have");
     }
+    for (auto& t : triangles_)
+      for (auto& v : t) v = original_[v];
     return std::move(triangles_);
   }
 
@@ -97,7 +105,7 @@ class PlaneMesher {
         tie = true;
         // Same circle: the larger v (distance from AB) wins, then the smaller index.
         const int c = cross_sign(A, B, P, Q);  // (B-A) x (Q-P) > 0: Q farther left
-        if (c > 0 || (c == 0 && cand_[i] < cand_[best])) best = i;
+        if (c > 0 || (c == 0 && original_[cand_[i]] < original_[cand_[best]])) best = i;
       }
     }
     singular = tie;
@@ -178,7 +186,8 @@ class PlaneMesher {
         cand_[i] = cand_.back();
         cand_.pop_back();
       }
-      if (complete) throw FrontError(a, b, "no point of the patch forms an acceptable triangle");
+      if (complete) throw FrontError(original_[a], original_[b],
+                                     "no point of the patch forms an acceptable triangle");
       ++stats_.n_radius_growths;
     }
   }
@@ -193,8 +202,9 @@ class PlaneMesher {
     if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
   }
 
-  const std::vector<Vec2>& pts_;
+  std::vector<Vec2> pts_;  // the patch's points in k-d tree order
   PointIndex2 index_;
+  std::vector<std::uint32_t> original_;  // tree order -> the problem's index
   Front front_;
   std::vector<std::uint8_t> ever_on_front_;
   PlaneStats& stats_;

@@ -51,4 +51,14 @@ void PointIndex2::radius_query(const Vec2& center, double radius,
   impl_->tree.findNeighbors(collector, q, nanoflann::SearchParams(32, 0.0f, false));
 }
 
+std::vector<std::uint32_t> PointIndex2::reorder_to_tree(std::vector<Vec2>& points) {
+  auto& order = impl_->tree.vAcc;  // leaf ranges index into this permutation
+  std::vector<std::uint32_t> new_to_old(order.begin(), order.end());
+  std::vector<Vec2> sorted(points.size());
+  for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i] = points[new_to_old[i]];
+  points.swap(sorted);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  return new_to_old;
+}
+
 }  // namespace sdmesh::detail

@@ -23,6 +23,11 @@ class PointIndex2 {
   /// O(log n + k).
   void radius_query(const Vec2& center, double radius, std::vector<std::uint32_t>& out) const;
 
+  /// Permutes points (the very vector the index was built over) into the tree's
+  /// leaf order, so that a query reads neighbouring memory; returns new -> old
+  /// index. Later queries return new indices. O(n).
+  std::vector<std::uint32_t> reorder_to_tree(std::vector<Vec2>& points);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
