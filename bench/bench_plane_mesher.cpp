@@ -47,6 +47,24 @@ void BM_mesh_plane(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 
+// A square lattice of about the same size: every four neighbours co-circular, so
+// the singular-case rule and the exact predicates' slow paths run at every step.
+void BM_mesh_plane_lattice(benchmark::State& state) {
+  const int n = static_cast<int>(std::sqrt(static_cast<double>(state.range(0))));
+  const sdmesh::Model m = sdmesh::generate_square_lattice(n, 0.1);
+  const auto patch = sdmesh::detail::make_plane_patch(m, 0);
+  std::size_t n_tri = 0;
+  for (auto _ : state) {
+    auto tris = sdmesh::detail::mesh_plane(patch.problem);
+    n_tri = tris.size();
+    benchmark::DoNotOptimize(tris.data());
+  }
+  state.counters["points"] = static_cast<double>(m.n_points());
+  state.counters["tri_per_s"] =
+      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
 // The library call: model checks, the domain's exact geometric checks, meshing,
 // assembly (no validation pass).
 void BM_mesh_api(benchmark::State& state) {
@@ -69,6 +87,7 @@ void BM_mesh_api(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_mesh_plane)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_mesh_plane_lattice)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_mesh_api)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
