@@ -194,21 +194,26 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
   // loop's winding (0), a clockwise one inside exactly one more outer than holes
   // (1), so that the domain (winding 1) lies left of every segment.
   WindingIndex winding(P, segs);
-  double total_area = 0;
+  std::vector<long double> area2(prob.loops.size(), 0);
   for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
     const auto& loop = prob.loops[l];
-    long double area2 = 0;
     const Vec2& o = P[loop[0]];
     for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
       const Vec2 &u = P[loop[i]], &v = P[loop[i + 1]];
-      area2 += static_cast<long double>(u.x - o.x) * (v.y - o.y) -
-               static_cast<long double>(u.y - o.y) * (v.x - o.x);
+      area2[l] += static_cast<long double>(u.x - o.x) * (v.y - o.y) -
+                  static_cast<long double>(u.y - o.y) * (v.x - o.x);
     }
-    if (area2 == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
-    total_area += static_cast<double>(area2 / 2);
+    if (area2[l] == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
+  }
+  if (std::none_of(area2.begin(), area2.end(), [](long double a) { return a > 0; }))
+    fail(patch_line, "no loop runs counter-clockwise; the outer loop must run counter-clockwise "
+                     "(seen from +z) and holes clockwise");
+  double total_area = 0;
+  for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+    total_area += static_cast<double>(area2[l] / 2);
     bool on = false;
-    const int w = winding.winding(P[loop[0]], on, [&](std::uint32_t s) { return seg_loop[s] == l; });
-    const bool ccw = area2 > 0;
+    const int w = winding.winding(P[prob.loops[l][0]], on, [&](std::uint32_t s) { return seg_loop[s] == l; });
+    const bool ccw = area2[l] > 0;
     if (ccw && w != 0)
       fail(patch_line, "outer (counter-clockwise) loop " + std::to_string(l + 1) +
                            " lies inside another loop; a hole must run clockwise");

@@ -76,3 +76,10 @@ TEST_CASE("interior point outside the domain or in a hole or on the boundary", "
   CHECK(input_error(std::string(kSquareHead) + hole + "4 3 0 0\n" + loops, 11)
             .find("on a boundary segment") != std::string::npos);
 }
+
+TEST_CASE("outer loop running clockwise", "[plane][bad]") {
+  const std::string text =
+      "mpc 1\npoints 4\n0 0 0 -1\n0 1 0 -1\n1 1 0 -1\n1 0 0 -1\n"
+      "curves 1\n5 0 1 2 3 0\npatches 1\n1 1 1 1\n";
+  CHECK(input_error(text, 10).find("no loop runs counter-clockwise") != std::string::npos);
+}
