@@ -30,9 +30,8 @@ double peak_rss_mb() {
   return u.ru_maxrss / 1024.0;
 }
 
-// Algorithm 2 alone, on a prepared patch (the mesh stage of the target).
-void BM_mesh_plane(benchmark::State& state) {
-  const sdmesh::Model& m = model_of_size(state.range(0));
+// Times Algorithm 2 alone on a prepared patch (the mesh stage of the targets).
+void time_mesh_plane(benchmark::State& state, const sdmesh::Model& m) {
   const auto patch = sdmesh::detail::make_plane_patch(m, 0);
   std::size_t n_tri = 0;
   for (auto _ : state) {
@@ -47,22 +46,13 @@ void BM_mesh_plane(benchmark::State& state) {
   state.counters["peak_rss_MB"] = peak_rss_mb();
 }
 
+void BM_mesh_plane(benchmark::State& state) { time_mesh_plane(state, model_of_size(state.range(0))); }
+
 // A square lattice of about the same size: every four neighbours co-circular, so
 // the singular-case rule and the exact predicates' slow paths run at every step.
 void BM_mesh_plane_lattice(benchmark::State& state) {
   const int n = static_cast<int>(std::sqrt(static_cast<double>(state.range(0))));
-  const sdmesh::Model m = sdmesh::generate_square_lattice(n, 0.1);
-  const auto patch = sdmesh::detail::make_plane_patch(m, 0);
-  std::size_t n_tri = 0;
-  for (auto _ : state) {
-    auto tris = sdmesh::detail::mesh_plane(patch.problem);
-    n_tri = tris.size();
-    benchmark::DoNotOptimize(tris.data());
-  }
-  state.counters["points"] = static_cast<double>(m.n_points());
-  state.counters["tri_per_s"] =
-      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["peak_rss_MB"] = peak_rss_mb();
+  time_mesh_plane(state, sdmesh::generate_square_lattice(n, 0.1));
 }
 
 // The library call: model checks, the domain's exact geometric checks, meshing,
