@@ -3,6 +3,7 @@ target_sources(sdmesh PRIVATE
   spatial_index.cpp
   front.cpp
   plane_mesher.cpp
+  surface_mesher.cpp
 )
 # Exact arithmetic needs every product rounded on its own: no fused multiply-add.
 set_source_files_properties(predicates.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

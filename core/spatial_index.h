@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/predicates.h"
+#include "core/vec3.h"
 
 namespace sdmesh::detail {
 
@@ -27,6 +28,25 @@ class PointIndex2 {
   /// leaf order, so that a query reads neighbouring memory; returns new -> old
   /// index. Later queries return new indices. O(n).
   std::vector<std::uint32_t> reorder_to_tree(std::vector<Vec2>& points);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A static k-d tree over 3D points (the surface mesher's candidate source).
+class PointIndex3 {
+ public:
+  /// Builds the tree over points (kept by reference: it must outlive the index).
+  explicit PointIndex3(const std::vector<Vec3>& points);
+  ~PointIndex3();
+  PointIndex3(const PointIndex3&) = delete;
+  PointIndex3& operator=(const PointIndex3&) = delete;
+
+  /// Appends the indices of all points closer than radius to center. O(log n + k).
+  void radius_query(const Vec3& center, double radius, std::vector<std::uint32_t>& out) const;
+  /// The k nearest points to center, nearest first (fewer when there are fewer).
+  void nearest(const Vec3& center, std::size_t k, std::vector<std::uint32_t>& out) const;
 
  private:
   struct Impl;

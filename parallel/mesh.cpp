@@ -13,6 +13,7 @@
 #include "core/plane_mesher.h"
 #include "patches/plane_domain.h"
 #include "patches/quality.h"
+#include "patches/surface_domain.h"
 
 namespace sdmesh {
 namespace {
@@ -25,7 +26,43 @@ struct PatchSlot {
   std::exception_ptr error;
 };
 
+MeshError front_error(std::size_t p, const detail::FrontError& e, const std::vector<std::uint32_t>& global,
+                      double x, double y, double z) {
+  return MeshError(static_cast<int>(p),
+                   "front could not close at segment " + std::to_string(global[e.a]) + "-" +
+                       std::to_string(global[e.b]) + " near (" + std::to_string(x) + ", " +
+                       std::to_string(y) + ", " + std::to_string(z) + "): " + e.what());
+}
+
+// Algorithm 3 on one patch of a surface model.
+void mesh_surface_patch(const Model& model, std::size_t p, PatchSlot& slot) {
+  const auto t0 = std::chrono::steady_clock::now();
+  detail::SurfacePatch patch = detail::make_surface_patch(model, p);
+  slot.report.n_points = patch.global.size();
+  std::vector<std::array<std::uint32_t, 3>> local;
+  try {
+    local = detail::mesh_surface(patch.problem);
+  } catch (const detail::FrontError& e) {
+    const auto& A = patch.problem.points[e.a];
+    throw front_error(p, e, patch.global, A.x, A.y, A.z);
+  }
+  std::vector<char> used(patch.global.size(), 0);
+  for (const auto& t : local) {
+    slot.triangles.push_back({patch.global[t[0]], patch.global[t[1]], patch.global[t[2]]});
+    for (auto v : t) used[v] = 1;
+  }
+  for (std::size_t i = 0; i < used.size(); ++i) {
+    if (!used[i])
+      throw MeshError(static_cast<int>(p), "point " + std::to_string(patch.global[i]) +
+                                               " was not reached by the front");
+  }
+  slot.report.n_triangles = slot.triangles.size();
+  slot.report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
+  if (!is_plane(model)) return mesh_surface_patch(model, p, slot);
   const auto t0 = std::chrono::steady_clock::now();
   detail::PlanePatch patch = detail::make_plane_patch(model, p);
   slot.report.n_points = patch.global.size();
@@ -34,10 +71,7 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
     local = detail::mesh_plane(patch.problem);
   } catch (const detail::FrontError& e) {
     const auto& A = patch.problem.points[e.a];
-    throw MeshError(static_cast<int>(p),
-                    "front could not close at segment " + std::to_string(patch.global[e.a]) + "-" +
-                        std::to_string(patch.global[e.b]) + " near (" + std::to_string(A.x) + ", " +
-                        std::to_string(A.y) + "): " + e.what());
+    throw front_error(p, e, patch.global, A.x, A.y, 0.0);
   }
   if (options.validate) {
     slot.report.min_angle_deg = detail::min_angle_deg(patch.problem.points, local);
@@ -56,10 +90,6 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
 
 MeshResult mesh(const Model& model, const Options& options) {
   check_model(model);
-  if (!is_plane(model)) {
-    throw MeshError(0, "the surface algorithm (Algorithm 3) is not available in this version; "
-                       "only plane models (every z = 0) can be meshed");
-  }
   if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
   std::vector<PatchSlot> slots(model.patches.size());
   auto run_all = [&] {

@@ -1,6 +1,7 @@
 target_sources(sdmesh PRIVATE
   model.cpp
   plane_domain.cpp
+  surface_domain.cpp
   validate.cpp
   generators.cpp
 )

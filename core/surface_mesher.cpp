@@ -1,0 +1,343 @@
+#include "core/surface_mesher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/edge_map.h"
+#include "core/spatial_index.h"
+
+namespace sdmesh::detail {
+namespace {
+
+constexpr double kQueryInflation = 1e-6;  // as in the plane mesher
+constexpr double kInitialRadius = 0.8;    // R at the first try, in units of |AB|
+constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before deferring
+constexpr std::uint32_t kNone = ~std::uint32_t{0};
+
+// A front segment a -> b, the patch's unmeshed part on its left seen from normal.
+struct FrontSegment {
+  std::uint32_t a = 0, b = 0;
+  Vec3 normal;  // of the triangle behind it, or estimated for a boundary segment
+};
+
+class SurfaceMesher {
+ public:
+  SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats)
+      : pts_(problem.points),
+        index_(pts_),
+        on_loop_(pts_.size(), 0),
+        ever_on_front_(pts_.size(), 0),
+        incident_(pts_.size()),
+        stats_(stats) {
+    Vec3 lo = pts_.empty() ? Vec3{} : pts_[0], hi = lo;
+    for (const Vec3& p : pts_) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+    diameter_ = norm(hi - lo);
+    center_ = 0.5 * (lo + hi);
+    tiny_ = 16 * std::numeric_limits<double>::epsilon() *
+            std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
+                      std::abs(hi.y), std::abs(hi.z), diameter_});
+    for (const auto& loop : problem.loops)
+      for (std::uint32_t v : loop) on_loop_[v] = 1;
+    for (const auto& loop : problem.loops) {
+      // Newell's normal of the loop: the fallback side for boundary segments.
+      Vec3 newell;
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        newell = newell + cross(pts_[loop[i]], pts_[loop[(i + 1) % loop.size()]]);
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        insert(a, b, boundary_normal(a, b, newell));
+      }
+    }
+  }
+
+  std::vector<std::array<std::uint32_t, 3>> run() {
+    const std::size_t max_triangles = 2 * pts_.size() + 2;
+    double reach = kFirstReach;
+    std::size_t made_at_last_pass = 0;
+    for (;;) {
+      std::uint64_t key;
+      if (pop(key)) {
+        ++stats_.n_steps;
+        const std::uint32_t slot = front_.find(key);
+        if (!step(slot, reach)) {
+          ++stats_.n_deferred;
+          deferred_.push_back(key);
+        }
+        if (triangles_.size() > max_triangles)
+          throw FrontError(segments_[slot].a, segments_[slot].b,
+                           "more triangles than a triangulation of the points can have");
+        continue;
+      }
+      // Keep only deferred segments still on the front.
+      std::size_t k = 0;
+      for (std::uint64_t d : deferred_)
+        if (front_.find(d) != EdgeMap::kNone) deferred_[k++] = d;
+      deferred_.resize(k);
+      if (deferred_.empty()) break;
+      // A pass without a new triangle widens the reach; past the whole patch, the
+      // front cannot close.
+      if (triangles_.size() == made_at_last_pass) {
+        if (reach * min_deferred_length() > 4 * diameter_) {
+          const FrontSegment& s = segments_[front_.find(deferred_.front())];
+          throw FrontError(s.a, s.b, "no point forms an acceptable triangle with this segment");
+        }
+        reach *= 4;
+      }
+      made_at_last_pass = triangles_.size();
+      stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
+      deferred_.clear();
+    }
+    return std::move(triangles_);
+  }
+
+ private:
+  bool available(std::uint32_t v) const { return !ever_on_front_[v] || !incident_[v].empty(); }
+
+  // Section 5, Fig. 6b: the normal at a boundary segment from the nearest interior
+  // point Q (n1 = AB x AQ), else from the nearest off-line point, signed by the loop.
+  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell) {
+    const Vec3 &A = pts_[a], &B = pts_[b];
+    const Vec3 u = B - A;
+    std::vector<std::uint32_t> near;
+    for (std::size_t k = 16;; k *= 4) {
+      index_.nearest(0.5 * (A + B), k, near);
+      for (std::uint32_t q : near) {
+        if (q == a || q == b || on_loop_[q]) continue;
+        const Vec3 n = cross(u, pts_[q] - A);
+        if (norm(n) > 1e-12 * dot(u, u)) return normalized(n);
+      }
+      if (near.size() >= pts_.size() || k > 4096) break;
+    }
+    for (std::uint32_t q : near) {
+      if (q == a || q == b) continue;
+      Vec3 n = cross(u, pts_[q] - A);
+      if (norm(n) <= 1e-12 * dot(u, u)) continue;
+      if (dot(n, newell) < 0) n = -1.0 * n;
+      return normalized(n);
+    }
+    return normalized(newell);
+  }
+
+  void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal) {
+    std::uint32_t slot;
+    if (!free_.empty()) {
+      slot = free_.back();
+      free_.pop_back();
+    } else {
+      slot = static_cast<std::uint32_t>(segments_.size());
+      segments_.emplace_back();
+    }
+    segments_[slot] = {a, b, normal};
+    const std::uint64_t key = edge_key(a, b);
+    front_.insert(key, slot);
+    incident_[a].push_back(slot);
+    incident_[b].push_back(slot);
+    ever_on_front_[a] = ever_on_front_[b] = 1;
+    stack_.push_back(key);
+    max_length_ = std::max(max_length_, norm(pts_[b] - pts_[a]));
+  }
+
+  void erase(std::uint32_t a, std::uint32_t b) {
+    const std::uint64_t key = edge_key(a, b);
+    const std::uint32_t slot = front_.find(key);
+    front_.erase(key);
+    for (std::uint32_t v : {a, b}) {
+      auto& list = incident_[v];
+      *std::find(list.begin(), list.end(), slot) = list.back();
+      list.pop_back();
+    }
+    free_.push_back(slot);
+  }
+
+  bool pop(std::uint64_t& key) {
+    while (!stack_.empty()) {
+      key = stack_.back();
+      stack_.pop_back();
+      if (front_.find(key) != EdgeMap::kNone) return true;
+    }
+    return false;
+  }
+
+  double min_deferred_length() const {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::uint64_t d : deferred_) {
+      const FrontSegment& s = segments_[front_.find(d)];
+      m = std::min(m, norm(pts_[s.b] - pts_[s.a]));
+    }
+    return m;
+  }
+
+  std::uint32_t uses(std::uint32_t a, std::uint32_t b) const {
+    const std::uint32_t n = used_.find(edge_key(std::min(a, b), std::max(a, b)));
+    return n == EdgeMap::kNone ? 0 : n;
+  }
+
+  // Algorithm 3, steps 3-8 for one segment; false when it must wait (deferred).
+  bool step(std::uint32_t slot, double reach) {
+    const FrontSegment s = segments_[slot];
+    const std::uint32_t a = s.a, b = s.b;
+    const Vec3 &A = pts_[a], &B = pts_[b];
+    const double len = norm(B - A);
+    const Vec3 u1 = (1.0 / len) * (B - A);
+    // The frame (17): u1 along AB, u3 the normal made perpendicular to AB, u2 = u3 x u1
+    // pointing forward (condition 14).
+    const Vec3 u3 = normalized(s.normal - dot(s.normal, u1) * u1);
+    const Vec3 u2 = cross(u3, u1);
+    const Vec3 O = 0.5 * (A + B);
+    rejected_.clear();
+    for (double r = kInitialRadius * len;; r *= 2) {
+      const bool complete = r > 2 * diameter_;
+      if (!complete && r > reach * len) return false;
+      const double t_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
+      const Vec3 c = complete ? center_ : O + t_r * u2;
+      seen_.clear();
+      index_.radius_query(c, (complete ? diameter_ : r) * (1 + kQueryInflation) + tiny_, seen_);
+      std::size_t k = 0;
+      for (std::uint32_t q : seen_)
+        if (q != a && q != b && available(q) && dot(pts_[q] - O, u2) > 0) seen_[k++] = q;
+      seen_.resize(k);
+      cand_.clear();
+      for (std::uint32_t q : seen_)
+        if (std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()) cand_.push_back(q);
+      while (!cand_.empty()) {
+        // Theorem 6: the ball centre's u2 coordinate orders the candidates; the
+        // singular case takes the largest u2, then the smallest u3, then the index.
+        std::size_t best = 0;
+        double best_t = 0, best_u2 = 0, best_u3 = 0;
+        bool singular = false;
+        for (std::size_t i = 0; i < cand_.size(); ++i) {
+          const Vec3 d = pts_[cand_[i]] - O;
+          const double p2 = dot(d, u2), p3 = dot(d, u3);
+          const double t = (dot(d, d) - 0.25 * len * len) / (2 * p2);
+          const bool better =
+              i == 0 || t < best_t ||
+              (t == best_t && (p2 > best_u2 || (p2 == best_u2 && (p3 < best_u3 ||
+                                                                  (p3 == best_u3 && cand_[i] < cand_[best])))));
+          if (i > 0 && t == best_t) singular = true;
+          if (i > 0 && t < best_t) singular = false;
+          if (better) best = i, best_t = t, best_u2 = p2, best_u3 = p3;
+        }
+        const std::uint32_t p = cand_[best];
+        if (!complete && best_t > t_r) break;  // the class may not be minimal overall
+        if (acceptable(a, b, p, u3)) {
+          if (singular) ++stats_.n_singular;
+          add_triangle(a, b, p);
+          return true;
+        }
+        ++stats_.n_rejected;
+        rejected_.push_back(p);
+        cand_[best] = cand_.back();
+        cand_.pop_back();
+      }
+      if (complete) return false;
+      ++stats_.n_radius_growths;
+    }
+  }
+
+  // Step 8 and what a robust mesher adds: the triangle must not fold back against
+  // the one behind AB, must keep every edge manifold and consistently oriented, and
+  // must not overlap the meshed part (the strips of Fig. 8b, tested as crossings in
+  // the new triangle's plane against the front segments near it).
+  bool acceptable(std::uint32_t a, std::uint32_t b, std::uint32_t p, const Vec3& behind_normal) {
+    const Vec3 &A = pts_[a], &B = pts_[b], &P = pts_[p];
+    const Vec3 n = cross(B - A, P - A);
+    const double n_len = norm(n);
+    if (!(n_len > 0) || dot(n, behind_normal) <= 0) return false;
+    // Edges: P->A closes a front segment P->A or is new (never used, not on the front
+    // the other way); likewise B->P.
+    if (!front_contains(p, a) && (uses(a, p) != 0 || front_contains(a, p))) return false;
+    if (!front_contains(b, p) && (uses(b, p) != 0 || front_contains(p, b))) return false;
+
+    const Vec3 nz = (1.0 / n_len) * n;
+    const Vec3 ex = normalized(B - A);
+    const Vec3 ey = cross(nz, ex);
+    const double size = std::max({norm(B - A), norm(P - A), norm(P - B)});
+    const double band = 0.5 * size;
+    auto flat = [&](const Vec3& q) { return Vec2{dot(q - A, ex), dot(q - A, ey)}; };
+    auto near_plane = [&](const Vec3& q) { return std::abs(dot(q - A, nz)) < band; };
+    const Vec2 a2{0, 0}, b2 = flat(B), p2 = flat(P);
+    // No available point in the closed triangle (other than its corners).
+    for (std::uint32_t q : seen_) {
+      if (q == p || !near_plane(pts_[q])) continue;
+      const Vec2 q2 = flat(pts_[q]);
+      if (orient2d(a2, b2, q2) >= 0 && orient2d(b2, p2, q2) >= 0 && orient2d(p2, a2, q2) >= 0)
+        return false;
+    }
+    // No front segment near the triangle crossing AP or BP.
+    const Vec3 centroid = (1.0 / 3) * (A + B + P);
+    const double reach = std::max({norm(A - centroid), norm(B - centroid), norm(P - centroid)});
+    nearby_.clear();
+    index_.radius_query(centroid, reach + 0.5 * max_length_ + tiny_, nearby_);
+    for (std::uint32_t v : nearby_) {
+      for (std::uint32_t slot : incident_[v]) {
+        const FrontSegment& e = segments_[slot];
+        if (e.a != v) continue;  // visit each segment once, from its start
+        if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) continue;
+        const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
+        if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) return false;
+      }
+    }
+    return true;
+  }
+
+  static bool crosses(std::uint32_t u, std::uint32_t v, const FrontSegment& e, const Vec2& U,
+                      const Vec2& V, const Vec2& E, const Vec2& F) {
+    if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
+    const int s1 = orient2d(U, V, E), s2 = orient2d(U, V, F);
+    if (s1 * s2 > 0) return false;
+    const int s3 = orient2d(E, F, U), s4 = orient2d(E, F, V);
+    return s3 * s4 <= 0 && !(s1 == 0 && s2 == 0);
+  }
+
+  bool front_contains(std::uint32_t a, std::uint32_t b) const {
+    return front_.find(edge_key(a, b)) != EdgeMap::kNone;
+  }
+
+  void count_use(std::uint32_t a, std::uint32_t b) {
+    const std::uint64_t k = edge_key(std::min(a, b), std::max(a, b));
+    used_.insert(k, uses(a, b) + 1);
+  }
+
+  void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
+    triangles_.push_back({a, b, p});
+    count_use(a, b);
+    count_use(b, p);
+    count_use(p, a);
+    const Vec3 n = normalized(cross(pts_[b] - pts_[a], pts_[p] - pts_[a]));
+    erase(a, b);
+    ever_on_front_[p] = 1;
+    if (front_contains(p, a)) erase(p, a);
+    else insert(a, p, n);
+    if (front_contains(b, p)) erase(b, p);
+    else insert(p, b, n);
+  }
+
+  const std::vector<Vec3>& pts_;
+  PointIndex3 index_;
+  std::vector<std::uint8_t> on_loop_, ever_on_front_;
+  std::vector<std::vector<std::uint32_t>> incident_;  // front segments at each point
+  SurfaceStats& stats_;
+  EdgeMap front_, used_;
+  std::vector<FrontSegment> segments_;
+  std::vector<std::uint32_t> free_;
+  std::vector<std::uint64_t> stack_, deferred_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  std::vector<std::uint32_t> seen_, cand_, rejected_, nearby_;
+  double diameter_ = 0, tiny_ = 0, max_length_ = 0;
+  Vec3 center_;
+};
+
+}  // namespace
+
+std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
+                                                       SurfaceStats* stats) {
+  SurfaceStats local;
+  SurfaceMesher mesher(problem, stats ? *stats : local);
+  return mesher.run();
+}
+
+}  // namespace sdmesh::detail

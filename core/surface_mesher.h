@@ -1,0 +1,36 @@
+#pragma once
+/// Algorithm 3 of the paper (section 5): the semi-Delaunay advancing front on
+/// points scattered on a surface, one patch at a time.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "core/plane_mesher.h"
+#include "core/vec3.h"
+
+namespace sdmesh::detail {
+
+/// A patch in local indices: loops run with the patch on their left, seen from the
+/// side the surface normal points to; points on no loop are interior points.
+struct SurfaceProblem {
+  std::vector<Vec3> points;
+  std::vector<std::vector<std::uint32_t>> loops;
+};
+
+/// Counters of one run, for reports and tests.
+struct SurfaceStats {
+  std::size_t n_steps = 0;           ///< front steps
+  std::size_t n_singular = 0;        ///< steps whose minimal class had several points
+  std::size_t n_rejected = 0;        ///< candidates refused by the acceptance tests
+  std::size_t n_radius_growths = 0;  ///< times R was doubled
+  std::size_t n_deferred = 0;        ///< segments put aside to retry later
+};
+
+/// Meshes the patch; returns triangles in local indices, counter-clockwise seen from
+/// the surface normal. Throws FrontError (with the stuck segment) when the front
+/// cannot close. The work is bounded: R grows to at most the patch's diameter, and
+/// deferred segments are retried only while a pass makes progress or R can grow.
+std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
+                                                       SurfaceStats* stats = nullptr);
+
+}  // namespace sdmesh::detail

@@ -1,0 +1,22 @@
+#pragma once
+/// Turns one patch of a surface model into the surface mesher's SurfaceProblem.
+#include <cstdint>
+#include <vector>
+
+#include <sdmesh/model.h>
+
+#include "core/surface_mesher.h"
+
+namespace sdmesh::detail {
+
+/// A surface patch in the mesher's local indexing.
+struct SurfacePatch {
+  SurfaceProblem problem;
+  std::vector<std::uint32_t> global;  ///< local index -> model point index
+};
+
+/// Builds patch p: loop points (a seam run twice keeps one index), then interior
+/// points. Throws InputError (file, line) when two points of the patch coincide.
+SurfacePatch make_surface_patch(const Model& model, std::size_t p);
+
+}  // namespace sdmesh::detail
