@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/predicates.h"
+#include "core/vec3.h"
 #include "patches/quality.h"
 
 namespace sdmesh {
@@ -75,13 +76,19 @@ bool ValidationReport::area_matches() const {
 ValidationReport validate(const Model& model, const MeshResult& result) {
   using detail::EdgeUse;
   using detail::Vec2;
+  using detail::Vec3;
   ValidationReport rep;
   auto note = [&](const std::string& m) {
     if (rep.messages.size() < 20) rep.messages.push_back(m);
   };
   const bool plane = is_plane(model);
   std::vector<Vec2> P(model.n_points());
-  for (std::size_t i = 0; i < P.size(); ++i) P[i] = {model.points[i].x, model.points[i].y};
+  std::vector<Vec3> Q(model.n_points());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Point3& m = model.points[i];
+    P[i] = {m.x, m.y};
+    Q[i] = {m.x, m.y, m.z};
+  }
   const auto& tris = result.triangles;
 
   rep.patch_min_angle_deg.assign(model.patches.size(), 0);
@@ -141,6 +148,30 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   rep.area_domain = plane ? static_cast<double>(domain) : 0;
   std::sort(boundary.begin(), boundary.end());
 
+  // Surface geometry: unit normals, circumcentres and squared circumradii.
+  std::vector<Vec3> normal(plane ? 0 : tris.size()), centre(plane ? 0 : tris.size());
+  std::vector<double> radius2(plane ? 0 : tris.size());
+  for (std::size_t t = 0; t < normal.size(); ++t) {
+    const Vec3 &a = Q[tris[t][0]], &b = Q[tris[t][1]], &c = Q[tris[t][2]];
+    const Vec3 ab = b - a, ac = c - a, n = cross(ab, ac);
+    const double n2 = dot(n, n);
+    if (!(n2 > 0)) {
+      ++rep.n_degenerate;
+      note("triangle " + std::to_string(t) + " has zero area");
+      continue;
+    }
+    normal[t] = normalized(n);
+    // The sphere centred in the triangle's plane through its corners (Definition 4 d).
+    const Vec3 off = (1.0 / (2 * n2)) * (dot(ac, ac) * cross(n, ab) + dot(ab, ab) * cross(ac, n));
+    centre[t] = a + off;
+    radius2[t] = dot(off, off);
+  }
+  auto strictly_inside = [&](std::uint32_t t, std::uint32_t v) {
+    const Vec3 d = Q[v] - centre[t];
+    return dot(d, d) < radius2[t] * (1 - 1e-12);  // co-spherical ties are not violations
+  };
+
+  std::size_t n_edges = 0;
   const auto uses = detail::sorted_edge_uses(tris);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
@@ -150,6 +181,8 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     auto bit = std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(key, false));
     const bool on_boundary = bit != boundary.end() && bit->first == key;
     const std::string name = std::to_string(e.lo) + "-" + std::to_string(e.hi);
+    ++n_edges;
+    if (j - i == 1) ++rep.n_free_edges;
     if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
       ++rep.n_nonmanifold_edges;
       note("edge " + name + " is used " + std::to_string(j - i) + " times or twice the same way");
@@ -169,6 +202,19 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
         if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(uses[i].tri)];
         note("edge " + name + " is not locally Delaunay");
       }
+    } else if (!normal.empty()) {
+      const std::uint32_t t1 = uses[i].tri, t2 = uses[i + 1].tri;
+      if (radius2[t1] > 0 && radius2[t2] > 0) {
+        if (dot(normal[t1], normal[t2]) < -0.5) {
+          ++rep.n_folds;
+          note("edge " + name + ": its two triangles fold against each other");
+        }
+        if (strictly_inside(t1, uses[i + 1].opposite) && strictly_inside(t2, uses[i].opposite)) {
+          ++rep.n_delaunay_violations;
+          if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(t1)];
+          note("edge " + name + " breaks Definition 4 d)");
+        }
+      }
     }
     i = j;
   }
@@ -185,13 +231,35 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       note("loop segment " + std::to_string(lo) + "-" + std::to_string(hi) + " is not an edge");
     }
   }
-  if (plane) {
-    rep.min_angle_deg = detail::min_angle_deg(P, tris);
-    std::vector<std::vector<std::array<std::uint32_t, 3>>> by_patch(model.patches.size());
-    for (std::uint32_t t = 0; t < tris.size() && !by_patch.empty(); ++t)
-      by_patch[patch_of(t)].push_back(tris[t]);
-    for (std::size_t p = 0; p < by_patch.size(); ++p)
-      rep.patch_min_angle_deg[p] = detail::min_angle_deg(P, by_patch[p]);
+  std::size_t n_vertices = 0;
+  for (char u : used) n_vertices += u ? 1 : 0;
+  rep.euler_characteristic = static_cast<long>(n_vertices) - static_cast<long>(n_edges) +
+                             static_cast<long>(tris.size());
+
+  // Angles: smallest overall and per patch, and the 1st percentile.
+  std::vector<double> angles;
+  angles.reserve(3 * tris.size());
+  rep.min_angle_deg = tris.empty() ? 0 : 180;
+  for (double& m : rep.patch_min_angle_deg) m = 180;
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 &a = Q[tris[t][k]], &b = Q[tris[t][(k + 1) % 3]], &c = Q[tris[t][(k + 2) % 3]];
+      const Vec3 u = b - a, v = c - a;
+      const double ang = std::atan2(norm(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
+      angles.push_back(ang);
+      rep.min_angle_deg = std::min(rep.min_angle_deg, ang);
+      if (!model.patches.empty())
+        rep.patch_min_angle_deg[patch_of(t)] = std::min(rep.patch_min_angle_deg[patch_of(t)], ang);
+    }
+  }
+  std::vector<char> has_triangles(model.patches.size(), 0);
+  for (std::uint32_t t = 0; t < tris.size() && !has_triangles.empty(); ++t) has_triangles[patch_of(t)] = 1;
+  for (std::size_t p = 0; p < model.patches.size(); ++p)
+    if (!has_triangles[p]) rep.patch_min_angle_deg[p] = 0;
+  if (!angles.empty()) {
+    auto nth = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 100);
+    std::nth_element(angles.begin(), nth, angles.end());
+    rep.angle_p01_deg = *nth;
   }
   return rep;
 }

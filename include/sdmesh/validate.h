@@ -16,7 +16,15 @@ struct ValidationReport {
   std::size_t n_missing_boundary = 0;     ///< loop segments that are not a triangle edge, rightly oriented
   std::size_t n_nonmanifold_edges = 0;    ///< edges used more than twice, or twice the same way
   std::size_t n_open_interior_edges = 0;  ///< edges used once that are not loop segments
-  std::size_t n_delaunay_violations = 0;  ///< interior edges failing the exact incircle test
+  /// Interior edges failing the Delaunay test: in the plane the exact incircle test;
+  /// on a surface Definition 4 d) (both triangles' spheres, centred in their planes,
+  /// hold the other's opposite vertex strictly inside).
+  std::size_t n_delaunay_violations = 0;
+  std::size_t n_degenerate = 0;           ///< triangles of zero area (surface models)
+  std::size_t n_folds = 0;                ///< interior edges whose two normals differ by over 120 degrees
+  long euler_characteristic = 0;          ///< V - E + F over the used vertices
+  std::size_t n_free_edges = 0;           ///< edges with one triangle (free boundary)
+  double angle_p01_deg = 0;               ///< 1st percentile of all triangle angles
   double area_mesh = 0;                   ///< sum of triangle areas (plane)
   double area_domain = 0;                 ///< area enclosed by the loops (plane)
   double min_angle_deg = 0;
@@ -28,12 +36,14 @@ struct ValidationReport {
   bool ok() const {
     return n_lost_points == 0 && n_bad_orientation == 0 && n_missing_boundary == 0 &&
            n_nonmanifold_edges == 0 && n_open_interior_edges == 0 &&
-           n_delaunay_violations == 0 && area_matches();
+           n_delaunay_violations == 0 && n_degenerate == 0 && n_folds == 0 && area_matches();
   }
 };
 
-/// Checks nothing lost, orientation, boundary segments present, edge manifoldness,
-/// and the exact Delaunay property of interior edges (plane models).
+/// Checks nothing lost, orientation, boundary segments present, edge manifoldness
+/// and orientation across every edge, folds and degenerate triangles, and the
+/// Delaunay property of interior edges (exact in the plane, Definition 4 d) on
+/// surfaces). Works on any mesh against its model. O(T log T).
 ValidationReport validate(const Model& model, const MeshResult& result);
 
 }  // namespace sdmesh
