@@ -42,15 +42,10 @@ class SurfaceMesher {
                       std::abs(hi.y), std::abs(hi.z), diameter_});
     for (const auto& loop : problem.loops)
       for (std::uint32_t v : loop) on_loop_[v] = 1;
+    has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
     for (const auto& loop : problem.loops) {
-      // Newell's normal of the loop: the fallback side for boundary segments.
-      Vec3 newell;
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        newell = newell + cross(pts_[loop[i]], pts_[loop[(i + 1) % loop.size()]]);
-      for (std::size_t i = 0; i < loop.size(); ++i) {
-        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
-        insert(a, b, boundary_normal(a, b, newell));
-      }
+      const std::vector<Vec3> normals = loop_normals(loop);
+      for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
   }
 
@@ -97,27 +92,68 @@ class SurfaceMesher {
  private:
   bool available(std::uint32_t v) const { return !ever_on_front_[v] || !incident_[v].empty(); }
 
-  // Section 5, Fig. 6b: the normal at a boundary segment from the nearest interior
-  // point Q (n1 = AB x AQ), else from the nearest off-line point, signed by the loop.
-  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell) {
+  // Section 5, Fig. 6b: the normal at a boundary segment AB is n1 = AB x AQ, Q the
+  // nearest interior point, so that Q lies left of AB. Near a reflex part of a loop
+  // the nearest interior point can lie right of the line AB, so the normals of one
+  // loop are then made to agree along the loop (consecutive ones point the same
+  // way), and the loop as a whole keeps the sign most of its segments chose.
+  std::vector<Vec3> loop_normals(const std::vector<std::uint32_t>& loop) {
+    const std::size_t n = loop.size();
+    std::vector<Vec3> normal(n);
+    Vec3 newell;
+    for (std::size_t i = 0; i < n; ++i) newell = newell + cross(pts_[loop[i]], pts_[loop[(i + 1) % n]]);
+    std::vector<double> weight(n);
+    for (std::size_t i = 0; i < n; ++i)
+      normal[i] = boundary_normal(loop[i], loop[(i + 1) % n], newell, weight[i]);
+    std::vector<int> sign(n, 1);
+    for (std::size_t i = 1; i < n; ++i)
+      sign[i] = dot(normal[i], normal[i - 1]) * sign[i - 1] >= 0 ? 1 : -1;
+    // Each segment votes for its own sign, the closer its point Q the stronger.
+    double votes = 0;
+    for (std::size_t i = 0; i < n; ++i) votes += sign[i] * weight[i];
+    const int flip = votes >= 0 ? 1 : -1;
+    for (std::size_t i = 0; i < n; ++i) normal[i] = static_cast<double>(sign[i] * flip) * normal[i];
+    return normal;
+  }
+
+  // n1 = AB x AQ for the nearest interior point Q; a patch without interior points
+  // uses the loop's own turn (Newell's normal), which is right for an outer loop.
+  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell, double& weight) {
+    weight = 1;
     const Vec3 &A = pts_[a], &B = pts_[b];
     const Vec3 u = B - A;
     std::vector<std::uint32_t> near;
-    for (std::size_t k = 16;; k *= 4) {
-      index_.nearest(0.5 * (A + B), k, near);
-      for (std::uint32_t q : near) {
-        if (q == a || q == b || on_loop_[q]) continue;
-        const Vec3 n = cross(u, pts_[q] - A);
-        if (norm(n) > 1e-12 * dot(u, u)) return normalized(n);
+    if (has_interior_) {
+      // Prefer the interior point nearest the segment among those whose foot lies
+      // on the segment: the domain side is right there, across no boundary. Failing
+      // that (after widening the search), the interior point nearest the segment.
+      for (std::size_t k = 16;; k *= 4) {
+        index_.nearest(0.5 * (A + B), k, near);
+        const bool last = k >= 1024 || near.size() >= pts_.size();
+        double best = std::numeric_limits<double>::infinity();
+        Vec3 best_n;
+        for (std::uint32_t q : near) {
+          if (q == a || q == b || on_loop_[q]) continue;
+          const Vec3 d = pts_[q] - A;
+          const double t = dot(d, u) / dot(u, u);
+          if (!last && !(t > 0 && t < 1)) continue;
+          const Vec3 n = cross(u, d);
+          const double dist = norm(d - std::clamp(t, 0.0, 1.0) * u);
+          if (norm(n) > 1e-9 * dot(u, u) && dist < best) best = dist, best_n = n;
+        }
+        if (best < std::numeric_limits<double>::infinity()) {
+          weight = 1 / best;
+          return normalized(best_n);
+        }
+        if (last) break;
       }
-      if (near.size() >= pts_.size() || k > 4096) break;
     }
+    index_.nearest(0.5 * (A + B), 16, near);
     for (std::uint32_t q : near) {
       if (q == a || q == b) continue;
       Vec3 n = cross(u, pts_[q] - A);
-      if (norm(n) <= 1e-12 * dot(u, u)) continue;
-      if (dot(n, newell) < 0) n = -1.0 * n;
-      return normalized(n);
+      if (norm(n) <= 1e-9 * dot(u, u)) continue;
+      return normalized(dot(n, newell) < 0 ? -1.0 * n : n);
     }
     return normalized(newell);
   }
@@ -328,6 +364,7 @@ class SurfaceMesher {
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_, nearby_;
   double diameter_ = 0, tiny_ = 0, max_length_ = 0;
+  bool has_interior_ = false;
   Vec3 center_;
 };
 
