@@ -14,11 +14,13 @@ constexpr double kQueryInflation = 1e-6;  // as in the plane mesher
 constexpr double kInitialRadius = 0.8;    // R at the first try, in units of |AB|
 constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before deferring
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
+constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
 
 // A front segment a -> b, the patch's unmeshed part on its left seen from normal.
 struct FrontSegment {
   std::uint32_t a = 0, b = 0;
   Vec3 normal;  // of the triangle behind it, or estimated for a boundary segment
+  std::uint32_t next_a = 0, next_b = 0;  // the next segment at a, at b (intrusive lists)
 };
 
 class SurfaceMesher {
@@ -28,7 +30,10 @@ class SurfaceMesher {
         index_(pts_),
         on_loop_(pts_.size(), 0),
         ever_on_front_(pts_.size(), 0),
-        incident_(pts_.size()),
+        first_(pts_.size(), kNone),
+        front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(pts_.size())))),
+        closed_nbr_(kInline * pts_.size()),
+        closed_count_(pts_.size(), 0),
         stats_(stats) {
     Vec3 lo = pts_.empty() ? Vec3{} : pts_[0], hi = lo;
     for (const Vec3& p : pts_) {
@@ -90,7 +95,12 @@ class SurfaceMesher {
   }
 
  private:
-  bool available(std::uint32_t v) const { return !ever_on_front_[v] || !incident_[v].empty(); }
+  bool available(std::uint32_t v) const { return !ever_on_front_[v] || first_[v] != kNone; }
+
+  // The link from segment slot to the next one in point v's list.
+  std::uint32_t& link(std::uint32_t slot, std::uint32_t v) {
+    return segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b;
+  }
 
   // Section 5, Fig. 6b: the normal at a boundary segment AB is n1 = AB x AQ, Q the
   // nearest interior point, so that Q lies left of AB. Near a reflex part of a loop
@@ -167,24 +177,25 @@ class SurfaceMesher {
       slot = static_cast<std::uint32_t>(segments_.size());
       segments_.emplace_back();
     }
-    segments_[slot] = {a, b, normal};
+    segments_[slot] = {a, b, normal, first_[a], first_[b]};
+    first_[a] = first_[b] = slot;
     const std::uint64_t key = edge_key(a, b);
     front_.insert(key, slot);
-    incident_[a].push_back(slot);
-    incident_[b].push_back(slot);
     ever_on_front_[a] = ever_on_front_[b] = 1;
     stack_.push_back(key);
     max_length_ = std::max(max_length_, norm(pts_[b] - pts_[a]));
   }
 
   void erase(std::uint32_t a, std::uint32_t b) {
+    close_edge(a, b);
     const std::uint64_t key = edge_key(a, b);
     const std::uint32_t slot = front_.find(key);
     front_.erase(key);
     for (std::uint32_t v : {a, b}) {
-      auto& list = incident_[v];
-      *std::find(list.begin(), list.end(), slot) = list.back();
-      list.pop_back();
+      // Unlink slot from v's short list.
+      std::uint32_t* at = &first_[v];
+      while (*at != slot) at = &link(*at, v);
+      *at = link(slot, v);
     }
     free_.push_back(slot);
   }
@@ -207,9 +218,27 @@ class SurfaceMesher {
     return m;
   }
 
-  std::uint32_t uses(std::uint32_t a, std::uint32_t b) const {
-    const std::uint32_t n = used_.find(edge_key(std::min(a, b), std::max(a, b)));
-    return n == EdgeMap::kNone ? 0 : n;
+  // Whether edge ab has left the front (it has all the triangles it will get). Only
+  // an edge between two points that were both on the front can have.
+  bool is_closed(std::uint32_t a, std::uint32_t b) const {
+    if (!ever_on_front_[a] || !ever_on_front_[b]) return false;
+    const std::uint32_t* list = &closed_nbr_[std::size_t{a} * kInline];
+    for (std::uint32_t i = 0, n = std::min<std::uint32_t>(closed_count_[a], kInline); i < n; ++i)
+      if (list[i] == b) return true;
+    if (closed_count_[a] <= kInline && closed_count_[b] <= kInline) return false;
+    return closed_overflow_.find(edge_key(std::min(a, b), std::max(a, b))) != EdgeMap::kNone;
+  }
+
+  // Records that edge ab left the front: in each end's short list, or beside them
+  // when a list is full (a point with many edges).
+  void close_edge(std::uint32_t a, std::uint32_t b) {
+    bool overflow = false;
+    for (auto [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
+      if (closed_count_[u] < kInline) closed_nbr_[std::size_t{u} * kInline + closed_count_[u]] = v;
+      else overflow = true;
+      ++closed_count_[u];
+    }
+    if (overflow) closed_overflow_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
   }
 
   // Algorithm 3, steps 3-8 for one segment; false when it must wait (deferred).
@@ -285,8 +314,8 @@ class SurfaceMesher {
     if (!(n_len > 0) || dot(n, behind_normal) <= 0) return false;
     // Edges: P->A closes a front segment P->A or is new (never used, not on the front
     // the other way); likewise B->P.
-    if (!front_contains(p, a) && (uses(a, p) != 0 || front_contains(a, p))) return false;
-    if (!front_contains(b, p) && (uses(b, p) != 0 || front_contains(p, b))) return false;
+    if (!front_contains(p, a) && (front_contains(a, p) || is_closed(a, p))) return false;
+    if (!front_contains(b, p) && (front_contains(p, b) || is_closed(b, p))) return false;
 
     const Vec3 nz = (1.0 / n_len) * n;
     const Vec3 ex = normalized(B - A);
@@ -309,7 +338,7 @@ class SurfaceMesher {
     nearby_.clear();
     index_.radius_query(centroid, reach + 0.5 * max_length_ + tiny_, nearby_);
     for (std::uint32_t v : nearby_) {
-      for (std::uint32_t slot : incident_[v]) {
+      for (std::uint32_t slot = first_[v]; slot != kNone; slot = link(slot, v)) {
         const FrontSegment& e = segments_[slot];
         if (e.a != v) continue;  // visit each segment once, from its start
         if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) continue;
@@ -333,16 +362,9 @@ class SurfaceMesher {
     return front_.find(edge_key(a, b)) != EdgeMap::kNone;
   }
 
-  void count_use(std::uint32_t a, std::uint32_t b) {
-    const std::uint64_t k = edge_key(std::min(a, b), std::max(a, b));
-    used_.insert(k, uses(a, b) + 1);
-  }
 
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
     triangles_.push_back({a, b, p});
-    count_use(a, b);
-    count_use(b, p);
-    count_use(p, a);
     const Vec3 n = normalized(cross(pts_[b] - pts_[a], pts_[p] - pts_[a]));
     erase(a, b);
     ever_on_front_[p] = 1;
@@ -355,9 +377,12 @@ class SurfaceMesher {
   const std::vector<Vec3>& pts_;
   PointIndex3 index_;
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
-  std::vector<std::vector<std::uint32_t>> incident_;  // front segments at each point
+  std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
+  EdgeMap front_;                          // front segments -> slot
+  std::vector<std::uint32_t> closed_nbr_;  // per point, kInline ends of its closed edges
+  std::vector<std::uint32_t> closed_count_;
+  EdgeMap closed_overflow_;                // closed edges at points with full lists
   SurfaceStats& stats_;
-  EdgeMap front_, used_;
   std::vector<FrontSegment> segments_;
   std::vector<std::uint32_t> free_;
   std::vector<std::uint64_t> stack_, deferred_;
