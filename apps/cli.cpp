@@ -58,6 +58,14 @@ constexpr const char* kUsageMesh =
     "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
     "      --report FILE.json    write timings, sizes and validation counts as JSON\n";
 
+constexpr const char* kUsageCheck =
+    "  sdmesh check INPUT MESH [--report FILE.json]\n"
+    "      Read the model INPUT (.mpc or .poly) and a mesh of it, MESH (.obj or .off,\n"
+    "      vertex i = point i, as 'mesh' writes it), validate the mesh and print every\n"
+    "      property with its count and a verdict. Exits 0 when the mesh passes, 3 when\n"
+    "      it fails a property, 2 when an input is missing or malformed.\n"
+    "      --report FILE.json    also write every count of the validation as JSON\n";
+
 constexpr const char* kUsageGenerate =
     "  sdmesh generate plane-holes [--rho H] [--seed S] -o FILE.mpc\n"
     "      A non-convex 7-gon with three polygonal holes; boundary spacing and\n"
@@ -67,7 +75,22 @@ constexpr const char* kUsageGenerate =
     "  sdmesh generate hex-lattice [--n N] [--h H] -o FILE.mpc\n"
     "      A triangle lattice of spacing H clipped to a hexagon of side N*H\n"
     "      (defaults 50, 1).\n"
+    "  sdmesh generate torus|cylinder-sphere|cylinder-cuboid [--rho H] -o FILE.mpc\n"
+    "      The surfaces of the paper's section 6 as multipatch models, points on\n"
+    "      parallel circles (flat faces: grids) at spacing about H; seams shared.\n"
+    "      torus: R 2, r 1, 8 patches, closed (default H 0.35, H <= 1).\n"
+    "      cylinder-sphere: cylinder r 1, height 2, open at the bottom, under a\n"
+    "      spherical cap of radius 1.25 (default H 0.09, H <= 0.5).\n"
+    "      cylinder-cuboid: a 2.5 x 2 x 1 box with a closed cylinder r 0.5,\n"
+    "      height 1, on its top face (default H 0.15, H <= 0.25).\n"
+    "  sdmesh generate sphere-cap [--rho H | --triangles N] -o FILE.mpc\n"
+    "      The unit sphere up to 60 degrees from the pole in 3 sectors, rim free;\n"
+    "      H, or the H that gives about N triangles when meshed (default N 10279,\n"
+    "      the paper's Fig. 13; H <= 0.5, 33 <= N <= 4e7).\n"
     "      -o, --output FILE     the MPC 1 file to write (required)\n";
+
+constexpr const char* kGenerateKinds =
+    "plane-holes, square-lattice, hex-lattice, torus, cylinder-sphere, cylinder-cuboid, sphere-cap";
 
 constexpr const char* kUsageDemo =
     "  sdmesh demo [--out DIR]\n"
@@ -81,14 +104,16 @@ constexpr const char* kUsageTail =
     "  input   .mpc  MPC 1 multipatch point cloud (docs/formats.md)\n"
     "          .poly Triangle's planar straight-line graph\n"
     "  output  .obj, .off: vertex i is input point i; coordinates in shortest\n"
-    "          round-trip form\n"
+    "          round-trip form ('check' reads them back: triangles only, vertex i\n"
+    "          exactly at point i)\n"
     "\n"
     "Exit codes:\n"
     "  0  success\n"
     "  1  any other failure (output cannot be written, out of memory)\n"
     "  2  bad usage or bad input (unknown command or option, missing or malformed\n"
-    "     value, input file missing, unreadable or malformed)\n"
-    "  3  meshing failed, or the mesh failed validation\n"
+    "     value, input or mesh file missing, unreadable or malformed)\n"
+    "  3  meshing failed, or the mesh failed validation ('check': the mesh fails\n"
+    "     a property)\n"
     "No output file is written unless every stage succeeds.\n";
 
 void print_help(std::ostream& out, const std::string& command) {
@@ -96,6 +121,7 @@ void print_help(std::ostream& out, const std::string& command) {
       << " - triangulate plane domains with the semi-Delaunay advancing front\n\n"
       << "Usage:\n";
   if (command.empty() || command == "mesh") out << kUsageMesh;
+  if (command.empty() || command == "check") out << kUsageCheck;
   if (command.empty() || command == "generate") out << kUsageGenerate;
   if (command.empty() || command == "demo") out << kUsageDemo;
   if (command.empty())
@@ -257,6 +283,11 @@ class JsonWriter {
     text_ += std::to_string(v);
     return *this;
   }
+  JsonWriter& value(const char* key, long v) {
+    prefix(key);
+    text_ += std::to_string(v);
+    return *this;
+  }
   JsonWriter& value(const char* key, double v) {
     prefix(key);
     if (!std::isfinite(v)) {
@@ -364,6 +395,8 @@ std::string validation_summary(const ValidationReport& v) {
   add(v.n_nonmanifold_edges, "non-manifold edges");
   add(v.n_open_interior_edges, "open interior edges");
   add(v.n_delaunay_violations, "Delaunay violations");
+  add(v.n_degenerate, "degenerate triangles");
+  add(v.n_folds, "folds");
   if (!v.area_matches()) {
     if (!s.empty()) s += ", ";
     s += "mesh area " + fixed(v.area_mesh, 9) + " != domain area " + fixed(v.area_domain, 9);
@@ -374,6 +407,30 @@ std::string validation_summary(const ValidationReport& v) {
 void print_validation_failure(std::ostream& err, const std::string& what, const ValidationReport& v) {
   err << "sdmesh: error: " << what << ": validation failed: " << validation_summary(v) << "\n";
   for (const std::string& m : v.messages) err << "sdmesh:   " << m << "\n";
+}
+
+/// Writes v as the object "validation": ok, every count, areas, angles, messages.
+void put_validation(JsonWriter& j, const ValidationReport& v) {
+  j.begin_object("validation")
+      .value("ok", v.ok())
+      .value("lost_points", v.n_lost_points)
+      .value("bad_orientation", v.n_bad_orientation)
+      .value("missing_boundary", v.n_missing_boundary)
+      .value("nonmanifold_edges", v.n_nonmanifold_edges)
+      .value("open_interior_edges", v.n_open_interior_edges)
+      .value("delaunay_violations", v.n_delaunay_violations)
+      .value("degenerate", v.n_degenerate)
+      .value("folds", v.n_folds)
+      .value("euler_characteristic", v.euler_characteristic)
+      .value("free_edges", v.n_free_edges)
+      .value("area_mesh", v.area_mesh)
+      .value("area_domain", v.area_domain)
+      .value("area_matches", v.area_matches())
+      .value("min_angle_deg", v.min_angle_deg)
+      .value("angle_p01_deg", v.angle_p01_deg);
+  j.begin_array("messages");
+  for (const std::string& m : v.messages) j.value(nullptr, m);
+  j.end_array().end_object();
 }
 
 // ---------------------------------------------------------------------------
@@ -404,21 +461,7 @@ std::string mesh_report_json(const std::string& input, const std::string& output
       .end_object();
   j.value("min_angle_deg", min_angle(result));
   j.value("delaunay_violations", delaunay_violations(result));
-  j.begin_object("validation")
-      .value("ok", v.ok())
-      .value("lost_points", v.n_lost_points)
-      .value("bad_orientation", v.n_bad_orientation)
-      .value("missing_boundary", v.n_missing_boundary)
-      .value("nonmanifold_edges", v.n_nonmanifold_edges)
-      .value("open_interior_edges", v.n_open_interior_edges)
-      .value("delaunay_violations", v.n_delaunay_violations)
-      .value("area_mesh", v.area_mesh)
-      .value("area_domain", v.area_domain)
-      .value("area_matches", v.area_matches())
-      .value("min_angle_deg", v.min_angle_deg);
-  j.begin_array("messages");
-  for (const std::string& m : v.messages) j.value(nullptr, m);
-  j.end_array().end_object();
+  put_validation(j, v);
   j.begin_array("per_patch");
   for (std::size_t p = 0; p < result.patches.size(); ++p) {
     const PatchReport& r = result.patches[p];
@@ -506,9 +549,135 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
     }
   }
   out << input << ": " << model.n_points() << " points, " << result.triangles.size() << " triangles, "
-      << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
+      << "Euler characteristic " << v.euler_characteristic << ", " << v.n_free_edges << " free edges, "
+      << "min angle " << fixed(v.min_angle_deg, 2) << " deg (1st percentile " << fixed(v.angle_p01_deg, 2)
+      << "), " << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
       << ", validate " << fixed(t.validate, 3) << ", write " << fixed(t.write, 3) << ") -> "
       << output << "\n";
+  return kExitOk;
+}
+
+// ---------------------------------------------------------------------------
+// sdmesh check
+
+struct CheckTimings {
+  double read_model = 0, read_mesh = 0, validate = 0, total = 0;
+};
+
+std::string check_report_json(const std::string& input, const std::string& mesh_path, const Model& model,
+                              const MeshResult& result, const ValidationReport& v, const CheckTimings& t) {
+  JsonWriter j;
+  j.begin_object();
+  j.value("sdmesh_version", kVersion);
+  j.value("input", input);
+  j.value("mesh", mesh_path);
+  j.value("plane", is_plane(model));
+  j.value("input_points", model.n_points());
+  j.value("patches", model.patches.size());
+  j.value("triangles", result.triangles.size());
+  j.begin_object("seconds")
+      .value("read_model", t.read_model)
+      .value("read_mesh", t.read_mesh)
+      .value("validate", t.validate)
+      .value("total", t.total)
+      .end_object();
+  put_validation(j, v);
+  j.begin_array("per_patch");
+  for (std::size_t p = 0; p < model.patches.size(); ++p) {
+    j.begin_object()
+        .value("patch", p)
+        .value("tag", model.patches[p].tag)
+        .value("triangles", p < result.patches.size() ? result.patches[p].n_triangles : std::size_t{0})
+        .value("min_angle_deg", v.patch_min_angle_deg[p])
+        .value("delaunay_violations", v.patch_delaunay_violations[p])
+        .end_object();
+  }
+  j.end_array();
+  j.end_object();
+  return j.str();
+}
+
+/// Prints one line per property of v, then the verdict.
+void print_check_table(std::ostream& out, const Model& model, const ValidationReport& v) {
+  const bool plane = is_plane(model);
+  const auto row = [&out](const char* name, const std::string& value) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%-22s ", name);
+    out << buf << value << "\n";
+  };
+  const auto count = [&row](const char* name, std::size_t n, const char* note = nullptr) {
+    row(name, note ? std::to_string(n) + "   (" + note + ")" : std::to_string(n));
+  };
+  count("points lost", v.n_lost_points);
+  count("badly oriented", v.n_bad_orientation, plane ? "not counter-clockwise" : "checked in the plane only");
+  count("missing boundary", v.n_missing_boundary, "loop segments that are no edge");
+  count("non-manifold edges", v.n_nonmanifold_edges);
+  count("open interior edges", v.n_open_interior_edges);
+  count("Delaunay violations", v.n_delaunay_violations, plane ? "exact incircle" : "Definition 4 d)");
+  count("degenerate triangles", v.n_degenerate);
+  count("folds", v.n_folds, "normals over 120 deg apart");
+  count("free edges", v.n_free_edges);
+  row("Euler characteristic", std::to_string(v.euler_characteristic));
+  row("smallest angle",
+      fixed(v.min_angle_deg, 2) + " deg, 1st percentile " + fixed(v.angle_p01_deg, 2) + " deg");
+  if (plane) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "mesh %.12g, domain %.12g", v.area_mesh, v.area_domain);
+    row("area", std::string(buf) + (v.area_matches() ? " (match)" : " (MISMATCH)"));
+  }
+  out << "verdict: " << (v.ok() ? std::string("ok") : "FAIL (" + validation_summary(v) + ")") << "\n";
+}
+
+int cmd_check(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs a = parse_args(args, {{"report", ""}}, "check");
+  if (a.help) {
+    print_help(out, "check");
+    return kExitOk;
+  }
+  if (a.positional.size() != 2)
+    usage_error("'check' needs a model and a mesh: sdmesh check INPUT MESH (see: sdmesh check --help)");
+  const std::string& input = a.positional[0];
+  const std::string& mesh_path = a.positional[1];
+  const std::string ext = lower_extension(mesh_path);
+  if (ext != ".obj" && ext != ".off") usage_error("mesh '" + mesh_path + "' must end in .obj or .off");
+  const std::string report = a.has("report") ? a.get("report") : std::string();
+  if (a.has("report") && report.empty()) usage_error("option '--report' needs a file name");
+  for (const std::string* read : {&input, &mesh_path})
+    if (!report.empty() && fs::path(report).lexically_normal() == fs::path(*read).lexically_normal())
+      usage_error("--report names the file it should check, '" + *read + "'");
+  if (!report.empty()) check_output_folder(report);
+
+  CheckTimings t;
+  const Clock::time_point start = Clock::now();
+  Model model;
+  MeshResult result;
+  Clock::time_point stage = start;
+  try {
+    model = read_model(input);
+    t.read_model = seconds_since(stage);
+    stage = Clock::now();
+    result = read_mesh(mesh_path, model);
+    t.read_mesh = seconds_since(stage);
+  } catch (const IoError& e) {
+    // Both files are read: a missing or unreadable one is bad input.
+    throw ExitError(kExitBadInput, e.what());
+  }
+  stage = Clock::now();
+  const ValidationReport v = validate(model, result);
+  t.validate = seconds_since(stage);
+  t.total = seconds_since(start);
+
+  out << mesh_path << " against " << input << ": " << model.n_points() << " points, "
+      << result.triangles.size() << " triangles, " << model.patches.size()
+      << (model.patches.size() == 1 ? " patch" : " patches") << (is_plane(model) ? " (plane)" : " (surface)")
+      << "\n";
+  print_check_table(out, model, v);
+  out.flush();
+  if (!report.empty()) write_file_atomic(report, check_report_json(input, mesh_path, model, result, v, t));
+  if (!v.ok()) {
+    print_validation_failure(err, mesh_path, v);
+    return kExitMeshFailed;
+  }
   return kExitOk;
 }
 
@@ -517,16 +686,18 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
 int cmd_generate(const std::vector<std::string>& args, std::ostream& out) {
   const ParsedArgs a =
-      parse_args(args, {{"output", "-o"}, {"rho", ""}, {"seed", ""}, {"n", ""}, {"h", ""}}, "generate");
+      parse_args(args, {{"output", "-o"}, {"rho", ""}, {"seed", ""}, {"n", ""}, {"h", ""}, {"triangles", ""}},
+                 "generate");
   if (a.help) {
     print_help(out, "generate");
     return kExitOk;
   }
   if (a.positional.size() != 1)
-    usage_error("'generate' needs one kind: plane-holes, square-lattice or hex-lattice");
+    usage_error("'generate' needs one kind: " + std::string(kGenerateKinds));
   const std::string& kind = a.positional[0];
   const auto only = [&a, &kind](std::initializer_list<const char*> allowed) {
-    for (const auto& [name, value] : a.values) {
+    for (const auto& entry : a.values) {
+      const std::string& name = entry.first;  // not a structured binding: clang 14 cannot capture one
       if (name == "output") continue;
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* s) { return name == s; }))
         usage_error("unknown option '--" + name + "' for 'generate " + kind + "'");
@@ -551,8 +722,39 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out) {
     check_output_folder(output);
     model = kind == "square-lattice" ? generate_square_lattice(n, h) : generate_hex_lattice(n, h);
     what = kind + ", n " + std::to_string(n) + ", h " + (a.has("h") ? a.get("h") : std::string("1"));
+  } else if (kind == "torus" || kind == "cylinder-sphere" || kind == "cylinder-cuboid") {
+    only({"rho"});
+    const double fallback = kind == "torus" ? 0.35 : kind == "cylinder-sphere" ? 0.09 : 0.15;
+    const double rho = number_option<double>(a, "rho", fallback);
+    const std::string& output = required_output(a, "generate");
+    check_output_folder(output);
+    model = kind == "torus"             ? generate_torus(rho)
+            : kind == "cylinder-sphere" ? generate_cylinder_sphere(rho)
+                                        : generate_cylinder_cuboid(rho);
+    what = kind + ", rho " + (a.has("rho") ? a.get("rho") : fixed(fallback, 2)) + ", " +
+           std::to_string(model.patches.size()) + " patches";
+  } else if (kind == "sphere-cap") {
+    only({"rho", "triangles"});
+    if (a.has("rho") && a.has("triangles"))
+      usage_error("'generate sphere-cap' takes --rho or --triangles, not both");
+    const std::string& output = required_output(a, "generate");
+    check_output_folder(output);
+    double rho = 0;
+    if (a.has("rho")) {
+      rho = number_option<double>(a, "rho", 0.0);
+      what = "sphere-cap, rho " + a.get("rho");
+    } else {
+      const double triangles = number_option<double>(a, "triangles", kSphereCapTriangles);
+      rho = sphere_cap_rho_for_triangles(triangles);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", rho);
+      what = "sphere-cap, about " + (a.has("triangles") ? a.get("triangles") : std::string("10279")) +
+             " triangles, rho " + buf;
+    }
+    model = generate_sphere_cap(rho);
+    what += ", 3 patches";
   } else {
-    usage_error("unknown kind '" + kind + "' for 'generate' (plane-holes, square-lattice, hex-lattice)");
+    usage_error("unknown kind '" + kind + "' for 'generate' (" + kGenerateKinds + ")");
   }
   const std::string& output = a.get("output");
   write_mpc(output, model);
@@ -634,7 +836,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "--help" || command == "-h" || command == "help") {
     const std::string topic = rest.empty() ? std::string() : rest[0];
-    if (!topic.empty() && topic != "mesh" && topic != "generate" && topic != "demo")
+    if (!topic.empty() && topic != "mesh" && topic != "check" && topic != "generate" && topic != "demo")
       usage_error("no help for unknown command '" + topic + "'");
     print_help(out, topic);
     return kExitOk;
@@ -644,6 +846,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return kExitOk;
   }
   if (command == "mesh") return cmd_mesh(rest, out, err);
+  if (command == "check") return cmd_check(rest, out, err);
   if (command == "generate") return cmd_generate(rest, out);
   if (command == "demo") return cmd_demo(rest, out, err);
   usage_error("unknown command '" + command + "' (see: sdmesh --help)");

@@ -70,7 +70,7 @@ struct PointIndex3::Impl {
   Cloud3 cloud;
   Tree3 tree;
   explicit Impl(const std::vector<Vec3>& pts)
-      : cloud{&pts}, tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(12)) {}
+      : cloud{&pts}, tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(32)) {}
 };
 
 PointIndex3::PointIndex3(const std::vector<Vec3>& points) : impl_(std::make_unique<Impl>(points)) {}

@@ -3,7 +3,9 @@ target_sources(sdmesh PRIVATE
   read_model.cpp
   read_mpc.cpp
   read_poly.cpp
+  read_mesh.cpp
   write_mesh.cpp
   write_mpc.cpp
+  write_svg.cpp
   write_file_atomic.cpp
 )

@@ -4,4 +4,5 @@ target_sources(sdmesh PRIVATE
   surface_domain.cpp
   validate.cpp
   generators.cpp
+  surface_generators.cpp
 )

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -335,4 +336,157 @@ TEST_CASE("cli: demo meshes every example and passes its checks", "[cli][slow]")
     REQUIRE(fs::is_regular_file(box.at("demo-out") / (std::string(name) + ".mpc")));
     REQUIRE(fs::is_regular_file(box.at("demo-out") / (std::string(name) + ".obj")));
   }
+}
+
+namespace {
+
+/// The lines of text.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const std::string& l : lines) s += l + "\n";
+  return s;
+}
+
+/// The index of the n-th (0-based; -1 = last) line starting with "f ".
+std::size_t face_line(const std::vector<std::string>& lines, int n) {
+  std::vector<std::size_t> faces;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (starts_with(lines[i], "f ")) faces.push_back(i);
+  REQUIRE(!faces.empty());
+  return n < 0 ? faces.back() : faces.at(static_cast<std::size_t>(n));
+}
+
+// A quadrilateral whose Delaunay diagonal is 0-2 (3 lies outside the circle through 0, 1, 2).
+const char* const kQuadMpc =
+    "mpc 1\n"
+    "points 4\n"
+    "0 0 0 -1\n"
+    "4 0 0 -1\n"
+    "4 1 0 -1\n"
+    "0 3 0 -1\n"
+    "curves 1\n"
+    "5 0 1 2 3 0\n"
+    "patches 1\n"
+    "1 1  1 1\n";
+
+}  // namespace
+
+TEST_CASE("cli: check passes the meshes that mesh writes, and reports", "[cli][check]") {
+  const Sandbox box;
+  REQUIRE(box.run("generate plane-holes --rho 0.05 --seed 3 -o x.mpc").code == 0);
+  REQUIRE(box.run("mesh x.mpc -o x.obj").code == 0);
+  REQUIRE(box.run("mesh x.mpc -o x.off").code == 0);
+  for (const char* mesh : {"x.obj", "x.off"}) {
+    CAPTURE(mesh);
+    const RunResult r = box.run(std::string("check x.mpc ") + mesh + " --report r.json");
+    CAPTURE(r.out, r.err);
+    REQUIRE(r.code == 0);
+    REQUIRE(r.err.empty());
+    for (const char* line : {"points lost            0", "badly oriented         0", "non-manifold edges     0",
+                             "open interior edges    0", "Delaunay violations    0   (exact incircle)",
+                             "Euler characteristic   -2", "smallest angle", "1st percentile", "verdict: ok"})
+      CHECK(contains(r.out, line));
+    const std::string report = read_text(box.at("r.json"));
+    for (const char* key : {"\"ok\": true", "\"lost_points\": 0", "\"bad_orientation\": 0", "\"missing_boundary\": 0",
+                            "\"nonmanifold_edges\": 0", "\"open_interior_edges\": 0", "\"delaunay_violations\": 0",
+                            "\"degenerate\": 0", "\"folds\": 0", "\"euler_characteristic\": -2", "\"free_edges\"",
+                            "\"min_angle_deg\"", "\"angle_p01_deg\"", "\"area_mesh\"", "\"area_domain\"",
+                            "\"messages\": []", "\"per_patch\""})
+      CHECK(contains(report, key));
+  }
+  // mesh's own report carries the same fields.
+  REQUIRE(box.run("mesh x.mpc -o y.obj --report m.json").code == 0);
+  const std::string report = read_text(box.at("m.json"));
+  for (const char* key : {"\"degenerate\": 0", "\"folds\": 0", "\"euler_characteristic\": -2", "\"free_edges\"",
+                          "\"angle_p01_deg\""})
+    CHECK(contains(report, key));
+  REQUIRE(box.files() == std::set<std::string>{"x.mpc", "x.obj", "x.off", "r.json", "y.obj", "m.json"});
+}
+
+TEST_CASE("cli: check fails a mesh with a flipped or a missing face", "[cli][check]") {
+  const Sandbox box;
+  write_text(box.at("in.mpc"), kSquareMpc);
+  REQUIRE(box.run("mesh in.mpc -o in.obj").code == 0);
+  const std::vector<std::string> lines = lines_of(read_text(box.at("in.obj")));
+
+  // Swapping two indices of one face turns it clockwise.
+  std::vector<std::string> flipped = lines;
+  std::istringstream face(flipped[face_line(flipped, 0)]);
+  std::string f, a, b, c;
+  face >> f >> a >> b >> c;
+  flipped[face_line(flipped, 0)] = "f " + b + " " + a + " " + c;
+  write_text(box.at("flipped.obj"), joined(flipped));
+  RunResult r = box.run("check in.mpc flipped.obj --report r.json");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  CHECK(contains(r.out, "badly oriented         1"));
+  CHECK(contains(r.out, "verdict: FAIL"));
+  CHECK(starts_with(r.err, "sdmesh: error: flipped.obj: validation failed"));
+  CHECK(contains(r.err, "triangle 0 is not counter-clockwise"));
+  // The report is written for a failing mesh too.
+  CHECK(contains(read_text(box.at("r.json")), "\"ok\": false"));
+  CHECK(contains(read_text(box.at("r.json")), "\"bad_orientation\": 1"));
+
+  // Without its last face the mesh has a hole.
+  std::vector<std::string> holed = lines;
+  holed.erase(holed.begin() + static_cast<std::ptrdiff_t>(face_line(holed, -1)));
+  write_text(box.at("holed.obj"), joined(holed));
+  r = box.run("check in.mpc holed.obj");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  CHECK(contains(r.out, "verdict: FAIL"));
+  CHECK((contains(r.err, "open interior edges") || contains(r.err, "lost points")));
+  CHECK(contains(r.err, "has one triangle but is not a loop segment"));
+}
+
+TEST_CASE("cli: check counts the Delaunay violation of the wrong diagonal", "[cli][check]") {
+  const Sandbox box;
+  write_text(box.at("quad.mpc"), kQuadMpc);
+  // The other diagonal, 1-3: both triangles counter-clockwise, boundary complete.
+  write_text(box.at("wrong.obj"), "v 0 0 0\nv 4 0 0\nv 4 1 0\nv 0 3 0\nf 1 2 4\nf 2 3 4\n");
+  write_text(box.at("right.obj"), "v 0 0 0\nv 4 0 0\nv 4 1 0\nv 0 3 0\nf 1 2 3\nf 1 3 4\n");
+  RunResult r = box.run("check quad.mpc wrong.obj --report r.json");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  CHECK(contains(r.out, "Delaunay violations    1"));
+  CHECK(contains(r.out, "badly oriented         0"));
+  CHECK(contains(r.out, "open interior edges    0"));
+  CHECK(contains(r.err, "1 Delaunay violations"));
+  CHECK(contains(r.err, "edge 1-3 is not locally Delaunay"));
+  CHECK(contains(read_text(box.at("r.json")), "\"delaunay_violations\": 1"));
+  r = box.run("check quad.mpc right.obj");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "verdict: ok"));
+}
+
+TEST_CASE("cli: check usage and input errors exit 2", "[cli][check]") {
+  const Sandbox box;
+  write_text(box.at("in.mpc"), kSquareMpc);
+  REQUIRE(box.run("mesh in.mpc -o in.obj").code == 0);
+  write_text(box.at("quad.obj"), "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.4 0\nf 1 2 3 4\n");
+  for (const char* args : {"check", "check in.mpc", "check in.mpc in.obj extra.obj", "check in.mpc in.txt",
+                           "check in.mpc in.obj --bogus", "check in.mpc in.obj --report",
+                           "check in.mpc in.obj --report ''", "check in.mpc in.obj --report in.obj",
+                           "check in.mpc in.obj --report in.mpc", "check missing.mpc in.obj",
+                           "check in.mpc missing.obj", "check in.mpc quad.obj --report r.json"}) {
+    CAPTURE(args);
+    require_bad_input(box.run(args));
+  }
+  const RunResult r = box.run("check in.mpc quad.obj");
+  CHECK(contains(r.err, "quad.obj: line 6: face has 4 vertices; only triangles are checked"));
+  REQUIRE(box.files() == std::set<std::string>{"in.mpc", "in.obj", "quad.obj"});
+
+  const RunResult h = box.run("check --help");
+  REQUIRE(h.code == 0);
+  CHECK(contains(h.out, "sdmesh check INPUT MESH"));
+  CHECK(contains(box.run("--help").out, "sdmesh check INPUT MESH"));
+  CHECK(box.run("help check").code == 0);
 }
