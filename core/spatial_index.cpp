@@ -95,14 +95,26 @@ void PointIndex3::nearest(const Vec3& center, std::size_t k, std::vector<std::ui
   out.assign(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(found));
 }
 
-std::vector<std::uint32_t> PointIndex2::reorder_to_tree(std::vector<Vec2>& points) {
-  auto& order = impl_->tree.vAcc;  // leaf ranges index into this permutation
+namespace {
+// Permutes points into the tree's leaf order and makes the tree's permutation the
+// identity; leaf ranges stay valid because they index the permutation.
+template <class Point>
+std::vector<std::uint32_t> reorder(std::vector<std::uint32_t>& order, std::vector<Point>& points) {
   std::vector<std::uint32_t> new_to_old(order.begin(), order.end());
-  std::vector<Vec2> sorted(points.size());
+  std::vector<Point> sorted(points.size());
   for (std::size_t i = 0; i < sorted.size(); ++i) sorted[i] = points[new_to_old[i]];
   points.swap(sorted);
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
   return new_to_old;
+}
+}  // namespace
+
+std::vector<std::uint32_t> PointIndex2::reorder_to_tree(std::vector<Vec2>& points) {
+  return reorder(impl_->tree.vAcc, points);
+}
+
+std::vector<std::uint32_t> PointIndex3::reorder_to_tree(std::vector<Vec3>& points) {
+  return reorder(impl_->tree.vAcc, points);
 }
 
 }  // namespace sdmesh::detail

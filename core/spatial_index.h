@@ -48,6 +48,9 @@ class PointIndex3 {
   /// The k nearest points to center, nearest first (fewer when there are fewer).
   void nearest(const Vec3& center, std::size_t k, std::vector<std::uint32_t>& out) const;
 
+  /// As PointIndex2::reorder_to_tree: points into leaf order, returns new -> old.
+  std::vector<std::uint32_t> reorder_to_tree(std::vector<Vec3>& points);
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

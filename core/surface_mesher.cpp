@@ -28,6 +28,7 @@ class SurfaceMesher {
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats)
       : pts_(problem.points),
         index_(pts_),
+        original_(index_.reorder_to_tree(pts_)),
         on_loop_(pts_.size(), 0),
         ever_on_front_(pts_.size(), 0),
         first_(pts_.size(), kNone),
@@ -45,10 +46,16 @@ class SurfaceMesher {
     tiny_ = 16 * std::numeric_limits<double>::epsilon() *
             std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
                       std::abs(hi.y), std::abs(hi.z), diameter_});
-    for (const auto& loop : problem.loops)
+    // Work in the k-d tree's leaf order (queries read neighbouring memory).
+    std::vector<std::uint32_t> renamed(pts_.size());
+    for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
+    std::vector<std::vector<std::uint32_t>> loops = problem.loops;
+    for (auto& loop : loops)
+      for (auto& v : loop) v = renamed[v];
+    for (const auto& loop : loops)
       for (std::uint32_t v : loop) on_loop_[v] = 1;
     has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
-    for (const auto& loop : problem.loops) {
+    for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
@@ -68,7 +75,7 @@ class SurfaceMesher {
           deferred_.push_back(key);
         }
         if (triangles_.size() > max_triangles)
-          throw FrontError(segments_[slot].a, segments_[slot].b,
+          throw FrontError(original_[segments_[slot].a], original_[segments_[slot].b],
                            "more triangles than a triangulation of the points can have");
         continue;
       }
@@ -83,7 +90,8 @@ class SurfaceMesher {
       if (triangles_.size() == made_at_last_pass) {
         if (reach * min_deferred_length() > 4 * diameter_) {
           const FrontSegment& s = segments_[front_.find(deferred_.front())];
-          throw FrontError(s.a, s.b, "no point forms an acceptable triangle with this segment");
+          throw FrontError(original_[s.a], original_[s.b],
+                           "no point forms an acceptable triangle with this segment");
         }
         reach *= 4;
       }
@@ -91,6 +99,8 @@ class SurfaceMesher {
       stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
       deferred_.clear();
     }
+    for (auto& t : triangles_)
+      for (auto& v : t) v = original_[v];
     return std::move(triangles_);
   }
 
@@ -281,7 +291,7 @@ class SurfaceMesher {
           const bool better =
               i == 0 || t < best_t ||
               (t == best_t && (p2 > best_u2 || (p2 == best_u2 && (p3 < best_u3 ||
-                                                                  (p3 == best_u3 && cand_[i] < cand_[best])))));
+                                                                  (p3 == best_u3 && original_[cand_[i]] < original_[cand_[best]])))));
           if (i > 0 && t == best_t) singular = true;
           if (i > 0 && t < best_t) singular = false;
           if (better) best = i, best_t = t, best_u2 = p2, best_u3 = p3;
@@ -374,8 +384,9 @@ class SurfaceMesher {
     else insert(p, b, n);
   }
 
-  const std::vector<Vec3>& pts_;
+  std::vector<Vec3> pts_;  // the patch's points in k-d tree order
   PointIndex3 index_;
+  std::vector<std::uint32_t> original_;  // tree order -> the problem's index
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap front_;                          // front segments -> slot

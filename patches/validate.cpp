@@ -193,6 +193,9 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
         ++rep.n_open_interior_edges;
         note("edge " + name + " has one triangle but is not a loop segment in that direction");
       }
+    } else if (on_boundary) {
+      // A seam between patches (or within one): a constraint, like a boundary
+      // segment in the plane, so the Delaunay tests do not apply across it.
     } else if (plane) {
       const auto& t = tris[uses[i].tri];
       const int turn = detail::orient2d(P[t[0]], P[t[1]], P[t[2]]);

@@ -410,6 +410,20 @@ TEST_CASE("cli: check passes the meshes that mesh writes, and reports", "[cli][c
   REQUIRE(box.files() == std::set<std::string>{"x.mpc", "x.obj", "x.off", "r.json", "y.obj", "m.json"});
 }
 
+TEST_CASE("cli: check passes a surface mesh (Definition 4 d)", "[cli][check]") {
+  const Sandbox box;
+  REQUIRE(box.run("generate torus --rho 0.5 -o t.mpc").code == 0);
+  REQUIRE(box.run("mesh t.mpc -o t.off").code == 0);
+  const RunResult r = box.run("check t.mpc t.off");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "8 patches (surface)"));
+  CHECK(contains(r.out, "Delaunay violations    0   (Definition 4 d))"));
+  CHECK(contains(r.out, "free edges             0"));
+  CHECK(contains(r.out, "Euler characteristic   0"));
+  CHECK(contains(r.out, "verdict: ok"));
+}
+
 TEST_CASE("cli: check fails a mesh with a flipped or a missing face", "[cli][check]") {
   const Sandbox box;
   write_text(box.at("in.mpc"), kSquareMpc);

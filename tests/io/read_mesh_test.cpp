@@ -171,6 +171,10 @@ void require_round_trip(const Model& model) {
 
 TEST_CASE("read_mesh reads back what write_mesh wrote, OBJ and OFF", "[io][read_mesh]") {
   SECTION("a plane domain with holes") { require_round_trip(generate_plane_holes(0.05, 2)); }
+  SECTION("a closed surface of 8 patches, every curve a seam") { require_round_trip(generate_torus(0.5)); }
+  SECTION("a surface with a free rim, 3 patches meeting at a point") {
+    require_round_trip(generate_sphere_cap(0.2));
+  }
   SECTION("two patches; triangles away from interior points and loops find their patch") {
     const Model model = model_from(kTwoPatchMpc);
     const MeshResult meshed = mesh(model);

@@ -1,0 +1,62 @@
+// Algorithm 3 on the paper's surfaces, 10^3 .. 10^6 points, one thread.
+// Counters: triangles per second (mesh stage, all patches one after another)
+// and the process's peak RSS.
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <cmath>
+
+#include <sdmesh/generate.h>
+#include <sdmesh/mesh.h>
+
+#include "core/surface_mesher.h"
+#include "patches/surface_domain.h"
+
+namespace {
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+// Times Algorithm 3 alone on every patch of the model, patches prepared beforehand.
+void time_mesh_surface(benchmark::State& state, const sdmesh::Model& m) {
+  std::vector<sdmesh::detail::SurfacePatch> patches;
+  for (std::size_t p = 0; p < m.patches.size(); ++p)
+    patches.push_back(sdmesh::detail::make_surface_patch(m, p));
+  std::size_t n_tri = 0;
+  for (auto _ : state) {
+    n_tri = 0;
+    for (const auto& patch : patches) {
+      auto tris = sdmesh::detail::mesh_surface(patch.problem);
+      n_tri += tris.size();
+      benchmark::DoNotOptimize(tris.data());
+    }
+  }
+  state.counters["points"] = static_cast<double>(m.n_points());
+  state.counters["triangles"] = static_cast<double>(n_tri);
+  state.counters["tri_per_s"] =
+      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
+// sphere-cap (3 patches) with about range(0) points (2n triangles).
+void BM_sphere_cap(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0));
+  time_mesh_surface(state, sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(2 * n)));
+}
+
+// torus (8 patches, R 2, r 1) with about range(0) points: about 79.7 / rho^2.
+void BM_torus(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0));
+  time_mesh_surface(state, sdmesh::generate_torus(std::sqrt(79.7 / n)));
+}
+
+}  // namespace
+
+BENCHMARK(BM_sphere_cap)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_torus)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();
