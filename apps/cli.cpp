@@ -784,15 +784,20 @@ int cmd_demo(const std::vector<std::string>& args, std::ostream& out, std::ostre
       {"plane-holes-0.005", [] { return generate_plane_holes(0.005, 1); }},
       {"square-lattice-100", [] { return generate_square_lattice(100, 1.0); }},
       {"hex-lattice-40", [] { return generate_hex_lattice(40, 1.0); }},
+      // The paper's section 6 surfaces at its mesh sizes (Figs. 9, 11, 12, 13).
+      {"torus", [] { return generate_torus(0.35); }},
+      {"cylinder-sphere", [] { return generate_cylinder_sphere(0.09); }},
+      {"cylinder-cuboid", [] { return generate_cylinder_cuboid(0.15); }},
+      {"sphere-cap", [] { return generate_sphere_cap(sphere_cap_rho_for_triangles(kSphereCapTriangles)); }},
   };
 
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) throw IoError(dir, "cannot create folder: " + ec.message());
 
-  char line[160];
-  std::snprintf(line, sizeof line, "%-20s %10s %10s %9s %9s %10s  %s\n", "name", "points", "triangles",
-                "seconds", "min angle", "violations", "check");
+  char line[200];
+  std::snprintf(line, sizeof line, "%-20s %10s %10s %9s %9s %9s %10s  %s\n", "shape", "points",
+                "triangles", "seconds", "min angle", "1% angle", "violations", "check");
   out << line;
   bool all_ok = true;
   for (const Example& ex : examples) {
@@ -809,18 +814,22 @@ int cmd_demo(const std::vector<std::string>& args, std::ostream& out, std::ostre
       err << "sdmesh: error: " << ex.name << ": " << e.what() << "\n";
     }
     const double seconds = seconds_since(start);
+    ValidationReport v;
     if (!result.patches.empty()) {
-      const ValidationReport v = validate(model, result);
+      v = validate(model, result);
       ok = v.ok();
-      if (ok)
+      if (ok) {
         write_mesh(base + ".obj", model, result);
-      else
+        write_svg(base + ".svg", model, result);  // a picture to look at before any viewer
+      } else {
         print_validation_failure(err, ex.name, v);
+      }
     }
     all_ok = all_ok && ok;
-    std::snprintf(line, sizeof line, "%-20s %10zu %10zu %9.3f %9.2f %10zu  %s\n", ex.name, model.n_points(),
-                  result.triangles.size(), seconds, min_angle(result), delaunay_violations(result),
-                  ok ? "ok" : "FAIL");
+    // Violations: exact Delaunay in the plane, Definition 4 d) on surfaces.
+    std::snprintf(line, sizeof line, "%-20s %10zu %10zu %9.3f %9.2f %9.2f %10zu  %s\n", ex.name,
+                  model.n_points(), result.triangles.size(), seconds, v.min_angle_deg,
+                  v.angle_p01_deg, v.n_delaunay_violations, ok ? "ok" : "FAIL");
     out << line << std::flush;
   }
   out << "models and meshes in " << dir << "/\n";
