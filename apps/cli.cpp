@@ -51,12 +51,14 @@ class ExitError : public std::runtime_error {
 // Help texts
 
 constexpr const char* kUsageMesh =
-    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json]\n"
+    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json] [--debug-front FILE.obj]\n"
     "      Read INPUT (.mpc or .poly), mesh every patch, validate the result, then\n"
     "      write OUTPUT (.obj or .off) and, if asked, a JSON report.\n"
     "      -o, --output OUTPUT   the mesh file to write (required)\n"
     "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
-    "      --report FILE.json    write timings, sizes and validation counts as JSON\n";
+    "      --report FILE.json    write timings, sizes and validation counts as JSON\n"
+    "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
+    "                            left of it as OBJ line segments over every input point\n";
 
 constexpr const char* kUsageCheck =
     "  sdmesh check INPUT MESH [--report FILE.json]\n"
@@ -434,6 +436,30 @@ void put_validation(JsonWriter& j, const ValidationReport& v) {
 }
 
 // ---------------------------------------------------------------------------
+// --debug-front
+
+/// Writes every input point and the given directed segments as OBJ lines
+/// (`l a b`, 1-based), atomically, for inspection in any viewer.
+void write_front_obj(const std::string& path, const Model& model,
+                     const std::vector<std::array<std::uint32_t, 2>>& front) {
+  std::string text = "# front left when meshing stopped: " + std::to_string(front.size()) +
+                     " directed segments (the unmeshed side is on their left)\n";
+  char buf[128];
+  for (const Point3& p : model.points) {
+    char* end = buf;
+    for (double c : {p.x, p.y, p.z}) {
+      *end++ = ' ';
+      end = std::to_chars(end, buf + sizeof buf, c).ptr;
+    }
+    text += "v";
+    text.append(buf, end);
+    text += "\n";
+  }
+  for (const auto& s : front) text += "l " + std::to_string(s[0] + 1) + " " + std::to_string(s[1] + 1) + "\n";
+  write_file_atomic(path, text);
+}
+
+// ---------------------------------------------------------------------------
 // sdmesh mesh
 
 struct Timings {
@@ -482,7 +508,8 @@ std::string mesh_report_json(const std::string& input, const std::string& output
 }
 
 int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const ParsedArgs a = parse_args(args, {{"output", "-o"}, {"threads", ""}, {"report", ""}}, "mesh");
+  const ParsedArgs a =
+      parse_args(args, {{"output", "-o"}, {"threads", ""}, {"report", ""}, {"debug-front", ""}}, "mesh");
   if (a.help) {
     print_help(out, "mesh");
     return kExitOk;
@@ -500,8 +527,12 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (a.has("report") && report.empty()) usage_error("option '--report' needs a file name");
   if (!report.empty() && fs::path(report).lexically_normal() == fs::path(output).lexically_normal())
     usage_error("--report and -o name the same file '" + output + "'");
+  const std::string debug_front = a.has("debug-front") ? a.get("debug-front") : std::string();
+  if (a.has("debug-front") && lower_extension(debug_front) != ".obj")
+    usage_error("option '--debug-front' needs a file name ending in .obj");
   check_output_folder(output);
   if (!report.empty()) check_output_folder(report);
+  if (!debug_front.empty()) check_output_folder(debug_front);
 
   Timings t;
   const Clock::time_point start = Clock::now();
@@ -518,7 +549,14 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   options.threads = threads;
   options.validate = false;  // validate() below checks everything once, per patch too
   Clock::time_point stage = Clock::now();
-  MeshResult result = mesh_checked(model, options);
+  MeshResult result;
+  try {
+    result = mesh_checked(model, options);
+  } catch (const MeshError& e) {
+    // What is left of the front, as OBJ line segments over every input point.
+    if (!debug_front.empty() && !e.front().empty()) write_front_obj(debug_front, model, e.front());
+    throw;
+  }
   t.mesh = seconds_since(stage);
 
   stage = Clock::now();

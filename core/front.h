@@ -35,6 +35,15 @@ class Front {
   bool next(Segment& s);
   /// Number of front segments.
   std::size_t size() const { return map_.size(); }
+  /// Every segment on the front (for error reports). O(segments ever stored).
+  std::vector<Segment> segments() const {
+    std::vector<Segment> out;
+    for (std::uint32_t slot = 0; slot < segments_.size(); ++slot) {
+      const Segment& s = segments_[slot];
+      if (map_.find(edge_key(s.a, s.b)) == slot) out.push_back(s);
+    }
+    return out;
+  }
   /// Number of front segments incident to point v (0 for unused or finished points).
   std::uint32_t n_incident(std::uint32_t v) const { return incident_[v]; }
 

@@ -64,7 +64,7 @@ class PlaneMesher {
       step(s.a, s.b);
       if (triangles_.size() > max_triangles)
         throw FrontError(original_[s.a], original_[s.b],
-                         "more triangles than a triangulation of the points can have");
+                         "more triangles than a triangulation of the points can have", front_left());
     }
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
@@ -72,6 +72,13 @@ class PlaneMesher {
   }
 
  private:
+  // What is left of the front, in the problem's indices (for --debug-front).
+  std::vector<std::array<std::uint32_t, 2>> front_left() const {
+    std::vector<std::array<std::uint32_t, 2>> out;
+    for (const Segment& s : front_.segments()) out.push_back({original_[s.a], original_[s.b]});
+    return out;
+  }
+
   // A point may be a candidate while it is unused or still on the front (Sigma^i).
   bool is_available(std::uint32_t v) const { return !ever_on_front_[v] || front_.n_incident(v) > 0; }
 
@@ -187,7 +194,7 @@ class PlaneMesher {
         cand_.pop_back();
       }
       if (complete) throw FrontError(original_[a], original_[b],
-                                     "no point of the patch forms an acceptable triangle");
+                                     "no point of the patch forms an acceptable triangle", front_left());
       ++stats_.n_radius_growths;
     }
   }

@@ -31,9 +31,11 @@ struct PlaneStats {
 /// preconditions checked by patches/plane_domain). Carries the stuck segment.
 class FrontError : public std::runtime_error {
  public:
-  FrontError(std::uint32_t a, std::uint32_t b, const std::string& what)
-      : std::runtime_error(what), a(a), b(b) {}
+  FrontError(std::uint32_t a, std::uint32_t b, const std::string& what,
+             std::vector<std::array<std::uint32_t, 2>> front = {})
+      : std::runtime_error(what), a(a), b(b), front(std::move(front)) {}
   std::uint32_t a, b;  ///< local indices of the stuck front segment
+  std::vector<std::array<std::uint32_t, 2>> front;  ///< what is left of the front (local)
 };
 
 /// Meshes the domain; returns counter-clockwise triangles in local indices.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "core/edge_map.h"
 #include "core/spatial_index.h"
@@ -13,6 +14,8 @@ namespace {
 constexpr double kQueryInflation = 1e-6;  // as in the plane mesher
 constexpr double kInitialRadius = 0.8;    // R at the first try, in units of |AB|
 constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before deferring
+constexpr double kMaxReach = 64.0;        // ... and, after passes without progress, this many
+constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
 
@@ -42,7 +45,6 @@ class SurfaceMesher {
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
     diameter_ = norm(hi - lo);
-    center_ = 0.5 * (lo + hi);
     tiny_ = 16 * std::numeric_limits<double>::epsilon() *
             std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
                       std::abs(hi.y), std::abs(hi.z), diameter_});
@@ -63,12 +65,22 @@ class SurfaceMesher {
 
   std::vector<std::array<std::uint32_t, 3>> run() {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
+    // Work bound: a front step either makes a triangle (fewer than 2n + 2 of them)
+    // or defers a segment; a cloud that keeps the front from closing (far from any
+    // surface) ends here instead of spinning.
+    const std::size_t max_steps = 4 * pts_.size() + 10000;
     double reach = kFirstReach;
     std::size_t made_at_last_pass = 0;
     for (;;) {
       std::uint64_t key;
       if (pop(key)) {
-        ++stats_.n_steps;
+        if (++stats_.n_steps > max_steps) {
+          const FrontSegment& s = segments_[front_.find(key)];
+          throw FrontError(original_[s.a], original_[s.b],
+                           "work bound reached (" + std::to_string(max_steps) +
+                               " front steps): the points do not look like a surface here",
+                           front_left());
+        }
         const std::uint32_t slot = front_.find(key);
         if (!step(slot, reach)) {
           ++stats_.n_deferred;
@@ -76,7 +88,7 @@ class SurfaceMesher {
         }
         if (triangles_.size() > max_triangles)
           throw FrontError(original_[segments_[slot].a], original_[segments_[slot].b],
-                           "more triangles than a triangulation of the points can have");
+                           "more triangles than a triangulation of the points can have", front_left());
         continue;
       }
       // Keep only deferred segments still on the front.
@@ -88,12 +100,12 @@ class SurfaceMesher {
       // A pass without a new triangle widens the reach; past the whole patch, the
       // front cannot close.
       if (triangles_.size() == made_at_last_pass) {
-        if (reach * min_deferred_length() > 4 * diameter_) {
+        if (reach >= kMaxReach || reach * min_deferred_length() > 4 * diameter_) {
           const FrontSegment& s = segments_[front_.find(deferred_.front())];
           throw FrontError(original_[s.a], original_[s.b],
-                           "no point forms an acceptable triangle with this segment");
+                           "no point forms an acceptable triangle with this segment", front_left());
         }
-        reach *= 4;
+        reach = std::min(kMaxReach, reach * 4);
       }
       made_at_last_pass = triangles_.size();
       stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
@@ -105,6 +117,18 @@ class SurfaceMesher {
   }
 
  private:
+  // What is left of the front, in the problem's indices (for --debug-front).
+  std::vector<std::array<std::uint32_t, 2>> front_left() const {
+    std::vector<std::array<std::uint32_t, 2>> out;
+    for (std::uint32_t v = 0; v < first_.size(); ++v) {
+      for (std::uint32_t slot = first_[v]; slot != kNone;
+           slot = segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b) {
+        if (segments_[slot].a == v) out.push_back({original_[v], original_[segments_[slot].b]});
+      }
+    }
+    return out;
+  }
+
   bool available(std::uint32_t v) const { return !ever_on_front_[v] || first_[v] != kNone; }
 
   // The link from segment slot to the next one in point v's list.
@@ -265,12 +289,13 @@ class SurfaceMesher {
     const Vec3 O = 0.5 * (A + B);
     rejected_.clear();
     for (double r = kInitialRadius * len;; r *= 2) {
-      const bool complete = r > 2 * diameter_;
-      if (!complete && r > reach * len) return false;
+      // On a surface the ball stays local (a far point is never the right one), so
+      // R stops at reach * |AB| and at the patch's size: the segment waits instead.
+      if (r > reach * len || r > 2 * diameter_ + len) return false;
       const double t_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
-      const Vec3 c = complete ? center_ : O + t_r * u2;
+      const Vec3 c = O + t_r * u2;
       seen_.clear();
-      index_.radius_query(c, (complete ? diameter_ : r) * (1 + kQueryInflation) + tiny_, seen_);
+      index_.radius_query(c, r * (1 + kQueryInflation) + tiny_, seen_);
       std::size_t k = 0;
       for (std::uint32_t q : seen_)
         if (q != a && q != b && available(q) && dot(pts_[q] - O, u2) > 0) seen_[k++] = q;
@@ -297,7 +322,7 @@ class SurfaceMesher {
           if (better) best = i, best_t = t, best_u2 = p2, best_u3 = p3;
         }
         const std::uint32_t p = cand_[best];
-        if (!complete && best_t > t_r) break;  // the class may not be minimal overall
+        if (best_t > t_r) break;  // the class may not be minimal overall
         if (acceptable(a, b, p, u3)) {
           if (singular) ++stats_.n_singular;
           add_triangle(a, b, p);
@@ -305,10 +330,13 @@ class SurfaceMesher {
         }
         ++stats_.n_rejected;
         rejected_.push_back(p);
+        if (rejected_.size() >= kCandidateLimit) return false;
         cand_[best] = cand_.back();
         cand_.pop_back();
       }
-      if (complete) return false;
+      // Bounded work per step: a segment whose best kCandidateLimit points all fail
+      // waits for its neighbours to move.
+      if (rejected_.size() >= kCandidateLimit) return false;
       ++stats_.n_radius_growths;
     }
   }
@@ -401,7 +429,6 @@ class SurfaceMesher {
   std::vector<std::uint32_t> seen_, cand_, rejected_, nearby_;
   double diameter_ = 0, tiny_ = 0, max_length_ = 0;
   bool has_interior_ = false;
-  Vec3 center_;
 };
 
 }  // namespace

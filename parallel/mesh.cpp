@@ -28,10 +28,16 @@ struct PatchSlot {
 
 MeshError front_error(std::size_t p, const detail::FrontError& e, const std::vector<std::uint32_t>& global,
                       double x, double y, double z) {
+  std::vector<std::array<std::uint32_t, 2>> front;
+  front.reserve(e.front.size());
+  for (const auto& s : e.front) front.push_back({global[s[0]], global[s[1]]});
+  const std::size_t n_left = front.size();
   return MeshError(static_cast<int>(p),
                    "front could not close at segment " + std::to_string(global[e.a]) + "-" +
                        std::to_string(global[e.b]) + " near (" + std::to_string(x) + ", " +
-                       std::to_string(y) + ", " + std::to_string(z) + "): " + e.what());
+                       std::to_string(y) + ", " + std::to_string(z) + "): " + e.what() + " (" +
+                       std::to_string(n_left) + " front segments left)",
+                   std::move(front));
 }
 
 // Algorithm 3 on one patch of a surface model.

@@ -1,8 +1,11 @@
 #pragma once
 /// Typed errors thrown by sdmesh. The CLI maps them to exit codes:
 /// InputError -> 2, IoError -> 2 (or 1 when writing), MeshError -> 3.
+#include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sdmesh {
 
@@ -52,12 +55,17 @@ class IoError : public Error {
 /// The mesher could not finish a patch (front could not close, bound exceeded).
 class MeshError : public Error {
  public:
-  MeshError(int patch, const std::string& where)
-      : Error("patch " + std::to_string(patch) + ": " + where), patch_(patch) {}
+  MeshError(int patch, const std::string& where,
+            std::vector<std::array<std::uint32_t, 2>> front = {})
+      : Error("patch " + std::to_string(patch) + ": " + where), patch_(patch), front_(std::move(front)) {}
   int patch() const { return patch_; }
+  /// The directed front segments left when the front could not close (model point
+  /// indices); empty when the failure was not a stuck front.
+  const std::vector<std::array<std::uint32_t, 2>>& front() const { return front_; }
 
  private:
   int patch_;
+  std::vector<std::array<std::uint32_t, 2>> front_;
 };
 
 }  // namespace sdmesh
