@@ -58,6 +58,12 @@ class SurfaceMesher {
       for (std::uint32_t v : loop) on_loop_[v] = 1;
     has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
     for (const auto& loop : loops) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        constraints_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+      }
+    }
+    for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
@@ -111,12 +117,72 @@ class SurfaceMesher {
       stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
       deferred_.clear();
     }
+    stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
     return std::move(triangles_);
   }
 
  private:
+  // What we add after the front closes: where the balls of Theorem 6 (centred in
+  // the plane of the triangle behind) and those of Definition 4 d) (centred in each
+  // triangle's own plane) disagree, which happens where the cloud is not smooth,
+  // an interior edge can break d). Such an edge is flipped when the flip removes
+  // the violation, keeps both triangles turned the same way (no fold, no overlap),
+  // and creates no duplicate edge. Loop segments are constraints and never flip.
+  // Bound: at most 4T flips. Returns the number of flips.
+  std::size_t repair_by_flips() {
+    const std::size_t n_tri = triangles_.size();
+    EdgeMap half(3 * n_tri + 16);  // directed edge u -> v: 3 * triangle + corner
+    for (std::uint32_t t = 0; t < n_tri; ++t)
+      for (std::uint32_t k = 0; k < 3; ++k)
+        half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
+    std::vector<std::uint64_t> queue;
+    for (const auto& t : triangles_)
+      for (std::uint32_t k = 0; k < 3; ++k)
+        if (t[k] < t[(k + 1) % 3]) queue.push_back(edge_key(t[k], t[(k + 1) % 3]));
+    auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+      Vec3 centre;
+      double r2;
+      return plane_circumsphere(pts_[a], pts_[b], pts_[c], centre, r2) &&
+             strictly_inside_sphere(centre, r2, pts_[q]);
+    };
+    std::size_t flips = 0;
+    const std::size_t max_flips = 4 * n_tri;
+    while (!queue.empty() && flips < max_flips) {
+      const std::uint64_t key = queue.back();
+      queue.pop_back();
+      const std::uint32_t u = static_cast<std::uint32_t>(key >> 32), v = static_cast<std::uint32_t>(key);
+      if (constraints_.find(edge_key(std::min(u, v), std::max(u, v))) != EdgeMap::kNone) continue;
+      const std::uint32_t h1 = half.find(edge_key(u, v)), h2 = half.find(edge_key(v, u));
+      if (h1 == EdgeMap::kNone || h2 == EdgeMap::kNone) continue;
+      const std::uint32_t t1 = h1 / 3, t2 = h2 / 3;
+      const std::uint32_t c = triangles_[t1][(h1 % 3 + 2) % 3];  // t1 = (u, v, c)
+      const std::uint32_t d = triangles_[t2][(h2 % 3 + 2) % 3];  // t2 = (v, u, d)
+      if (c == d || !sphere_holds(u, v, c, d) || !sphere_holds(v, u, d, c)) continue;
+      if (half.find(edge_key(c, d)) != EdgeMap::kNone || half.find(edge_key(d, c)) != EdgeMap::kNone)
+        continue;
+      // New triangles (c, u, d) and (d, v, c) keep the quad's boundary directions.
+      const Vec3 n_old = normalized(cross(pts_[v] - pts_[u], pts_[c] - pts_[u])) +
+                         normalized(cross(pts_[u] - pts_[v], pts_[d] - pts_[v]));
+      const Vec3 n1 = cross(pts_[u] - pts_[c], pts_[d] - pts_[c]);
+      const Vec3 n2 = cross(pts_[v] - pts_[d], pts_[c] - pts_[d]);
+      if (!(dot(n1, n_old) > 0) || !(dot(n2, n_old) > 0) || !(dot(n1, n2) > 0)) continue;
+      if (sphere_holds(c, u, d, v) && sphere_holds(d, v, c, u)) continue;  // no better
+      triangles_[t1] = {c, u, d};
+      triangles_[t2] = {d, v, c};
+      half.erase(edge_key(u, v));
+      half.erase(edge_key(v, u));
+      for (std::uint32_t t : {t1, t2})
+        for (std::uint32_t k = 0; k < 3; ++k)
+          half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
+      for (auto [x, y] : {std::pair{c, u}, std::pair{u, d}, std::pair{d, v}, std::pair{v, c}})
+        queue.push_back(edge_key(std::min(x, y), std::max(x, y)));
+      ++flips;
+    }
+    return flips;
+  }
+
   // What is left of the front, in the problem's indices (for --debug-front).
   std::vector<std::array<std::uint32_t, 2>> front_left() const {
     std::vector<std::array<std::uint32_t, 2>> out;
@@ -418,6 +484,7 @@ class SurfaceMesher {
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap front_;                          // front segments -> slot
+  EdgeMap constraints_;                    // loop segments (never flipped)
   std::vector<std::uint32_t> closed_nbr_;  // per point, kInline ends of its closed edges
   std::vector<std::uint32_t> closed_count_;
   EdgeMap closed_overflow_;                // closed edges at points with full lists

@@ -24,6 +24,7 @@ struct SurfaceStats {
   std::size_t n_rejected = 0;        ///< candidates refused by the acceptance tests
   std::size_t n_radius_growths = 0;  ///< times R was doubled
   std::size_t n_deferred = 0;        ///< segments put aside to retry later
+  std::size_t n_flips = 0;           ///< edges flipped to repair Definition 4 d)
 };
 
 /// Meshes the patch; returns triangles in local indices, counter-clockwise seen from

@@ -153,22 +153,15 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   std::vector<double> radius2(plane ? 0 : tris.size());
   for (std::size_t t = 0; t < normal.size(); ++t) {
     const Vec3 &a = Q[tris[t][0]], &b = Q[tris[t][1]], &c = Q[tris[t][2]];
-    const Vec3 ab = b - a, ac = c - a, n = cross(ab, ac);
-    const double n2 = dot(n, n);
-    if (!(n2 > 0)) {
+    if (!detail::plane_circumsphere(a, b, c, centre[t], radius2[t])) {
       ++rep.n_degenerate;
       note("triangle " + std::to_string(t) + " has zero area");
       continue;
     }
-    normal[t] = normalized(n);
-    // The sphere centred in the triangle's plane through its corners (Definition 4 d).
-    const Vec3 off = (1.0 / (2 * n2)) * (dot(ac, ac) * cross(n, ab) + dot(ab, ab) * cross(ac, n));
-    centre[t] = a + off;
-    radius2[t] = dot(off, off);
+    normal[t] = normalized(cross(b - a, c - a));
   }
   auto strictly_inside = [&](std::uint32_t t, std::uint32_t v) {
-    const Vec3 d = Q[v] - centre[t];
-    return dot(d, d) < radius2[t] * (1 - 1e-12);  // co-spherical ties are not violations
+    return detail::strictly_inside_sphere(centre[t], radius2[t], Q[v]);
   };
 
   std::size_t n_edges = 0;
