@@ -7,6 +7,7 @@
 #include <set>
 
 #include <sdmesh/error.h>
+#include <sdmesh/generate.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
@@ -98,5 +99,95 @@ TEST_CASE("spherical caps on parallel circles (co-circular everywhere)", "[surfa
       const MeshResult r = mesh(m);
       require_surface_ok(m, r, 1);
     }
+  }
+}
+
+namespace {
+
+struct Shape {
+  const char* name;
+  Model (*make)(double);
+  long euler;
+  std::vector<double> rhos;
+};
+
+const std::vector<Shape>& shapes() {
+  static const std::vector<Shape> s = {
+      {"torus", generate_torus, 0, {0.6, 0.35, 0.1}},
+      {"cylinder-sphere", generate_cylinder_sphere, 1, {0.2, 0.09, 0.04}},
+      {"cylinder-cuboid", generate_cylinder_cuboid, 2, {0.25, 0.15, 0.06}},
+      {"sphere-cap", generate_sphere_cap, 1, {0.1, 0.04, 0.015}},
+  };
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the paper's surfaces at several sizes: closed, oriented, nothing lost, Definition 4 d)",
+          "[surface]") {
+  for (const Shape& shape : shapes()) {
+    for (double rho : shape.rhos) {
+      CAPTURE(shape.name, rho);
+      const Model m = shape.make(rho);
+      const MeshResult r = mesh(m);
+      require_surface_ok(m, r, shape.euler);
+      // Each triangle is oriented by its patch's normal: the stitched surface is
+      // consistently oriented, which require_surface_ok checks edge by edge.
+      REQUIRE(r.triangle_patch.size() == r.triangles.size());
+    }
+  }
+}
+
+TEST_CASE("perturbed clouds: every point moved off the surface by up to half the spacing",
+          "[surface]") {
+  for (const Shape& shape : shapes()) {
+    for (double jitter : {0.1, 0.3, 0.5}) {
+      for (std::uint64_t seed : {1u, 2u}) {
+        const double rho = shape.rhos[1];
+        CAPTURE(shape.name, rho, jitter, seed);
+        Model m = shape.make(rho);
+        test::Rng rng(seed * 1000 + static_cast<std::uint64_t>(jitter * 10));
+        // Seam points move too, keeping their one index: the patches still share them.
+        for (auto& p : m.points) {
+          p.x += jitter * rho * rng.uniform(-0.5, 0.5);
+          p.y += jitter * rho * rng.uniform(-0.5, 0.5);
+          p.z += jitter * rho * rng.uniform(-0.5, 0.5);
+        }
+        const MeshResult r = mesh(m);
+        require_surface_ok(m, r, shape.euler);
+      }
+    }
+  }
+}
+
+TEST_CASE("a cloud far from any surface ends with a MeshError, not a hang", "[surface][bad]") {
+  // Points scattered through a ball with a loop around its equator: no surface.
+  Model m;
+  test::Rng rng(7);
+  Curve loop;
+  for (int i = 0; i < 40; ++i) {
+    m.points.push_back({std::cos(2 * M_PI * i / 40), std::sin(2 * M_PI * i / 40), 0});
+    m.owner.push_back(-1);
+    loop.points.push_back(static_cast<std::uint32_t>(i));
+  }
+  loop.points.push_back(0);
+  while (m.points.size() < 3000) {
+    const Point3 p{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+    if (p.x * p.x + p.y * p.y + p.z * p.z < 0.8) {
+      m.points.push_back(p);
+      m.owner.push_back(0);
+    }
+  }
+  m.curves.push_back(loop);
+  Patch patch;
+  patch.loops.push_back(Loop{{CurveRef{0, false}}});
+  m.patches.push_back(patch);
+  try {
+    const MeshResult r = mesh(m);
+    // If it does close, the result must still be a valid mesh.
+    CHECK(validate(m, r).n_nonmanifold_edges == 0);
+  } catch (const MeshError& e) {
+    CHECK(e.patch() == 0);
+    CHECK(!e.front().empty());
   }
 }
