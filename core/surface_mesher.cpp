@@ -24,6 +24,7 @@ struct FrontSegment {
   std::uint32_t a = 0, b = 0;
   Vec3 normal;  // of the triangle behind it, or estimated for a boundary segment
   std::uint32_t next_a = 0, next_b = 0;  // the next segment at a, at b (intrusive lists)
+  std::uint32_t behind = kNone;  // third corner of the triangle behind; kNone on a loop
 };
 
 class SurfaceMesher {
@@ -132,15 +133,13 @@ class SurfaceMesher {
   // and creates no duplicate edge. Loop segments are constraints and never flip.
   // Bound: at most 4T flips. Returns the number of flips.
   std::size_t repair_by_flips() {
+    if (suspects_.empty()) return 0;  // the common case: nothing to mend, no work
     const std::size_t n_tri = triangles_.size();
     EdgeMap half(3 * n_tri + 16);  // directed edge u -> v: 3 * triangle + corner
     for (std::uint32_t t = 0; t < n_tri; ++t)
       for (std::uint32_t k = 0; k < 3; ++k)
         half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
-    std::vector<std::uint64_t> queue;
-    for (const auto& t : triangles_)
-      for (std::uint32_t k = 0; k < 3; ++k)
-        if (t[k] < t[(k + 1) % 3]) queue.push_back(edge_key(t[k], t[(k + 1) % 3]));
+    std::vector<std::uint64_t> queue = std::move(suspects_);
     auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
       Vec3 centre;
       double r2;
@@ -268,7 +267,7 @@ class SurfaceMesher {
     return normalized(newell);
   }
 
-  void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal) {
+  void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone) {
     std::uint32_t slot;
     if (!free_.empty()) {
       slot = free_.back();
@@ -277,7 +276,7 @@ class SurfaceMesher {
       slot = static_cast<std::uint32_t>(segments_.size());
       segments_.emplace_back();
     }
-    segments_[slot] = {a, b, normal, first_[a], first_[b]};
+    segments_[slot] = {a, b, normal, first_[a], first_[b], behind};
     first_[a] = first_[b] = slot;
     const std::uint64_t key = edge_key(a, b);
     front_.insert(key, slot);
@@ -470,12 +469,32 @@ class SurfaceMesher {
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
     triangles_.push_back({a, b, p});
     const Vec3 n = normalized(cross(pts_[b] - pts_[a], pts_[p] - pts_[a]));
-    erase(a, b);
+    // Each edge the new triangle closes now has both its triangles: note it for the
+    // repair pass when the pair breaks Definition 4 d).
+    auto close = [&](std::uint32_t u, std::uint32_t v, std::uint32_t opposite) {
+      const std::uint32_t slot = front_.find(edge_key(u, v));
+      const std::uint32_t other = segments_[slot].behind;
+      if (other != kNone && breaks_d(u, v, opposite, other))
+        suspects_.push_back(edge_key(std::min(u, v), std::max(u, v)));
+      erase(u, v);
+    };
+    close(a, b, p);
     ever_on_front_[p] = 1;
-    if (front_contains(p, a)) erase(p, a);
-    else insert(a, p, n);
-    if (front_contains(b, p)) erase(b, p);
-    else insert(p, b, n);
+    if (front_contains(p, a)) close(p, a, b);
+    else insert(a, p, n, b);
+    if (front_contains(b, p)) close(b, p, a);
+    else insert(p, b, n, a);
+  }
+
+  // Whether the triangles (u, v, c) and (v, u, d) break Definition 4 d): each one's
+  // sphere, centred in its own plane, holds the other's far corner.
+  bool breaks_d(std::uint32_t u, std::uint32_t v, std::uint32_t c, std::uint32_t d) const {
+    Vec3 centre;
+    double r2;
+    return plane_circumsphere(pts_[u], pts_[v], pts_[c], centre, r2) &&
+           strictly_inside_sphere(centre, r2, pts_[d]) &&
+           plane_circumsphere(pts_[v], pts_[u], pts_[d], centre, r2) &&
+           strictly_inside_sphere(centre, r2, pts_[c]);
   }
 
   std::vector<Vec3> pts_;  // the patch's points in k-d tree order
@@ -494,6 +513,7 @@ class SurfaceMesher {
   std::vector<std::uint64_t> stack_, deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_, nearby_;
+  std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
   double diameter_ = 0, tiny_ = 0, max_length_ = 0;
   bool has_interior_ = false;
 };
