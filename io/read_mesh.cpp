@@ -1,23 +1,20 @@
 // Readers for triangle meshes (.obj, .off) whose vertex i is the model's point i,
 // so that validate() can check a mesh that another program made (sdmesh check).
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <numeric>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <utility>
 #include <vector>
 
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
+
+#include "io/read_file.h"
 
 #include "io/text_scanner.h"
 #include "io/write_file_atomic.h"
@@ -30,38 +27,6 @@ using detail::TextScanner;
 using Triangle = std::array<std::uint32_t, 3>;
 
 constexpr std::uint32_t kNoPatch = UINT32_MAX;
-
-std::string error_text(int err) { return std::system_category().message(err); }
-
-// The whole file in memory; IoError when it cannot be opened or read.
-std::string read_text_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw IoError(path, "cannot open: " + error_text(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-    const int err = S_ISDIR(st.st_mode) ? EISDIR : errno;
-    ::close(fd);
-    throw IoError(path, "cannot read: " + error_text(err));
-  }
-  // st_size is only a hint (0 for pipes); read until the end.
-  std::string text(st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 65536, '\0');
-  std::size_t used = 0;
-  for (;;) {
-    if (used == text.size()) text.resize(text.size() * 2);
-    const ssize_t n = ::read(fd, &text[used], text.size() - used);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      throw IoError(path, "cannot read: " + error_text(err));
-    }
-    if (n == 0) break;
-    used += static_cast<std::size_t>(n);
-  }
-  ::close(fd);
-  text.resize(used);
-  return text;
-}
 
 // "(x, y, z)" in shortest round-trip form, so that differing doubles look different.
 std::string point_text(const Point3& p) {
@@ -410,7 +375,7 @@ MeshResult read_mesh(const std::string& path, const Model& model) {
   if (ext != ".obj" && ext != ".off") {
     throw InputError(path, 0, "unknown mesh format '" + ext + "' (expected .obj or .off)");
   }
-  const std::string text = read_text_file(path);
+  const std::string text = detail::read_file(path);
   MeshReader reader(text, path, model);
   return ext == ".obj" ? reader.read_obj() : reader.read_off();
 }

@@ -10,11 +10,12 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "io/read_file.h"
 #include "io/write_file_atomic.h"
 
 namespace sdmesh {
 
-namespace {
+namespace detail {
 
 std::string error_text(int err) { return std::system_category().message(err); }
 
@@ -53,14 +54,14 @@ std::string read_file(const std::string& path) {
   return text;
 }
 
-}  // namespace
+}  // namespace detail
 
 Model read_model(const std::string& path) {
   const std::string ext = detail::lowercase_extension(path);
   if (ext != ".mpc" && ext != ".poly") {
     throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc or .poly)");
   }
-  const std::string text = read_file(path);
+  const std::string text = detail::read_file(path);
   Model model = ext == ".mpc" ? read_mpc_string(text, path) : read_poly_string(text, path);
   check_model(model);
   return model;
