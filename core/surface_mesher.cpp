@@ -58,12 +58,21 @@ class SurfaceMesher {
     for (const auto& loop : loops)
       for (std::uint32_t v : loop) on_loop_[v] = 1;
     has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
+    double loop_length = 0;
+    std::size_t n_loop_segments = 0;
     for (const auto& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
         constraints_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+        loop_length += norm(pts_[b] - pts_[a]);
+        ++n_loop_segments;
       }
     }
+    // The front grid: cubes of about three loop segments, so that the box around a
+    // new triangle meets a handful of them.
+    grid_origin_ = lo;
+    const double mean = n_loop_segments ? loop_length / n_loop_segments : diameter_;
+    grid_cell_ = std::max({3 * mean, diameter_ * 1e-6, 1e-300});
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
@@ -275,6 +284,7 @@ class SurfaceMesher {
     } else {
       slot = static_cast<std::uint32_t>(segments_.size());
       segments_.emplace_back();
+      stamp_.push_back(0);
     }
     segments_[slot] = {a, b, normal, first_[a], first_[b], behind};
     first_[a] = first_[b] = slot;
@@ -283,6 +293,31 @@ class SurfaceMesher {
     ever_on_front_[a] = ever_on_front_[b] = 1;
     stack_.push_back(key);
     max_length_ = std::max(max_length_, norm(pts_[b] - pts_[a]));
+    for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
+      std::uint32_t id = cell_ids_.find(cell);
+      if (id == EdgeMap::kNone) {
+        id = static_cast<std::uint32_t>(cells_.size());
+        cells_.emplace_back();
+        cell_ids_.insert(cell, id);
+      }
+      cells_[id].push_back(slot);
+    });
+  }
+
+  // Calls f(cell key) for every grid cube that the box of segment pq (or of the
+  // box lo..hi) meets; the same cubes on insert and erase.
+  template <class F>
+  void for_each_cell(const Vec3& lo, const Vec3& hi, F&& f) const {
+    auto index = [&](double v, double o) {
+      const double t = (v - o) / grid_cell_;
+      return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(t) : std::uint64_t{2000000});
+    };
+    const std::uint64_t x0 = index(std::min(lo.x, hi.x), grid_origin_.x), x1 = index(std::max(lo.x, hi.x), grid_origin_.x);
+    const std::uint64_t y0 = index(std::min(lo.y, hi.y), grid_origin_.y), y1 = index(std::max(lo.y, hi.y), grid_origin_.y);
+    const std::uint64_t z0 = index(std::min(lo.z, hi.z), grid_origin_.z), z1 = index(std::max(lo.z, hi.z), grid_origin_.z);
+    for (std::uint64_t x = x0; x <= x1; ++x)
+      for (std::uint64_t y = y0; y <= y1; ++y)
+        for (std::uint64_t z = z0; z <= z1; ++z) f((x << 42) | (y << 21) | z);
   }
 
   void erase(std::uint32_t a, std::uint32_t b) {
@@ -290,6 +325,11 @@ class SurfaceMesher {
     const std::uint64_t key = edge_key(a, b);
     const std::uint32_t slot = front_.find(key);
     front_.erase(key);
+    for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
+      auto& list = cells_[cell_ids_.find(cell)];
+      *std::find(list.begin(), list.end(), slot) = list.back();
+      list.pop_back();
+    });
     for (std::uint32_t v : {a, b}) {
       // Unlink slot from v's short list.
       std::uint32_t* at = &first_[v];
@@ -435,21 +475,34 @@ class SurfaceMesher {
       if (orient2d(a2, b2, q2) >= 0 && orient2d(b2, p2, q2) >= 0 && orient2d(p2, a2, q2) >= 0)
         return false;
     }
-    // No front segment near the triangle crossing AP or BP.
-    const Vec3 centroid = (1.0 / 3) * (A + B + P);
-    const double reach = std::max({norm(A - centroid), norm(B - centroid), norm(P - centroid)});
-    nearby_.clear();
-    index_.radius_query(centroid, reach + 0.5 * max_length_ + tiny_, nearby_);
-    for (std::uint32_t v : nearby_) {
-      for (std::uint32_t slot = first_[v]; slot != kNone; slot = link(slot, v)) {
+    // No front segment near the triangle crossing AP or BP: those registered in the
+    // grid cubes that the triangle's box, widened by the band, meets.
+    const Vec3 lo{std::min({A.x, B.x, P.x}) - band, std::min({A.y, B.y, P.y}) - band,
+                  std::min({A.z, B.z, P.z}) - band};
+    const Vec3 hi{std::max({A.x, B.x, P.x}) + band, std::max({A.y, B.y, P.y}) + band,
+                  std::max({A.z, B.z, P.z}) + band};
+    if (++query_stamp_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      query_stamp_ = 1;
+    }
+    bool crossing = false;
+    for_each_cell(lo, hi, [&](std::uint64_t cell) {
+      if (crossing) return;
+      const std::uint32_t id = cell_ids_.find(cell);
+      if (id == EdgeMap::kNone) return;
+      for (std::uint32_t slot : cells_[id]) {
+        if (stamp_[slot] == query_stamp_) continue;
+        stamp_[slot] = query_stamp_;
         const FrontSegment& e = segments_[slot];
-        if (e.a != v) continue;  // visit each segment once, from its start
         if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) continue;
         const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
-        if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) return false;
+        if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) {
+          crossing = true;
+          return;
+        }
       }
-    }
-    return true;
+    });
+    return !crossing;
   }
 
   static bool crosses(std::uint32_t u, std::uint32_t v, const FrontSegment& e, const Vec2& U,
@@ -512,7 +565,14 @@ class SurfaceMesher {
   std::vector<std::uint32_t> free_;
   std::vector<std::uint64_t> stack_, deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
-  std::vector<std::uint32_t> seen_, cand_, rejected_, nearby_;
+  std::vector<std::uint32_t> seen_, cand_, rejected_;
+  // The front grid: cubes of side grid_cell_ holding the segments whose box meets them.
+  Vec3 grid_origin_;
+  double grid_cell_ = 1;
+  EdgeMap cell_ids_;                            // packed cube coordinates -> cells_ index
+  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> stamp_;            // per segment slot, for de-duplication
+  std::uint32_t query_stamp_ = 0;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
   double diameter_ = 0, tiny_ = 0, max_length_ = 0;
   bool has_interior_ = false;
