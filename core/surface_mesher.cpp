@@ -81,6 +81,7 @@ class SurfaceMesher {
 
   std::vector<std::array<std::uint32_t, 3>> run() {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
+    triangles_.reserve(max_triangles);
     // Work bound: a front step either makes a triangle (fewer than 2n + 2 of them)
     // or defers a segment; a cloud that keeps the front from closing (far from any
     // surface) ends here instead of spinning.
