@@ -504,3 +504,38 @@ TEST_CASE("cli: check usage and input errors exit 2", "[cli][check]") {
   CHECK(contains(box.run("--help").out, "sdmesh check INPUT MESH"));
   CHECK(box.run("help check").code == 0);
 }
+
+TEST_CASE("cli: a cloud with no surface exits 3, names the patch, and --debug-front shows the front",
+          "[cli]") {
+  const Sandbox box;
+  // A loop around the equator of a ball filled with points: no surface to mesh.
+  std::string text = "mpc 1\npoints 1040\n";
+  for (int i = 0; i < 40; ++i) {
+    const double a = 2 * M_PI * i / 40;
+    text += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0 -1\n";
+  }
+  std::uint64_t s = 7;
+  for (int n = 0; n < 1000;) {
+    double q[3];
+    for (double& c : q) {
+      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+      c = static_cast<double>(s >> 11) * 0x1.0p-53 * 2 - 1;
+    }
+    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] > 0.8) continue;
+    text += std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " 0\n";
+    ++n;
+  }
+  text += "curves 1\n41";
+  for (int i = 0; i < 40; ++i) text += " " + std::to_string(i);
+  text += " 0\npatches 1\n1 1 1 1\n";
+  write_text(box.at("ball.mpc"), text);
+  const RunResult r = box.run("mesh ball.mpc -o ball.obj --debug-front front.obj");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  CHECK(contains(r.err, "patch 0"));
+  CHECK(contains(r.err, "front could not close"));
+  REQUIRE(box.files() == std::set<std::string>{"ball.mpc", "front.obj"});  // no mesh file
+  const std::string front = read_text(box.at("front.obj"));
+  CHECK(count_lines_starting(front, "v ") == 1040);
+  CHECK(count_lines_starting(front, "l ") > 0);
+}
