@@ -55,3 +55,20 @@ if(SDMESH_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Install and export sdmesh::sdmesh so that find_package(sdmesh) works.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS sdmesh EXPORT sdmeshTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/sdmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT sdmeshTargets NAMESPACE sdmesh:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sdmesh)
+configure_package_config_file(cmake/sdmeshConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/sdmeshConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sdmesh)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/sdmeshConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/sdmeshConfig.cmake ${PROJECT_BINARY_DIR}/sdmeshConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sdmesh)

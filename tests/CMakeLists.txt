@@ -15,3 +15,10 @@ if(SDMESH_BUILD_CLI)
 endif()
 
 catch_discover_tests(sdmesh_tests)
+
+# Install into a scratch prefix, then build and run a consumer with find_package.
+add_test(NAME find_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/find_package
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package/run.cmake)
