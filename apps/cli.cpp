@@ -52,7 +52,7 @@ class ExitError : public std::runtime_error {
 
 constexpr const char* kUsageMesh =
     "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json] [--debug-front FILE.obj]\n"
-    "      Read INPUT (.mpc or .poly), mesh every patch, validate the result, then\n"
+    "      Read INPUT (.mpc, .poly or .msh), mesh every patch, validate the result, then\n"
     "      write OUTPUT (.obj or .off) and, if asked, a JSON report.\n"
     "      -o, --output OUTPUT   the mesh file to write (required)\n"
     "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
@@ -62,7 +62,7 @@ constexpr const char* kUsageMesh =
 
 constexpr const char* kUsageCheck =
     "  sdmesh check INPUT MESH [--report FILE.json]\n"
-    "      Read the model INPUT (.mpc or .poly) and a mesh of it, MESH (.obj or .off,\n"
+    "      Read the model INPUT (.mpc, .poly or .msh) and a mesh of it, MESH (.obj or .off,\n"
     "      vertex i = point i, as 'mesh' writes it), validate the mesh and print every\n"
     "      property with its count and a verdict. Exits 0 when the mesh passes, 3 when\n"
     "      it fails a property, 2 when an input is missing or malformed.\n"

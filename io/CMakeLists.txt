@@ -3,6 +3,7 @@ target_sources(sdmesh PRIVATE
   read_model.cpp
   read_mpc.cpp
   read_poly.cpp
+  read_msh.cpp
   read_mesh.cpp
   write_mesh.cpp
   write_mpc.cpp

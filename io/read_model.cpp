@@ -58,11 +58,13 @@ std::string read_file(const std::string& path) {
 
 Model read_model(const std::string& path) {
   const std::string ext = detail::lowercase_extension(path);
-  if (ext != ".mpc" && ext != ".poly") {
-    throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc or .poly)");
+  if (ext != ".mpc" && ext != ".poly" && ext != ".msh") {
+    throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc, .poly or .msh)");
   }
   const std::string text = detail::read_file(path);
-  Model model = ext == ".mpc" ? read_mpc_string(text, path) : read_poly_string(text, path);
+  Model model = ext == ".mpc"   ? read_mpc_string(text, path)
+                : ext == ".msh" ? read_msh_string(text, path)
+                                : read_poly_string(text, path);
   check_model(model);
   return model;
 }

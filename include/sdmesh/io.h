@@ -15,6 +15,14 @@ Model read_model(const std::string& path);
 Model read_mpc_string(const std::string& text, const std::string& name);
 /// Reads Triangle .poly text from memory; name is used in messages.
 Model read_poly_string(const std::string& text, const std::string& name);
+/// Reads Gmsh MSH 4.1 (ASCII, or binary with data size 8 in either byte order)
+/// from memory; name is used in messages. Surface entities become patches (tag: the
+/// first physical tag, else the entity tag), their signed bounding curves loops
+/// (a new loop starts when one closes); curve entities become curves ordered by
+/// their 2-node line elements; nodes on points and curves get owner -1, nodes on a
+/// surface that patch's index. Surface elements are ignored. Throws InputError with
+/// the line (ASCII) or byte offset (binary) of the problem. Does not run check_model().
+Model read_msh_string(const std::string& bytes, const std::string& name);
 
 /// Reads a triangle mesh, .obj or .off by extension, whose vertex i is the model's
 /// point i (as write_mesh() writes it), so that validate() can check it. Every face
@@ -31,10 +39,25 @@ Model read_poly_string(const std::string& text, const std::string& name);
 /// extension (line 0); IoError when the file cannot be read. O(F log F) time.
 MeshResult read_mesh(const std::string& path, const Model& model);
 
-/// Writes the mesh as .obj or .off (by extension): vertex i = input point i, in
-/// input order, coordinates in shortest round-trip form. The file is written to a
+/// Writes the mesh in the format named by the extension (case-insensitive):
+/// .obj, .off, .ply (ASCII PLY 1.0: double x y z; faces `3 i j k` plus an int
+/// `patch` property holding the patch tag), .stl (ASCII STL "solid sdmesh", one
+/// facet per triangle with its unit normal, 0 0 0 when degenerate), .msh (Gmsh
+/// MSH 4.1 ASCII: one surface entity per patch, tag = patch index + 1; one 2D
+/// physical group "patch_<tag>" per distinct patch tag, numbered by the tag when
+/// every tag is positive, else 1, 2, ... in increasing tag order; node i+1 =
+/// input point i, placed on the entity of the first patch using it, unused
+/// points on entity 1; triangles (type 2) one block per patch, element tags
+/// 1..M in patch order) or .vtk (legacy VTK 3.0 ASCII unstructured grid,
+/// triangles with cell data `patch_tag`). Except in STL, vertex i = input point
+/// i, in input order, every point written even if no triangle uses it. STL keeps
+/// no vertex identity (each facet repeats its three coordinates) and no patches.
+/// Coordinates are in shortest round-trip form. The file is written to a
 /// temporary beside it and renamed, so it never exists half-written.
-/// Throws IoError (cannot write), InputError (unknown extension, name = path).
+/// Throws IoError (cannot write), InputError (name = path, line 0: unknown
+/// extension, listing the supported ones; a triangle referring to a missing
+/// point; for .ply, .msh and .vtk, triangle_patch not one valid patch index per
+/// triangle).
 void write_mesh(const std::string& path, const Model& model, const MeshResult& result);
 
 /// Writes a picture of the mesh as SVG (800 x 800 viewBox), atomically: an

@@ -5,11 +5,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -150,14 +153,19 @@ TEST_CASE("write_mesh rejects unknown formats and bad triangles", "[io][write]")
   MeshResult r;
   awkward_mesh(m, r);
   const std::string dir = temp_dir();
-  for (const std::string name : {"/mesh.stl", "/mesh", "/.obj"}) {
+  for (const std::string name : {"/mesh.xyz", "/mesh", "/.obj", "/mesh.stl.gz"}) {
     try {
       write_mesh(dir + name, m, r);
       FAIL("no InputError");
     } catch (const InputError& e) {
       CHECK(e.file() == dir + name);
       CHECK(e.line() == 0);
-      CHECK(std::string(e.what()).find("unknown output format") != std::string::npos);
+      const std::string what = e.what();
+      CHECK(what.find("unknown output format") != std::string::npos);
+      for (const char* ext : {".obj", ".off", ".ply", ".stl", ".msh", ".vtk"}) {
+        CAPTURE(ext);
+        CHECK(what.find(ext) != std::string::npos);
+      }
     }
   }
   r.triangles[0][2] = 3;
@@ -277,5 +285,348 @@ TEST_CASE("write_mpc writes the layout of the spec", "[io][write]") {
   m.patches[0].tag = -2;
   write_mpc(dir + "/example.mpc", m);
   CHECK(read_text(dir + "/example.mpc").find("patches 1\n-2 1  1 -1\n") != std::string::npos);
+  remove_dir(dir);
+}
+
+namespace {
+
+// A unit square (bent a little out of plane) split into two patches, tags 5
+// (left half) and 9 (right half); points 1 and 4 are shared, point 6 is in no
+// triangle.
+void two_patch_mesh(Model& m, MeshResult& r) {
+  m.points = {{0, 0, 0},   {0.5, 0, 0.1}, {1, 0, 0},  {1, 1, 0},
+              {0.5, 1, 1.0 / 3}, {0, 1, 0}, {0.25, 0.7, -1e-17}};
+  m.owner = {-1, -1, -1, -1, -1, -1, 0};
+  m.curves = {Curve{{1, 4}}, Curve{{4, 5, 0, 1}}, Curve{{1, 2, 3, 4}}};
+  m.patches = {Patch{5, {Loop{{CurveRef{1, false}, CurveRef{0, false}}}}},
+               Patch{9, {Loop{{CurveRef{2, false}, CurveRef{0, true}}}}}};
+  r.triangles = {{0, 1, 4}, {0, 4, 5}, {1, 2, 3}, {1, 3, 4}};
+  r.triangle_patch = {0, 0, 1, 1};
+}
+
+const int kTags[4] = {5, 5, 9, 9};
+
+// The whitespace-separated words of text.
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> w;
+  std::istringstream in(text);
+  for (std::string s; in >> s;) w.push_back(s);
+  return w;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+long to_long(const std::string& s) {
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  REQUIRE(end != s.c_str());
+  REQUIRE(*end == '\0');
+  return v;
+}
+
+void check_coords(const Point3& p, const std::string& x, const std::string& y,
+                  const std::string& z) {
+  CAPTURE(x, y, z);
+  CHECK(same_bits(std::strtod(x.c_str(), nullptr), p.x));
+  CHECK(same_bits(std::strtod(y.c_str(), nullptr), p.y));
+  CHECK(same_bits(std::strtod(z.c_str(), nullptr), p.z));
+}
+
+}  // namespace
+
+TEST_CASE("write_mesh writes ASCII PLY with a patch tag per face", "[io][write]") {
+  Model m;
+  MeshResult r;
+  two_patch_mesh(m, r);
+  const std::string dir = temp_dir();
+  write_mesh(dir + "/mesh.Ply", m, r);
+  const std::vector<std::string> lines = split_lines(read_text(dir + "/mesh.Ply"));
+  const std::vector<std::string> header = {
+      "ply", "format ascii 1.0", "comment sdmesh", "element vertex 7", "property double x",
+      "property double y", "property double z", "element face 4",
+      "property list uchar int vertex_indices", "property int patch", "end_header"};
+  REQUIRE(lines.size() == header.size() + 7 + 4);
+  CHECK(std::vector<std::string>(lines.begin(), lines.begin() + 11) == header);
+  for (std::size_t i = 0; i < 7; ++i) {
+    const auto w = words(lines[11 + i]);
+    REQUIRE(w.size() == 3);
+    check_coords(m.points[i], w[0], w[1], w[2]);
+  }
+  for (std::size_t t = 0; t < 4; ++t) {
+    const auto w = words(lines[18 + t]);
+    REQUIRE(w.size() == 5);
+    CHECK(to_long(w[0]) == 3);
+    for (int k = 0; k < 3; ++k) CHECK(to_long(w[1 + k]) == r.triangles[t][k]);
+    CHECK(to_long(w[4]) == kTags[t]);
+  }
+  CHECK(list_dir(dir) == std::vector<std::string>{"mesh.Ply"});
+  remove_dir(dir);
+}
+
+TEST_CASE("write_mesh writes ASCII STL with unit facet normals", "[io][write]") {
+  Model m;
+  MeshResult r;
+  two_patch_mesh(m, r);
+  r.triangles.push_back({0, 2, 1});  // facing the other way
+  r.triangles.push_back({0, 0, 3});  // a truly degenerate one: normal 0 0 0
+  r.triangle_patch = {};             // STL does not need patches
+  const std::string dir = temp_dir();
+  write_mesh(dir + "/mesh.stl", m, r);
+  const std::vector<std::string> lines = split_lines(read_text(dir + "/mesh.stl"));
+  REQUIRE(lines.size() == 2 + 7 * r.triangles.size());
+  CHECK(lines.front() == "solid sdmesh");
+  CHECK(lines.back() == "endsolid sdmesh");
+  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+    CAPTURE(t);
+    const std::size_t at = 1 + 7 * t;
+    const auto n = words(lines[at]);
+    REQUIRE(n.size() == 5);
+    CHECK(n[0] == "facet");
+    CHECK(n[1] == "normal");
+    const double nx = std::strtod(n[2].c_str(), nullptr);
+    const double ny = std::strtod(n[3].c_str(), nullptr);
+    const double nz = std::strtod(n[4].c_str(), nullptr);
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    if (t == 5) {
+      CHECK(len == 0);
+    } else {
+      CHECK(std::fabs(len - 1) < 1e-14);
+      // Right-handed with the vertex order.
+      const Point3& a = m.points[r.triangles[t][0]];
+      const Point3& b = m.points[r.triangles[t][1]];
+      const Point3& c = m.points[r.triangles[t][2]];
+      const double u[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
+      const double v[3] = {c.x - a.x, c.y - a.y, c.z - a.z};
+      const double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2],
+                   cz = u[0] * v[1] - u[1] * v[0];
+      CHECK(nx * cx + ny * cy + nz * cz > 0);
+    }
+    CHECK(words(lines[at + 1]) == std::vector<std::string>{"outer", "loop"});
+    for (int k = 0; k < 3; ++k) {
+      const auto w = words(lines[at + 2 + k]);
+      REQUIRE(w.size() == 4);
+      CHECK(w[0] == "vertex");
+      check_coords(m.points[r.triangles[t][k]], w[1], w[2], w[3]);
+    }
+    CHECK(words(lines[at + 5]) == std::vector<std::string>{"endloop"});
+    CHECK(words(lines[at + 6]) == std::vector<std::string>{"endfacet"});
+  }
+  remove_dir(dir);
+}
+
+TEST_CASE("write_mesh writes legacy VTK with patch tags as cell data", "[io][write]") {
+  Model m;
+  MeshResult r;
+  two_patch_mesh(m, r);
+  const std::string dir = temp_dir();
+  write_mesh(dir + "/mesh.VTK", m, r);
+  const std::vector<std::string> lines = split_lines(read_text(dir + "/mesh.VTK"));
+  REQUIRE(lines.size() == 5 + 7 + 1 + 4 + 1 + 4 + 3 + 4);
+  CHECK(lines[0] == "# vtk DataFile Version 3.0");
+  CHECK(lines[1] == "sdmesh");
+  CHECK(lines[2] == "ASCII");
+  CHECK(lines[3] == "DATASET UNSTRUCTURED_GRID");
+  CHECK(lines[4] == "POINTS 7 double");
+  std::size_t at = 5;
+  for (std::size_t i = 0; i < 7; ++i, ++at) {
+    const auto w = words(lines[at]);
+    REQUIRE(w.size() == 3);
+    check_coords(m.points[i], w[0], w[1], w[2]);
+  }
+  CHECK(lines[at++] == "CELLS 4 16");
+  for (std::size_t t = 0; t < 4; ++t, ++at) {
+    const auto w = words(lines[at]);
+    REQUIRE(w.size() == 4);
+    CHECK(to_long(w[0]) == 3);
+    for (int k = 0; k < 3; ++k) CHECK(to_long(w[1 + k]) == r.triangles[t][k]);
+  }
+  CHECK(lines[at++] == "CELL_TYPES 4");
+  for (std::size_t t = 0; t < 4; ++t) CHECK(lines[at++] == "5");
+  CHECK(lines[at++] == "CELL_DATA 4");
+  CHECK(lines[at++] == "SCALARS patch_tag int 1");
+  CHECK(lines[at++] == "LOOKUP_TABLE default");
+  for (std::size_t t = 0; t < 4; ++t) CHECK(to_long(lines[at++]) == kTags[t]);
+  remove_dir(dir);
+}
+
+namespace {
+
+// What a small MSH 4.1 reader makes of a file: sections in order, physical
+// names, surface entities -> physical tag, nodes, element blocks.
+struct Msh {
+  std::vector<std::string> sections;
+  std::map<long, std::string> physical_names;  // 2D physical tag -> name
+  std::map<long, long> surface_physical;        // surface tag -> its physical tag
+  std::map<long, std::array<std::string, 3>> nodes;  // node tag -> coordinates
+  std::map<long, long> node_entity;
+  struct Element {
+    long tag, entity;
+    std::array<long, 3> nodes;
+  };
+  std::vector<Element> elements;
+};
+
+Msh parse_msh(const std::string& text) {
+  Msh msh;
+  std::istringstream in(text);
+  std::string word;
+  auto next = [&]() {
+    REQUIRE(in >> word);
+    return word;
+  };
+  auto number = [&]() { return to_long(next()); };
+  while (in >> word) {
+    REQUIRE(word.size() > 1);
+    REQUIRE(word[0] == '$');
+    const std::string name = word.substr(1);
+    msh.sections.push_back(name);
+    if (name == "MeshFormat") {
+      CHECK(next() == "4.1");
+      CHECK(number() == 0);
+      CHECK(number() == 8);
+    } else if (name == "PhysicalNames") {
+      const long n = number();
+      for (long i = 0; i < n; ++i) {
+        CHECK(number() == 2);
+        const long tag = number();
+        CHECK(msh.physical_names.count(tag) == 0);
+        msh.physical_names[tag] = next();
+      }
+    } else if (name == "Entities") {
+      CHECK(number() == 0);
+      CHECK(number() == 0);
+      const long surfaces = number();
+      CHECK(number() == 0);
+      for (long s = 0; s < surfaces; ++s) {
+        const long tag = number();
+        double box[6];
+        for (double& b : box) b = std::strtod(next().c_str(), nullptr);
+        for (int k = 0; k < 3; ++k) CHECK(box[k] <= box[k + 3]);
+        CHECK(number() == 1);
+        msh.surface_physical[tag] = number();
+        CHECK(number() == 0);  // no bounding curves
+      }
+    } else if (name == "Nodes") {
+      const long blocks = number(), n = number(), min_tag = number(), max_tag = number();
+      CHECK(min_tag == 1);
+      CHECK(max_tag == n);
+      long seen = 0;
+      for (long b = 0; b < blocks; ++b) {
+        CHECK(number() == 2);
+        const long entity = number();
+        CHECK(number() == 0);  // not parametric
+        const long count = number();
+        std::vector<long> tags;
+        for (long i = 0; i < count; ++i) tags.push_back(number());
+        for (long tag : tags) {
+          CHECK(msh.nodes.count(tag) == 0);
+          std::array<std::string, 3> c{next(), next(), next()};
+          msh.nodes[tag] = c;
+          msh.node_entity[tag] = entity;
+        }
+        seen += count;
+      }
+      CHECK(seen == n);
+    } else if (name == "Elements") {
+      const long blocks = number(), n = number(), min_tag = number(), max_tag = number();
+      CHECK(min_tag == 1);
+      CHECK(max_tag == n);
+      for (long b = 0; b < blocks; ++b) {
+        CHECK(number() == 2);
+        const long entity = number();
+        CHECK(number() == 2);  // 3-node triangle
+        const long count = number();
+        for (long i = 0; i < count; ++i) {
+          Msh::Element e{};
+          e.tag = number();
+          e.entity = entity;
+          for (long& v : e.nodes) v = number();
+          msh.elements.push_back(e);
+        }
+      }
+      CHECK(static_cast<long>(msh.elements.size()) == n);
+    } else {
+      FAIL("unexpected section " << name);
+    }
+    CHECK(next() == "$End" + name);
+  }
+  return msh;
+}
+
+}  // namespace
+
+TEST_CASE("write_mesh writes Gmsh MSH 4.1 with a physical group per patch tag", "[io][write]") {
+  Model m;
+  MeshResult r;
+  two_patch_mesh(m, r);
+  const std::string dir = temp_dir();
+  write_mesh(dir + "/mesh.msh", m, r);
+  const Msh msh = parse_msh(read_text(dir + "/mesh.msh"));
+  CHECK(msh.sections == std::vector<std::string>{"MeshFormat", "PhysicalNames", "Entities",
+                                                  "Nodes", "Elements"});
+  CHECK(msh.physical_names == std::map<long, std::string>{{5, "\"patch_5\""}, {9, "\"patch_9\""}});
+  CHECK(msh.surface_physical == std::map<long, long>{{1, 5}, {2, 9}});
+  // Every node tag 1..N once, node i+1 at point i, bit for bit.
+  REQUIRE(msh.nodes.size() == m.n_points());
+  for (std::size_t i = 0; i < m.n_points(); ++i) {
+    const auto it = msh.nodes.find(static_cast<long>(i) + 1);
+    REQUIRE(it != msh.nodes.end());
+    check_coords(m.points[i], it->second[0], it->second[1], it->second[2]);
+  }
+  // Shared points 1 and 4 and unused point 6 are on patch 1's entity.
+  CHECK(msh.node_entity == std::map<long, long>{{1, 1}, {2, 1}, {3, 2}, {4, 2},
+                                                {5, 1}, {6, 1}, {7, 1}});
+  REQUIRE(msh.elements.size() == 4);
+  for (std::size_t t = 0; t < 4; ++t) {
+    const Msh::Element& e = msh.elements[t];
+    CHECK(e.tag == static_cast<long>(t) + 1);
+    CHECK(e.entity == static_cast<long>(r.triangle_patch[t]) + 1);
+    CHECK(msh.physical_names.at(msh.surface_physical.at(e.entity)) ==
+          "\"patch_" + std::to_string(kTags[t]) + "\"");
+    for (int k = 0; k < 3; ++k) CHECK(e.nodes[k] == static_cast<long>(r.triangles[t][k]) + 1);
+  }
+
+  // Non-positive tags get physical numbers 1, 2, ...; triangles out of patch
+  // order are grouped per patch.
+  m.patches[0].tag = 0;
+  m.patches[1].tag = -3;
+  r.triangles = {{1, 2, 3}, {0, 1, 4}, {1, 3, 4}, {0, 4, 5}};
+  r.triangle_patch = {1, 0, 1, 0};
+  write_mesh(dir + "/mesh.MSH", m, r);
+  const Msh msh2 = parse_msh(read_text(dir + "/mesh.MSH"));
+  CHECK(msh2.physical_names == std::map<long, std::string>{{1, "\"patch_-3\""}, {2, "\"patch_0\""}});
+  CHECK(msh2.surface_physical == std::map<long, long>{{1, 2}, {2, 1}});
+  REQUIRE(msh2.elements.size() == 4);
+  const long entities[4] = {1, 1, 2, 2};
+  for (std::size_t e = 0; e < 4; ++e) {
+    CHECK(msh2.elements[e].tag == static_cast<long>(e) + 1);
+    CHECK(msh2.elements[e].entity == entities[e]);
+  }
+  CHECK(msh2.elements[0].nodes == std::array<long, 3>{1, 2, 5});
+  CHECK(msh2.elements[2].nodes == std::array<long, 3>{2, 3, 4});
+  CHECK(msh2.node_entity.at(2) == 1);  // point 1: first used by patch 1's block
+  remove_dir(dir);
+}
+
+TEST_CASE("write_mesh needs a valid patch per triangle for PLY, MSH and VTK", "[io][write]") {
+  Model m;
+  MeshResult r;
+  two_patch_mesh(m, r);
+  const std::string dir = temp_dir();
+  r.triangle_patch[3] = 2;
+  for (const char* name : {"/a.ply", "/a.msh", "/a.vtk"}) {
+    CHECK_THROWS_WITH(write_mesh(dir + name, m, r),
+                      Catch::Contains("triangle 3 refers to patch 2"));
+  }
+  r.triangle_patch.pop_back();
+  CHECK_THROWS_AS(write_mesh(dir + "/a.ply", m, r), InputError);
+  CHECK(list_dir(dir).empty());
+  write_mesh(dir + "/a.stl", m, r);  // STL keeps no patches
+  CHECK(list_dir(dir) == std::vector<std::string>{"a.stl"});
   remove_dir(dir);
 }
