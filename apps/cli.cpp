@@ -53,7 +53,7 @@ class ExitError : public std::runtime_error {
 constexpr const char* kUsageMesh =
     "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json] [--debug-front FILE.obj]\n"
     "      Read INPUT (.mpc, .poly or .msh), mesh every patch, validate the result, then\n"
-    "      write OUTPUT (.obj or .off) and, if asked, a JSON report.\n"
+    "      write OUTPUT (.obj, .off, .ply, .stl, .msh or .vtk) and, if asked, a JSON report.\n"
     "      -o, --output OUTPUT   the mesh file to write (required)\n"
     "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
     "      --report FILE.json    write timings, sizes and validation counts as JSON\n"
@@ -519,8 +519,8 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   const std::string& input = a.positional[0];
   const std::string& output = required_output(a, "mesh");
   const std::string ext = lower_extension(output);
-  if (ext != ".obj" && ext != ".off")
-    usage_error("output '" + output + "' must end in .obj or .off");
+  if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".msh" && ext != ".vtk")
+    usage_error("output '" + output + "' must end in .obj, .off, .ply, .stl, .msh or .vtk");
   const int threads = number_option<int>(a, "threads", 0);
   if (threads < 0) usage_error("option '--threads' must be >= 0, got " + std::to_string(threads));
   const std::string report = a.has("report") ? a.get("report") : std::string();
