@@ -19,13 +19,14 @@ constexpr double kInitialRadius = 0.8;
 
 class PlaneMesher {
  public:
-  PlaneMesher(const PlaneProblem& problem, PlaneStats& stats)
+  PlaneMesher(const PlaneProblem& problem, PlaneStats& stats, const std::atomic<bool>* cancel)
       : pts_(problem.points),
         index_(pts_),
         original_(index_.reorder_to_tree(pts_)),
         front_(pts_, 64 + 4 * static_cast<std::size_t>(std::sqrt(pts_.size()))),
         ever_on_front_(pts_.size(), 0),
-        stats_(stats) {
+        stats_(stats),
+        cancel_(cancel) {
     // Work in the k-d tree's leaf order (queries then read neighbouring memory);
     // original_ maps back, and ties are broken by the original index.
     std::vector<std::uint32_t> renamed(pts_.size());
@@ -60,7 +61,8 @@ class PlaneMesher {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     Segment s;
     while (front_.next(s)) {
-      ++stats_.n_steps;
+      if ((++stats_.n_steps & 255) == 0 && cancel_ && cancel_->load(std::memory_order_relaxed))
+        throw CancelledError();
       step(s.a, s.b);
       if (triangles_.size() > max_triangles)
         throw FrontError(original_[s.a], original_[s.b],
@@ -215,6 +217,7 @@ class PlaneMesher {
   Front front_;
   std::vector<std::uint8_t> ever_on_front_;
   PlaneStats& stats_;
+  const std::atomic<bool>* cancel_;
   double diameter_ = 0, tiny_ = 0;
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
@@ -224,9 +227,10 @@ class PlaneMesher {
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
-                                                     PlaneStats* stats) {
+                                                     PlaneStats* stats,
+                                                     const std::atomic<bool>* cancel) {
   PlaneStats local;
-  PlaneMesher mesher(problem, stats ? *stats : local);
+  PlaneMesher mesher(problem, stats ? *stats : local, cancel);
   return mesher.run();
 }
 

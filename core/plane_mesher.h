@@ -2,6 +2,7 @@
 /// Algorithm 2 of the paper (section 3): the advancing-front constrained Delaunay
 /// triangulation of a plane domain with holes and interior points.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -38,11 +39,18 @@ class FrontError : public std::runtime_error {
   std::vector<std::array<std::uint32_t, 2>> front;  ///< what is left of the front (local)
 };
 
+/// Thrown when the caller's cancel flag is seen raised (polled every 256 front steps).
+class CancelledError : public std::runtime_error {
+ public:
+  CancelledError() : std::runtime_error("cancelled") {}
+};
+
 /// Meshes the domain; returns counter-clockwise triangles in local indices.
 /// Preconditions (checked by the caller): distinct points, loops that neither
 /// cross nor touch, holes inside the outer loop, interior points inside the domain.
 /// Cost O(log n) per triangle for well-spread points.
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
-                                                     PlaneStats* stats = nullptr);
+                                                     PlaneStats* stats = nullptr,
+    const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace sdmesh::detail

@@ -29,7 +29,7 @@ struct FrontSegment {
 
 class SurfaceMesher {
  public:
-  SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats)
+  SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel)
       : pts_(problem.points),
         index_(pts_),
         original_(index_.reorder_to_tree(pts_)),
@@ -39,7 +39,8 @@ class SurfaceMesher {
         front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(pts_.size())))),
         closed_nbr_(kInline * pts_.size()),
         closed_count_(pts_.size(), 0),
-        stats_(stats) {
+        stats_(stats),
+        cancel_(cancel) {
     Vec3 lo = pts_.empty() ? Vec3{} : pts_[0], hi = lo;
     for (const Vec3& p : pts_) {
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
@@ -91,6 +92,8 @@ class SurfaceMesher {
     for (;;) {
       std::uint64_t key;
       if (pop(key)) {
+        if ((stats_.n_steps & 255) == 255 && cancel_ && cancel_->load(std::memory_order_relaxed))
+          throw CancelledError();
         if (++stats_.n_steps > max_steps) {
           const FrontSegment& s = segments_[front_.find(key)];
           throw FrontError(original_[s.a], original_[s.b],
@@ -562,6 +565,7 @@ class SurfaceMesher {
   std::vector<std::uint32_t> closed_count_;
   EdgeMap closed_overflow_;                // closed edges at points with full lists
   SurfaceStats& stats_;
+  const std::atomic<bool>* cancel_;
   std::vector<FrontSegment> segments_;
   std::vector<std::uint32_t> free_;
   std::vector<std::uint64_t> stack_, deferred_;
@@ -582,9 +586,10 @@ class SurfaceMesher {
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
-                                                       SurfaceStats* stats) {
+                                                       SurfaceStats* stats,
+                                                       const std::atomic<bool>* cancel) {
   SurfaceStats local;
-  SurfaceMesher mesher(problem, stats ? *stats : local);
+  SurfaceMesher mesher(problem, stats ? *stats : local, cancel);
   return mesher.run();
 }
 

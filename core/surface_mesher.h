@@ -2,6 +2,7 @@
 /// Algorithm 3 of the paper (section 5): the semi-Delaunay advancing front on
 /// points scattered on a surface, one patch at a time.
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct SurfaceStats {
 /// cannot close. The work is bounded: R grows to at most the patch's diameter, and
 /// deferred segments are retried only while a pass makes progress or R can grow.
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
-                                                       SurfaceStats* stats = nullptr);
+                                                       SurfaceStats* stats = nullptr,
+    const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace sdmesh::detail

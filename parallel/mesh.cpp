@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <memory>
+#include <mutex>
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -41,13 +42,13 @@ MeshError front_error(std::size_t p, const detail::FrontError& e, const std::vec
 }
 
 // Algorithm 3 on one patch of a surface model.
-void mesh_surface_patch(const Model& model, std::size_t p, PatchSlot& slot) {
+void mesh_surface_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
   const auto t0 = std::chrono::steady_clock::now();
   detail::SurfacePatch patch = detail::make_surface_patch(model, p);
   slot.report.n_points = patch.global.size();
   std::vector<std::array<std::uint32_t, 3>> local;
   try {
-    local = detail::mesh_surface(patch.problem);
+    local = detail::mesh_surface(patch.problem, nullptr, options.cancel);
   } catch (const detail::FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, A.z);
@@ -68,13 +69,13 @@ void mesh_surface_patch(const Model& model, std::size_t p, PatchSlot& slot) {
 }
 
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
-  if (!is_plane(model)) return mesh_surface_patch(model, p, slot);
+  if (!is_plane(model)) return mesh_surface_patch(model, p, options, slot);
   const auto t0 = std::chrono::steady_clock::now();
   detail::PlanePatch patch = detail::make_plane_patch(model, p);
   slot.report.n_points = patch.global.size();
   std::vector<std::array<std::uint32_t, 3>> local;
   try {
-    local = detail::mesh_plane(patch.problem);
+    local = detail::mesh_plane(patch.problem, nullptr, options.cancel);
   } catch (const detail::FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, 0.0);
@@ -98,10 +99,32 @@ MeshResult mesh(const Model& model, const Options& options) {
   check_model(model);
   if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
   std::vector<PatchSlot> slots(model.patches.size());
+  auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
+  // Progress: the share of the model's points in finished patches, one call at a time.
+  std::vector<std::size_t> patch_points(model.patches.size(), 0);
+  std::size_t n_owned = 0;
+  for (int o : model.owner)
+    if (o >= 0 && static_cast<std::size_t>(o) < patch_points.size()) ++patch_points[o], ++n_owned;
+  std::mutex progress_mutex;
+  std::size_t done = 0, points_done = 0;
+  auto report_progress = [&](std::size_t p) {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    points_done += patch_points[p];
+    Progress pr;
+    pr.patches_done = done;
+    pr.n_patches = slots.size();
+    pr.fraction = n_owned ? static_cast<double>(points_done) / n_owned
+                          : static_cast<double>(done) / slots.size();
+    options.progress(pr);
+  };
   auto run_all = [&] {
     tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t p) {
       try {
+        if (cancelled()) return;
         mesh_patch(model, p, options, slots[p]);
+        report_progress(p);
       } catch (...) {
         // Never let an exception escape a task: it becomes the patch's result.
         slots[p].error = std::current_exception();
@@ -124,6 +147,7 @@ MeshResult mesh(const Model& model, const Options& options) {
   }
 
   MeshResult result;
+  if (cancelled()) throw Cancelled();
   for (std::size_t p = 0; p < slots.size(); ++p) {
     if (slots[p].error) std::rethrow_exception(slots[p].error);  // first failing patch
   }

@@ -68,4 +68,10 @@ class MeshError : public Error {
   std::vector<std::array<std::uint32_t, 2>> front_;
 };
 
+/// mesh() stopped because the caller raised Options::cancel.
+class Cancelled : public Error {
+ public:
+  Cancelled() : Error("meshing cancelled") {}
+};
+
 }  // namespace sdmesh

@@ -1,6 +1,8 @@
 #pragma once
 /// Meshing a model: the entry point for host applications.
 #include <array>
+#include <atomic>
+#include <functional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,10 +11,23 @@
 
 namespace sdmesh {
 
+/// Where a mesh() call stands, passed to Options::progress.
+struct Progress {
+  double fraction = 0;            ///< share of the model's points in finished patches, 0..1
+  std::size_t patches_done = 0;
+  std::size_t n_patches = 0;
+};
+
 /// Options of mesh(); every field documents its default.
 struct Options {
-  int threads = 0;                ///< worker threads; 0 = all cores
-  bool validate = true;           ///< run validate() on the result and fill the report
+  int threads = 0;                ///< worker threads; 0 = all cores (a task_arena of this many)
+  bool validate = true;           ///< fill each PatchReport's angle and Delaunay figures (plane)
+  /// Called after each patch finishes, from a worker thread, one call at a time
+  /// (serialized by mesh()); empty = no calls. It must not throw.
+  std::function<void(const Progress&)> progress;
+  /// When set to true (from any thread), mesh() stops within a few hundred front
+  /// steps and throws Cancelled; nullptr = never. The flag must outlive the call.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 /// What happened to one patch.
@@ -33,9 +48,11 @@ struct MeshResult {
   std::vector<PatchReport> patches;
 };
 
-/// Meshes every patch of the model (check_model() is called first).
+/// Meshes every patch of the model (check_model() is called first). Safe to call
+/// from several host threads at once (no shared mutable state).
 /// Throws InputError for invalid geometry (self-intersecting loops, a hole outside
-/// its outer loop, duplicate points), MeshError when a patch cannot be finished.
+/// its outer loop, duplicate points), MeshError when a patch cannot be finished,
+/// Cancelled when Options::cancel was raised.
 MeshResult mesh(const Model& model, const Options& options = {});
 
 }  // namespace sdmesh

@@ -2,4 +2,5 @@ target_sources(sdmesh_tests PRIVATE
   predicates_test.cpp
   plane_mesher_test.cpp
   surface_mesher_test.cpp
+  mesh_api_test.cpp
 )
