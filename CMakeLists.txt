@@ -21,6 +21,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
+find_package(OpenMesh REQUIRED)
 
 add_library(sdmesh)
 add_library(sdmesh::sdmesh ALIAS sdmesh)
@@ -32,6 +33,8 @@ target_include_directories(sdmesh
   PRIVATE
     ${PROJECT_SOURCE_DIR})
 target_link_libraries(sdmesh PRIVATE nanoflann::nanoflann TBB::tbb Eigen3::Eigen)
+# include/sdmesh/openmesh.h exposes the OpenMesh mesh type, so consumers need it too.
+target_link_libraries(sdmesh PUBLIC OpenMeshCore)
 set_target_properties(sdmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Warnings for every target we own.

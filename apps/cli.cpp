@@ -8,16 +8,22 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <new>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 #include <sdmesh/error.h>
 #include <sdmesh/generate.h>
@@ -101,6 +107,24 @@ constexpr const char* kUsageDemo =
     "      its mesh as DIR/NAME.obj (DIR defaults to out), and print a table.\n"
     "      Exits 0 only if every mesh passes validation.\n";
 
+constexpr const char* kUsageBatch =
+    "  sdmesh batch LIST -o DIR [--threads N] [--keep-going] [--format EXT]\n"
+    "      Mesh every input named in LIST (one path a line; blank lines and lines\n"
+    "      starting with # are skipped; relative paths are relative to LIST's folder),\n"
+    "      up to 2 at once, validate each and write it to DIR/STEM.EXT, then print a\n"
+    "      table in LIST's order: input, points, triangles, seconds, status.\n"
+    "      DIR must exist. Two inputs with the same stem are refused (exit 2) before\n"
+    "      anything is meshed. Meshes that succeeded stay written.\n"
+    "      -o, --output DIR      the folder to write into (required, must exist)\n"
+    "      --threads N           worker threads in all, shared by the inputs meshed\n"
+    "                            at once, N >= 0 (0 = all cores; default 0)\n"
+    "      --format EXT          obj, off, ply, stl, msh or vtk (default obj)\n"
+    "      --keep-going          mesh every input even after one fails; exit with the\n"
+    "                            most severe failure (1 over 3 over 2). Without it, no\n"
+    "                            new input starts after a failure and the exit code is\n"
+    "                            that of the first failed input in LIST's order\n"
+    "      On a terminal, stderr gets one progress line per finished input.\n";
+
 constexpr const char* kUsageTail =
     "Formats:\n"
     "  input   .mpc  MPC 1 multipatch point cloud (docs/formats.md)\n"
@@ -126,6 +150,7 @@ void print_help(std::ostream& out, const std::string& command) {
   if (command.empty() || command == "check") out << kUsageCheck;
   if (command.empty() || command == "generate") out << kUsageGenerate;
   if (command.empty() || command == "demo") out << kUsageDemo;
+  if (command.empty() || command == "batch") out << kUsageBatch;
   if (command.empty())
     out << "  sdmesh help [COMMAND], sdmesh COMMAND --help, sdmesh --help\n"
         << "      Print this text (or the part for COMMAND).\n"
@@ -875,6 +900,246 @@ int cmd_demo(const std::vector<std::string>& args, std::ostream& out, std::ostre
 }
 
 // ---------------------------------------------------------------------------
+// sdmesh batch
+
+/// One input of a batch and what became of it.
+struct BatchItem {
+  std::string entry;   ///< the path as written in LIST
+  std::string input;   ///< resolved against LIST's folder
+  std::string output;  ///< DIR/<stem>.<EXT>
+  long line = 0;       ///< line in LIST
+  bool started = false, done = false;
+  int code = kExitOk;
+  std::string message;  ///< full message when code != 0
+  std::size_t points = 0, triangles = 0;
+  double seconds = 0;
+};
+
+/// Reads, meshes, validates and writes one input; never throws.
+void run_batch_item(BatchItem& item, int threads) {
+  const Clock::time_point start = Clock::now();
+  try {
+    Model model;
+    try {
+      model = read_model(item.input);
+    } catch (const IoError& e) {
+      throw ExitError(kExitBadInput, e.what());
+    }
+    item.points = model.n_points();
+    Options options;
+    options.threads = threads;
+    options.validate = false;  // validate() below checks everything once
+    MeshResult result;
+    try {
+      result = mesh_checked(model, options);
+    } catch (const MeshError& e) {
+      throw ExitError(kExitMeshFailed, std::string("meshing failed: ") + e.what());
+    }
+    item.triangles = result.triangles.size();
+    const ValidationReport v = validate(model, result);
+    if (!v.ok()) throw ExitError(kExitMeshFailed, "validation failed: " + validation_summary(v));
+    try {
+      write_mesh(item.output, model, result);
+    } catch (const InputError& e) {
+      throw ExitError(kExitFailure, e.what());  // cannot happen for a validated mesh
+    }
+  } catch (const ExitError& e) {
+    item.code = e.code();
+    item.message = e.what();
+  } catch (const InputError& e) {
+    item.code = kExitBadInput;
+    item.message = e.what();
+  } catch (const MeshError& e) {
+    item.code = kExitMeshFailed;
+    item.message = std::string("meshing failed: ") + e.what();
+  } catch (const std::bad_alloc&) {
+    item.code = kExitFailure;
+    item.message = "out of memory";
+  } catch (const std::exception& e) {
+    item.code = kExitFailure;  // IoError here: writing failed
+    item.message = e.what();
+  } catch (...) {
+    item.code = kExitFailure;
+    item.message = "unknown failure";
+  }
+  item.seconds = seconds_since(start);
+}
+
+/// Leading and trailing blanks (and a CR) removed.
+std::string trimmed(const std::string& s) {
+  const char* blanks = " \t\r\n\f\v";
+  const std::size_t first = s.find_first_not_of(blanks);
+  if (first == std::string::npos) return std::string();
+  return s.substr(first, s.find_last_not_of(blanks) - first + 1);
+}
+
+/// The items of LIST, each with its output in dir; throws exit 2 for a missing,
+/// unreadable or empty list, an unsupported extension or a repeated stem.
+std::vector<BatchItem> read_batch_list(const std::string& list, const std::string& dir, const std::string& ext) {
+  std::string text;
+  std::error_code ec;
+  if (fs::is_directory(list, ec)) throw ExitError(kExitBadInput, list + ": is a folder, not a list of inputs");
+  {
+    std::ifstream in(list, std::ios::binary);
+    if (!in) throw ExitError(kExitBadInput, list + ": cannot open the list of inputs");
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw ExitError(kExitBadInput, list + ": cannot read the list of inputs");
+    text = ss.str();
+  }
+  const fs::path folder = fs::path(list).parent_path();
+  std::vector<BatchItem> items;
+  std::map<std::string, long> stems;  // stem -> line
+  std::istringstream lines(text);
+  long number = 0;
+  for (std::string raw; std::getline(lines, raw);) {
+    ++number;
+    const std::string entry = trimmed(raw);
+    if (entry.empty() || entry[0] == '#') continue;
+    const std::string where = list + ": line " + std::to_string(number) + ": ";
+    const std::string in_ext = lower_extension(entry);
+    if (in_ext != ".mpc" && in_ext != ".poly" && in_ext != ".msh")
+      throw ExitError(kExitBadInput, where + "'" + entry + "' must end in .mpc, .poly or .msh");
+    const fs::path path(entry);
+    BatchItem item;
+    item.entry = entry;
+    item.line = number;
+    item.input = (path.is_absolute() ? path : folder / path).lexically_normal().string();
+    const std::string stem = path.stem().string();
+    const auto [it, inserted] = stems.emplace(stem, number);
+    if (!inserted)
+      throw ExitError(kExitBadInput, where + "'" + entry + "' has the same name '" + stem + "' as line " +
+                                         std::to_string(it->second) + ": both would be written to " +
+                                         (fs::path(dir) / (stem + ext)).string());
+    item.output = (fs::path(dir) / (stem + ext)).string();
+    if (fs::path(item.output).lexically_normal() == fs::path(item.input))
+      throw ExitError(kExitBadInput, where + "the output '" + item.output + "' would overwrite the input");
+    items.push_back(std::move(item));
+  }
+  if (items.empty()) throw ExitError(kExitBadInput, list + ": the list names no inputs");
+  return items;
+}
+
+bool contains_text(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+/// The first line of text.
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& err) {
+  // --keep-going is a flag; parse_args only knows options with values.
+  bool keep_going = false;
+  for (auto it = args.begin(); it != args.end() && *it != "--";) {
+    if (*it == "--keep-going") {
+      keep_going = true;
+      it = args.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  const ParsedArgs a = parse_args(args, {{"output", "-o"}, {"threads", ""}, {"format", ""}}, "batch");
+  if (a.help) {
+    print_help(out, "batch");
+    return kExitOk;
+  }
+  if (a.positional.size() != 1)
+    usage_error(a.positional.empty() ? "'batch' needs a list of inputs: sdmesh batch LIST -o DIR"
+                                     : "'batch' takes one list of inputs");
+  const std::string& list = a.positional[0];
+  if (!a.has("output") || a.get("output").empty()) usage_error("'batch' needs an output folder: -o DIR");
+  const std::string& dir = a.get("output");
+  std::string format = a.has("format") ? a.get("format") : std::string("obj");
+  if (!format.empty() && format[0] == '.') format.erase(0, 1);
+  const std::string ext = lower_extension("x." + format);
+  if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".msh" && ext != ".vtk")
+    usage_error("option '--format' must be obj, off, ply, stl, msh or vtk, got '" + format + "'");
+  const int threads = number_option<int>(a, "threads", 0);
+  if (threads < 0) usage_error("option '--threads' must be >= 0, got " + std::to_string(threads));
+
+  std::vector<BatchItem> items = read_batch_list(list, dir, ext);
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw IoError(dir, "cannot write: output folder does not exist");
+
+  // Up to 2 inputs at once, sharing the threads.
+  const int total = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = static_cast<int>(std::min<std::size_t>({2, items.size(), static_cast<std::size_t>(total)}));
+  const int per_job = std::max(1, total / jobs);
+  const bool progress = ::isatty(2) != 0;
+
+  std::mutex mutex;
+  std::size_t next = 0, finished = 0;
+  bool stop = false;
+  const auto worker = [&] {
+    for (;;) {
+      BatchItem* item = nullptr;
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (stop || next >= items.size()) return;
+        item = &items[next++];
+        item->started = true;
+      }
+      run_batch_item(*item, per_job);
+      const std::lock_guard<std::mutex> lock(mutex);
+      item->done = true;
+      ++finished;
+      if (item->code != kExitOk && !keep_going) stop = true;
+      if (progress) {
+        err << "[" << finished << "/" << items.size() << "] " << fs::path(item->entry).filename().string() << " "
+            << (item->code == kExitOk ? std::string("ok") : "FAIL (exit " + std::to_string(item->code) + ")")
+            << std::endl;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // no thread to spare: the calling thread does the work alone
+    }
+  }
+  worker();
+  for (std::thread& t : pool) t.join();
+
+  // The summary, in input order.
+  std::size_t width = 5;
+  for (const BatchItem& item : items) width = std::max(width, item.entry.size());
+  const auto row = [&out, width](const std::string& name, const std::string& points, const std::string& triangles,
+                                 const std::string& seconds, const std::string& status) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %10s %10s %9s  ", points.c_str(), triangles.c_str(), seconds.c_str());
+    out << name << std::string(width - name.size(), ' ') << buf << status << "\n";
+  };
+  row("input", "points", "triangles", "seconds", "status");
+  std::size_t n_ok = 0;
+  int first_code = kExitOk, worst_code = kExitOk;
+  const auto severity = [](int code) { return code == kExitFailure ? 3 : code == kExitMeshFailed ? 2 : 1; };
+  for (const BatchItem& item : items) {
+    if (!item.done) {
+      row(item.entry, "-", "-", "-", "not started");
+      continue;
+    }
+    const std::string points = item.code == kExitOk || item.points ? std::to_string(item.points) : "-";
+    const std::string triangles = item.code == kExitOk || item.triangles ? std::to_string(item.triangles) : "-";
+    row(item.entry, points, triangles, fixed(item.seconds, 3),
+        item.code == kExitOk ? std::string("ok")
+                             : "error " + std::to_string(item.code) + ": " + first_line(item.message));
+    if (item.code == kExitOk) {
+      ++n_ok;
+    } else {
+      if (first_code == kExitOk) first_code = item.code;
+      if (worst_code == kExitOk || severity(item.code) > severity(worst_code)) worst_code = item.code;
+    }
+  }
+  out << n_ok << " of " << items.size() << " inputs ok, meshes in " << dir << "\n";
+  out.flush();
+  for (const BatchItem& item : items)
+    if (item.done && item.code != kExitOk)
+      err << "sdmesh: error: " << (contains_text(item.message, item.input) ? std::string() : item.entry + ": ")
+          << item.message << "\n";
+  return keep_going ? worst_code : first_code;
+}
+
+// ---------------------------------------------------------------------------
 // Dispatch
 
 int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -883,7 +1148,8 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   if (command == "--help" || command == "-h" || command == "help") {
     const std::string topic = rest.empty() ? std::string() : rest[0];
-    if (!topic.empty() && topic != "mesh" && topic != "check" && topic != "generate" && topic != "demo")
+    if (!topic.empty() && topic != "mesh" && topic != "check" && topic != "generate" && topic != "demo" &&
+        topic != "batch")
       usage_error("no help for unknown command '" + topic + "'");
     print_help(out, topic);
     return kExitOk;
@@ -896,6 +1162,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "check") return cmd_check(rest, out, err);
   if (command == "generate") return cmd_generate(rest, out);
   if (command == "demo") return cmd_demo(rest, out, err);
+  if (command == "batch") return cmd_batch(rest, out, err);
   usage_error("unknown command '" + command + "' (see: sdmesh --help)");
 }
 

@@ -1,3 +1,4 @@
 target_sources(sdmesh PRIVATE
   mesh.cpp
+  stitch.cpp
 )

@@ -539,3 +539,147 @@ TEST_CASE("cli: a cloud with no surface exits 3, names the patch, and --debug-fr
   CHECK(count_lines_starting(front, "v ") == 1040);
   CHECK(count_lines_starting(front, "l ") > 0);
 }
+
+namespace {
+
+/// The lines of a batch summary (stdout) that start with an input's name.
+std::vector<std::string> summary_rows(const std::string& out, const std::vector<std::string>& names) {
+  std::vector<std::string> rows;
+  for (const std::string& line : lines_of(out))
+    for (const std::string& name : names)
+      if (starts_with(line, name + " ")) rows.push_back(line);
+  return rows;
+}
+
+/// Generates a.mpc, t.mpc (torus) and c.mpc into box, and an empty folder out/.
+void make_batch_inputs(const Sandbox& box) {
+  REQUIRE(box.run("generate plane-holes --rho 0.05 --seed 1 -o a.mpc").code == 0);
+  REQUIRE(box.run("generate torus --rho 0.5 -o t.mpc").code == 0);
+  REQUIRE(box.run("generate plane-holes --rho 0.04 --seed 2 -o c.mpc").code == 0);
+  write_text(box.at("bad.mpc"), "mpx 1\npoints 1\n0 0 0 -1\ncurves 0\npatches 0\n");
+  fs::create_directories(box.at("out"));
+}
+
+std::set<std::string> names_in(const fs::path& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("cli: batch meshes every input of a list and prints them in list order", "[cli][batch]") {
+  const Sandbox box;
+  make_batch_inputs(box);
+  fs::create_directories(box.at("lists"));
+  // Paths are relative to the list's folder; comments and blank lines are skipped.
+  write_text(box.at("lists/in.txt"), "# three inputs\n../t.mpc\n\n  ../a.mpc  \n../c.mpc\r\n");
+  const RunResult r = box.run("batch lists/in.txt -o out --threads 2");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 0);
+  REQUIRE(r.err.empty());  // no progress lines: stderr is no terminal
+  const std::vector<std::string> rows = summary_rows(r.out, {"../a.mpc", "../t.mpc", "../c.mpc"});
+  REQUIRE(rows.size() == 3);
+  CHECK(starts_with(rows[0], "../t.mpc "));
+  CHECK(starts_with(rows[1], "../a.mpc "));
+  CHECK(starts_with(rows[2], "../c.mpc "));
+  for (const std::string& row : rows) CHECK(contains(row, " ok"));
+  CHECK(contains(r.out, "input"));
+  CHECK(contains(r.out, "status"));
+  REQUIRE(names_in(box.at("out")) == std::set<std::string>{"a.obj", "t.obj", "c.obj"});
+  const std::size_t n_points = mpc_point_count(read_text(box.at("a.mpc")));
+  CHECK(count_lines_starting(read_text(box.at("out/a.obj")), "v ") == n_points);
+  CHECK(contains(rows[1], " " + std::to_string(n_points) + " "));
+  // The same as mesh writes.
+  REQUIRE(box.run("mesh t.mpc -o t.obj").code == 0);
+  CHECK(read_text(box.at("t.obj")) == read_text(box.at("out/t.obj")));
+
+  const RunResult off = box.run("batch lists/in.txt -o out --format off");
+  REQUIRE(off.code == 0);
+  CHECK(fs::is_regular_file(box.at("out/c.off")));
+}
+
+TEST_CASE("cli: batch stops after a failure unless --keep-going", "[cli][batch]") {
+  const Sandbox box;
+  make_batch_inputs(box);
+  write_text(box.at("in.txt"), "a.mpc\nbad.mpc\nc.mpc\n");
+
+  // One input at a time: a.mpc is written, bad.mpc fails, c.mpc never starts.
+  RunResult r = box.run("batch in.txt -o out --threads 1");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 2);
+  CHECK(contains(r.err, "bad.mpc: line 1"));
+  std::vector<std::string> rows = summary_rows(r.out, {"a.mpc", "bad.mpc", "c.mpc"});
+  REQUIRE(rows.size() == 3);
+  CHECK(contains(rows[0], " ok"));
+  CHECK(contains(rows[1], "error 2: "));
+  CHECK(contains(rows[2], "not started"));
+  REQUIRE(names_in(box.at("out")) == std::set<std::string>{"a.obj"});
+  fs::remove(box.at("out/a.obj"));
+
+  // Two at once: whatever ran is whole, nothing is written for bad.mpc.
+  r = box.run("batch in.txt -o out");
+  REQUIRE(r.code == 2);
+  for (const std::string& name : names_in(box.at("out"))) {
+    CAPTURE(name);
+    CHECK((name == "a.obj" || name == "c.obj"));
+    CHECK(count_lines_starting(read_text(box.at("out") / name), "f ") > 0);
+  }
+
+  r = box.run("batch in.txt -o out --keep-going");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 2);
+  rows = summary_rows(r.out, {"a.mpc", "bad.mpc", "c.mpc"});
+  REQUIRE(rows.size() == 3);
+  CHECK(contains(rows[0], " ok"));
+  CHECK(contains(rows[1], "error 2: "));
+  CHECK(contains(rows[1], "bad.mpc"));
+  CHECK(contains(rows[2], " ok"));
+  REQUIRE(names_in(box.at("out")) == std::set<std::string>{"a.obj", "c.obj"});
+}
+
+TEST_CASE("cli: batch refuses bad lists before meshing anything", "[cli][batch]") {
+  const Sandbox box;
+  make_batch_inputs(box);
+  fs::create_directories(box.at("sub"));
+  REQUIRE(box.run("generate hex-lattice --n 3 -o sub/a.mpc").code == 0);
+  write_text(box.at("dup.txt"), "c.mpc\na.mpc\nsub/a.mpc\n");
+  write_text(box.at("ext.txt"), "a.mpc\n# fine\nnotes.txt\n");
+  write_text(box.at("empty.txt"), "# nothing\n\n");
+
+  RunResult r = box.run("batch missing.txt -o out");
+  require_bad_input(r);
+  CHECK(contains(r.err, "missing.txt"));
+
+  r = box.run("batch dup.txt -o out");
+  require_bad_input(r);
+  CHECK(contains(r.err, "dup.txt: line 3"));
+  CHECK(r.out.empty());
+
+  r = box.run("batch ext.txt -o out");
+  require_bad_input(r);
+  CHECK(contains(r.err, "ext.txt: line 3"));
+
+  r = box.run("batch empty.txt -o out");
+  require_bad_input(r);
+  CHECK(contains(r.err, "empty.txt"));
+
+  for (const char* args : {"batch", "batch dup.txt", "batch a.txt b.txt -o out", "batch ext.txt -o out --format txt",
+                           "batch ext.txt -o out --threads -2", "batch ext.txt -o out --bogus 1"})
+    require_bad_input(box.run(args));
+  REQUIRE(names_in(box.at("out")).empty());
+
+  // A missing output folder is a failure to write (exit 1), and is not created.
+  write_text(box.at("ok.txt"), "a.mpc\n");
+  r = box.run("batch ok.txt -o nowhere");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 1);
+  CHECK(contains(r.err, "nowhere"));
+  CHECK(!fs::exists(box.at("nowhere")));
+
+  const RunResult h = box.run("batch --help");
+  REQUIRE(h.code == 0);
+  CHECK(contains(h.out, "sdmesh batch LIST -o DIR"));
+  CHECK(contains(box.run("--help").out, "--keep-going"));
+  CHECK(box.run("help batch").code == 0);
+}

@@ -1,0 +1,36 @@
+#pragma once
+/// Stitching the per-patch triangles of mesh() into one OpenMesh half-edge mesh.
+/// This is the one header that names the OpenMesh mesh type.
+#include <cstdint>
+#include <vector>
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <sdmesh/mesh.h>
+#include <sdmesh/model.h>
+
+namespace sdmesh {
+
+/// The half-edge triangle mesh sdmesh stitches into (OpenMesh default traits).
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
+
+/// What stitch() changed.
+struct StitchReport {
+  std::vector<std::uint32_t> flipped_patches;  ///< patches whose triangles were reversed, ascending
+};
+
+/// Makes the orientation consistent across seams (edges shared by two patches),
+/// then builds the half-edge mesh: vertex i is model point i (every point, in order),
+/// faces are result.triangles in order. Per connected component of the patch graph
+/// the orientation flipping fewer triangles is chosen (tie: the lowest-indexed patch
+/// keeps its orientation); flipped patches have their triangles reversed in `result`.
+/// The mesh carries a face property "patch_tag" (int, the patch's tag), a vertex
+/// property "curve_point" (bool, owner == -1) and face normals; fetch a property with
+/// mesh.get_property_handle(handle, "patch_tag").
+/// Throws InputError when the patches cannot be oriented consistently (Moebius-like)
+/// or result does not fit the model, MeshError when OpenMesh refuses a face (complex
+/// edge, non-manifold vertex, repeated vertex); no face is dropped silently.
+/// O(T + P + N) expected time (hashing the edges); not thread safe on one `result`.
+TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report = nullptr);
+
+}  // namespace sdmesh

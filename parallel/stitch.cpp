@@ -1,0 +1,215 @@
+// GCC 12 warns that OpenMesh's default-constructed VectorT (left uninitialised on
+// purpose, PropertyT::push_back) may be used uninitialised; it is overwritten at once.
+// The pragma must precede every include: the warning is reported inside <vector>.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <sdmesh/openmesh.h>
+
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include <sdmesh/error.h>
+
+namespace sdmesh {
+namespace {
+
+// A seam constraint: patches p and q meet across edge lo-hi; `same` when both
+// run the edge in the same direction, so exactly one of them must be flipped.
+struct Seam {
+  std::uint32_t p, q, lo, hi;
+  bool same;
+};
+
+void check_result(const Model& model, const MeshResult& result) {
+  if (result.triangle_patch.size() != result.triangles.size())
+    throw InputError(model.source.file, 0,
+                     "mesh result has " + std::to_string(result.triangles.size()) +
+                         " triangles but " + std::to_string(result.triangle_patch.size()) +
+                         " triangle patches");
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    if (result.triangle_patch[t] >= model.patches.size())
+      throw InputError(model.source.file, 0,
+                       "triangle " + std::to_string(t) + " names patch " +
+                           std::to_string(result.triangle_patch[t]) + " of " +
+                           std::to_string(model.patches.size()));
+    for (auto v : result.triangles[t]) {
+      if (v >= model.n_points())
+        throw InputError(model.source.file, 0,
+                         "triangle " + std::to_string(t) + " names point " + std::to_string(v) +
+                             " of " + std::to_string(model.n_points()));
+    }
+  }
+}
+
+// Every seam use, from hashing the undirected edges: each later use of an edge by
+// another patch is tied to the edge's first use. O(T) expected.
+std::vector<Seam> find_seams(const MeshResult& result) {
+  struct FirstUse {
+    std::uint32_t patch;
+    bool forward;  // runs lo -> hi
+  };
+  std::unordered_map<std::uint64_t, FirstUse> first;
+  first.reserve(result.triangles.size() * 2);
+  std::vector<Seam> seams;
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    const auto& tri = result.triangles[t];
+    const std::uint32_t patch = result.triangle_patch[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+      const std::uint64_t key = (std::uint64_t{lo} << 32) | hi;
+      const auto [it, inserted] = first.try_emplace(key, FirstUse{patch, a < b});
+      if (inserted || it->second.patch == patch) continue;
+      seams.push_back({it->second.patch, patch, lo, hi, it->second.forward == (a < b)});
+    }
+  }
+  return seams;
+}
+
+// Both directions of every seam as adjacency in CSR form, sorted by (patch,
+// neighbour, discovery order) with two stable counting sorts: O(S + P).
+struct Adjacency {
+  std::vector<std::size_t> start;  // per patch, into `to`
+  std::vector<Seam> to;            // to[i].p = this patch, to[i].q = neighbour
+};
+
+Adjacency build_adjacency(const std::vector<Seam>& seams, std::size_t n_patches) {
+  std::vector<Seam> both;
+  both.reserve(seams.size() * 2);
+  for (const auto& s : seams) {
+    both.push_back(s);
+    both.push_back({s.q, s.p, s.lo, s.hi, s.same});
+  }
+  auto counting_sort = [n_patches](const std::vector<Seam>& in, bool by_p,
+                                   std::vector<std::size_t>* start_out) {
+    std::vector<std::size_t> start(n_patches + 1, 0);
+    for (const auto& s : in) ++start[(by_p ? s.p : s.q) + 1];
+    for (std::size_t i = 0; i < n_patches; ++i) start[i + 1] += start[i];
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    std::vector<Seam> out(in.size());
+    for (const auto& s : in) out[next[by_p ? s.p : s.q]++] = s;
+    if (start_out) *start_out = std::move(start);
+    return out;
+  };
+  Adjacency adj;
+  adj.to = counting_sort(counting_sort(both, false, nullptr), true, &adj.start);
+  return adj;
+}
+
+// Chooses the flipped patches: BFS over the patch graph (patches and neighbours in
+// index order), two colours per component, the colour with fewer triangles flipped.
+std::vector<char> orient(const Model& model, const MeshResult& result) {
+  const std::size_t n_patches = model.patches.size();
+  const Adjacency adj = build_adjacency(find_seams(result), n_patches);
+  std::vector<std::size_t> n_tris(n_patches, 0);
+  for (auto p : result.triangle_patch) ++n_tris[p];
+
+  std::vector<signed char> colour(n_patches, -1);
+  std::vector<char> flip(n_patches, 0);
+  std::vector<std::uint32_t> component;
+  for (std::uint32_t root = 0; root < n_patches; ++root) {
+    if (colour[root] >= 0) continue;
+    component.assign(1, root);
+    colour[root] = 0;
+    std::size_t count[2] = {n_tris[root], 0};
+    // Invariant: component[0, head) have had every seam checked against colour.
+    for (std::size_t head = 0; head < component.size(); ++head) {
+      const std::uint32_t p = component[head];
+      for (std::size_t i = adj.start[p]; i < adj.start[p + 1]; ++i) {
+        const Seam& s = adj.to[i];
+        const signed char want = static_cast<signed char>(colour[p] ^ (s.same ? 1 : 0));
+        if (colour[s.q] < 0) {
+          colour[s.q] = want;
+          count[want] += n_tris[s.q];
+          component.push_back(s.q);
+        } else if (colour[s.q] != want) {
+          throw InputError(model.source.file, 0,
+                           "the patches cannot be oriented consistently (a Moebius-like patch "
+                           "graph): patches " +
+                               std::to_string(p) + " and " + std::to_string(s.q) +
+                               " across seam " + std::to_string(s.lo) + "-" +
+                               std::to_string(s.hi));
+        }
+      }
+    }
+    // Flip the colour with fewer triangles; on a tie the root's colour (0) stays.
+    const signed char flipped = count[0] < count[1] ? 0 : 1;
+    for (auto p : component) flip[p] = colour[p] == flipped;
+  }
+  return flip;
+}
+
+// Why OpenMesh would refuse face (a b c), checked before add_face so that the
+// library's own error stream stays silent; empty when the face fits.
+std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle, 3>& v) {
+  if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) return "a vertex is repeated";
+  for (int k = 0; k < 3; ++k) {
+    if (!mesh.is_boundary(v[k]))
+      return "vertex " + std::to_string(v[k].idx()) +
+             " is already surrounded by faces (non-manifold vertex)";
+    const auto h = mesh.find_halfedge(v[k], v[(k + 1) % 3]);
+    if (h.is_valid() && !mesh.is_boundary(h))
+      return "edge " + std::to_string(v[k].idx()) + "-" + std::to_string(v[(k + 1) % 3].idx()) +
+             " is already used in this direction (complex edge: a third face or an orientation "
+             "clash)";
+  }
+  return {};
+}
+
+}  // namespace
+
+TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
+  check_result(model, result);
+  const std::vector<char> flip = orient(model, result);
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    if (flip[result.triangle_patch[t]]) std::swap(result.triangles[t][1], result.triangles[t][2]);
+  }
+  if (report) {
+    report->flipped_patches.clear();
+    for (std::uint32_t p = 0; p < flip.size(); ++p) {
+      if (flip[p]) report->flipped_patches.push_back(p);
+    }
+  }
+
+  TriMesh mesh;
+  mesh.reserve(model.n_points(), result.triangles.size() * 3 / 2 + model.n_points(),
+               result.triangles.size());
+  OpenMesh::VPropHandleT<bool> curve_point;
+  OpenMesh::FPropHandleT<int> patch_tag;
+  mesh.add_property(curve_point, "curve_point");
+  mesh.add_property(patch_tag, "patch_tag");
+  for (std::size_t i = 0; i < model.n_points(); ++i) {
+    const Point3& P = model.points[i];
+    const auto vh = mesh.add_vertex(TriMesh::Point(static_cast<float>(P.x), static_cast<float>(P.y),
+                                                   static_cast<float>(P.z)));
+    mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
+  }
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    const auto& tri = result.triangles[t];
+    const std::uint32_t p = result.triangle_patch[t];
+    const std::array<TriMesh::VertexHandle, 3> v = {
+        TriMesh::VertexHandle(static_cast<int>(tri[0])),
+        TriMesh::VertexHandle(static_cast<int>(tri[1])),
+        TriMesh::VertexHandle(static_cast<int>(tri[2]))};
+    std::string why = refusal(mesh, v);
+    TriMesh::FaceHandle fh;
+    if (why.empty()) {
+      fh = mesh.add_face(v[0], v[1], v[2]);
+      if (!fh.is_valid()) why = "add_face returned an invalid handle";
+    }
+    if (!why.empty())
+      throw MeshError(static_cast<int>(p), "OpenMesh refused face " + std::to_string(t) + " (" +
+                                               std::to_string(tri[0]) + " " +
+                                               std::to_string(tri[1]) + " " +
+                                               std::to_string(tri[2]) + ") of patch " +
+                                               std::to_string(p) + ": " + why);
+    mesh.property(patch_tag, fh) = model.patches[p].tag;
+  }
+  mesh.request_face_normals();
+  mesh.update_face_normals();
+  return mesh;
+}
+
+}  // namespace sdmesh

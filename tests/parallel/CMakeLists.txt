@@ -1,0 +1,1 @@
+target_sources(sdmesh_tests PRIVATE stitch_test.cpp)
