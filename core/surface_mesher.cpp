@@ -296,7 +296,6 @@ class SurfaceMesher {
     front_.insert(key, slot);
     ever_on_front_[a] = ever_on_front_[b] = 1;
     stack_.push_back(key);
-    max_length_ = std::max(max_length_, norm(pts_[b] - pts_[a]));
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
       std::uint32_t id = cell_ids_.find(cell);
       if (id == EdgeMap::kNone) {
@@ -579,7 +578,7 @@ class SurfaceMesher {
   std::vector<std::uint32_t> stamp_;            // per segment slot, for de-duplication
   std::uint32_t query_stamp_ = 0;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
-  double diameter_ = 0, tiny_ = 0, max_length_ = 0;
+  double diameter_ = 0, tiny_ = 0;
   bool has_interior_ = false;
 };
 

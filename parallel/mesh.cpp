@@ -41,11 +41,22 @@ MeshError front_error(std::size_t p, const detail::FrontError& e, const std::vec
                    std::move(front));
 }
 
+// Stores a patch's triangles in model indices, and its counts and time.
+void store(PatchSlot& slot, const std::vector<std::uint32_t>& global,
+           const std::vector<std::array<std::uint32_t, 3>>& local,
+           std::chrono::steady_clock::time_point t0) {
+  slot.report.n_points = global.size();
+  slot.triangles.reserve(local.size());
+  for (const auto& t : local) slot.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
+  slot.report.n_triangles = slot.triangles.size();
+  slot.report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Algorithm 3 on one patch of a surface model.
 void mesh_surface_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
   const auto t0 = std::chrono::steady_clock::now();
   detail::SurfacePatch patch = detail::make_surface_patch(model, p);
-  slot.report.n_points = patch.global.size();
   std::vector<std::array<std::uint32_t, 3>> local;
   try {
     local = detail::mesh_surface(patch.problem, nullptr, options.cancel);
@@ -54,25 +65,20 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
     throw front_error(p, e, patch.global, A.x, A.y, A.z);
   }
   std::vector<char> used(patch.global.size(), 0);
-  for (const auto& t : local) {
-    slot.triangles.push_back({patch.global[t[0]], patch.global[t[1]], patch.global[t[2]]});
+  for (const auto& t : local)
     for (auto v : t) used[v] = 1;
-  }
   for (std::size_t i = 0; i < used.size(); ++i) {
     if (!used[i])
       throw MeshError(static_cast<int>(p), "point " + std::to_string(patch.global[i]) +
                                                " was not reached by the front");
   }
-  slot.report.n_triangles = slot.triangles.size();
-  slot.report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  store(slot, patch.global, local, t0);
 }
 
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
   if (!is_plane(model)) return mesh_surface_patch(model, p, options, slot);
   const auto t0 = std::chrono::steady_clock::now();
   detail::PlanePatch patch = detail::make_plane_patch(model, p);
-  slot.report.n_points = patch.global.size();
   std::vector<std::array<std::uint32_t, 3>> local;
   try {
     local = detail::mesh_plane(patch.problem, nullptr, options.cancel);
@@ -85,12 +91,7 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
     slot.report.n_delaunay_violations =
         detail::count_delaunay_violations(patch.problem.points, local);
   }
-  slot.triangles.reserve(local.size());
-  for (const auto& t : local)
-    slot.triangles.push_back({patch.global[t[0]], patch.global[t[1]], patch.global[t[2]]});
-  slot.report.n_triangles = slot.triangles.size();
-  slot.report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  store(slot, patch.global, local, t0);
 }
 
 }  // namespace

@@ -51,6 +51,14 @@ double min_angle_deg(const std::vector<Vec2>& P,
   return best;
 }
 
+// Whether point `opposite` lies strictly inside the circumcircle of triangle t,
+// exactly; independent of t's orientation (incircle's sign flips with its turn).
+bool breaks_local_delaunay(const std::vector<Vec2>& P, const std::array<std::uint32_t, 3>& t,
+                           std::uint32_t opposite) {
+  const int turn = orient2d(P[t[0]], P[t[1]], P[t[2]]);
+  return turn != 0 && incircle(P[t[0]], P[t[1]], P[t[2]], P[opposite]) * turn > 0;
+}
+
 std::size_t count_delaunay_violations(const std::vector<Vec2>& P,
                                       const std::vector<std::array<std::uint32_t, 3>>& tris) {
   const auto uses = sorted_edge_uses(tris);
@@ -58,10 +66,7 @@ std::size_t count_delaunay_violations(const std::vector<Vec2>& P,
   for (std::size_t i = 0; i + 1 < uses.size(); ++i) {
     const EdgeUse &x = uses[i], &y = uses[i + 1];
     if (x.lo != y.lo || x.hi != y.hi) continue;
-    const auto& t = tris[x.tri];
-    // Orientation-independent: incircle's sign flips with the triangle's turn.
-    const int turn = orient2d(P[t[0]], P[t[1]], P[t[2]]);
-    if (turn != 0 && incircle(P[t[0]], P[t[1]], P[t[2]], P[y.opposite]) * turn > 0) ++bad;
+    if (breaks_local_delaunay(P, tris[x.tri], y.opposite)) ++bad;
   }
   return bad;
 }
@@ -190,10 +195,7 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       // A seam between patches (or within one): a constraint, like a boundary
       // segment in the plane, so the Delaunay tests do not apply across it.
     } else if (plane) {
-      const auto& t = tris[uses[i].tri];
-      const int turn = detail::orient2d(P[t[0]], P[t[1]], P[t[2]]);
-      if (turn != 0 &&
-          detail::incircle(P[t[0]], P[t[1]], P[t[2]], P[uses[i + 1].opposite]) * turn > 0) {
+      if (detail::breaks_local_delaunay(P, tris[uses[i].tri], uses[i + 1].opposite)) {
         ++rep.n_delaunay_violations;
         if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(uses[i].tri)];
         note("edge " + name + " is not locally Delaunay");
