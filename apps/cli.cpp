@@ -871,7 +871,9 @@ int cmd_demo(const std::vector<std::string>& args, std::ostream& out, std::ostre
     const Clock::time_point start = Clock::now();
     bool ok = false;
     try {
-      result = mesh_checked(model, Options{});
+      Options options;
+      options.validate = false;  // validate() below gives every figure the table shows
+      result = mesh_checked(model, options);
     } catch (const Error& e) {
       // One failing example does not hide the others; it fails the demo.
       err << "sdmesh: error: " << ex.name << ": " << e.what() << "\n";
