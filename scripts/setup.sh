@@ -5,7 +5,11 @@ set -euo pipefail
 
 repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
-packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libopenmesh-dev catch2 libbenchmark-dev)
+# Build: the compiler, CMake and the six libraries. Tests: gmsh and python3-meshio
+# (written files must open in both), clang (libFuzzer targets). Bench: libcgal-dev
+# (optional peers, bench/ only).
+packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libopenmesh-dev catch2 libbenchmark-dev
+          gmsh python3-meshio clang libcgal-dev)
 
 missing=()
 for p in "${packages[@]}"; do
