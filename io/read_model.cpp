@@ -11,7 +11,10 @@
 #include <sdmesh/io.h>
 
 #include "io/read_file.h"
+#include "io/read_msh.h"
 #include "io/write_file_atomic.h"
+#include "patches/plane_domain.h"
+#include "patches/surface_domain.h"
 
 namespace sdmesh {
 
@@ -56,15 +59,49 @@ std::string read_file(const std::string& path) {
 
 }  // namespace detail
 
+namespace {
+
+// The source map of a binary MSH model holds byte offsets. Runs the checks that
+// mesh() runs later (check_model, then each patch's plane or surface domain) now,
+// so that their messages give the byte offset of the record, then drops the
+// offsets. Costs one more pass over the patches, for binary MSH only.
+void check_binary_msh(Model& model) {
+  try {
+    check_model(model);
+    const bool plane = is_plane(model);
+    for (std::size_t p = 0; p < model.patches.size(); ++p) {
+      if (plane) {
+        detail::make_plane_patch(model, p);
+      } else {
+        detail::make_surface_patch(model, p);
+      }
+    }
+  } catch (const InputError& e) {
+    if (e.line() > 0) throw InputError(e.file(), 0, e.problem(), e.line());
+    throw;
+  }
+  detail::forget_byte_offsets(model);
+}
+
+}  // namespace
+
 Model read_model(const std::string& path) {
   const std::string ext = detail::lowercase_extension(path);
   if (ext != ".mpc" && ext != ".poly" && ext != ".msh") {
     throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc, .poly or .msh)");
   }
   const std::string text = detail::read_file(path);
-  Model model = ext == ".mpc"   ? read_mpc_string(text, path)
-                : ext == ".msh" ? read_msh_string(text, path)
-                                : read_poly_string(text, path);
+  if (ext == ".msh") {
+    bool binary = false;
+    Model model = detail::read_msh(text, path, binary);
+    if (binary) {
+      check_binary_msh(model);
+    } else {
+      check_model(model);
+    }
+    return model;
+  }
+  Model model = ext == ".mpc" ? read_mpc_string(text, path) : read_poly_string(text, path);
   check_model(model);
   return model;
 }

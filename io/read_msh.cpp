@@ -15,6 +15,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "io/read_msh.h"
 #include "io/text_scanner.h"
 
 namespace sdmesh {
@@ -32,10 +33,9 @@ class AsciiSource {
 
   std::string_view keyword(const char* what) { return s_.next(what); }
   void expect(const char* keyword) {
-    const std::string_view t = s_.next(keyword);
-    if (t != keyword) {
-      s_.fail("expected '" + std::string(keyword) + "', found " + TextScanner::quote(t));
-    }
+    const std::string quoted = "'" + std::string(keyword) + "'";
+    const std::string_view t = s_.next(quoted.c_str());
+    if (t != keyword) s_.fail("expected " + quoted + ", found " + TextScanner::quote(t));
   }
   long long integer(const char* what) {
     check_not_marker(what);
@@ -58,6 +58,8 @@ class AsciiSource {
     return count <= s_.max_remaining_tokens() / min_tokens;
   }
   bool at_end() { return s_.at_end(); }
+  // ASCII numbers never start with '$': a marker where a number belongs fails earlier.
+  std::string marker_at(long /*where*/) const { return {}; }
   void skip_section(std::string_view name) {
     const std::string end = "$End" + std::string(name.substr(1));
     const long start = s_.line();
@@ -121,6 +123,7 @@ class BinarySource {
   }
 
   std::string_view keyword(const char* what) {
+    data_end_ = pos_;
     skip_space();
     if (pos_ >= d_.size()) fail(pos_, std::string("unexpected end of file (expected ") + what + ")");
     const std::string_view t = token();
@@ -131,7 +134,31 @@ class BinarySource {
   }
   void expect(const char* keyword) {
     const std::string_view t = this->keyword(keyword);
-    if (t != keyword) fail(last_, "expected '" + std::string(keyword) + "', found " + TextScanner::quote(t));
+    if (t == keyword) return;
+    std::string problem = "expected '" + std::string(keyword) + "', found " + TextScanner::quote(t);
+    // Where the marker really is tells whether the counts and sizes before it
+    // describe more or less data than the section holds.
+    const std::size_t at = d_.find(keyword, section_start_);
+    if (std::string_view(keyword).substr(0, 4) == "$End" && at != std::string_view::npos) {
+      // Compare where the data before the marker ends with where it was read to end.
+      std::size_t data_end = at;
+      while (data_end > section_start_ && is_space(d_[data_end - 1])) --data_end;
+      const bool shorter = data_end < data_end_;
+      const std::size_t diff = shorter ? data_end_ - data_end : data_end - data_end_;
+      problem += "; '" + std::string(keyword) + "' is at byte " + std::to_string(at) + ", so the data of " +
+                 section_ + " is " + std::to_string(diff) + " bytes " + (shorter ? "shorter" : "longer") +
+                 " than its counts and sizes say (a wrong count, block size or data size)";
+    }
+    fail(last_, problem);
+  }
+  // The text token at byte where when it is a section marker ("$..."), else empty.
+  std::string marker_at(long where) const {
+    std::size_t p = static_cast<std::size_t>(where);
+    while (p < d_.size() && is_space(d_[p])) ++p;
+    if (p >= d_.size() || d_[p] != '$') return {};
+    std::size_t e = p;
+    while (e < d_.size() && !is_space(d_[e])) ++e;
+    return std::string(d_.substr(p, e - p));
   }
   long long integer(const char* what) {
     need(4, what);
@@ -178,7 +205,10 @@ class BinarySource {
     }
     pos_ = at + end.size();
   }
-  void set_section(const char* name) { section_ = name; }
+  void set_section(const char* name) {
+    section_ = name;
+    section_start_ = pos_;
+  }
   [[noreturn]] void fail(long where, const std::string& problem) const {
     throw InputError(file_, 0, problem, where);
   }
@@ -213,6 +243,8 @@ class BinarySource {
   long last_ = 0;
   bool swap_ = false;
   const char* section_ = "$MeshFormat";
+  std::size_t section_start_ = 0;  // the first byte of the current section's data
+  std::size_t data_end_ = 0;       // where the binary data before the last marker ended
 };
 
 struct PointEntity {
@@ -247,7 +279,7 @@ std::string str(unsigned long long v) { return std::to_string(v); }
 template <class Src>
 class MshParser {
  public:
-  MshParser(Src& s, const std::string& name, bool binary) : s_(s), binary_(binary) {
+  MshParser(Src& s, const std::string& name) : s_(s) {
     model_.source.file = name;
   }
 
@@ -289,8 +321,6 @@ class MshParser {
   }
 
  private:
-  long line_of(long where) const { return binary_ ? 0 : where; }
-
   int read_tag(const char* what) { return static_cast<int>(s_.integer(what)); }
 
   // Reads a count of items each needing min_tokens tokens / min_bytes bytes; an
@@ -402,12 +432,13 @@ class MshParser {
     s_.size("the maximum node tag");
     model_.points.reserve(static_cast<std::size_t>(n_nodes));
     model_.owner.reserve(static_cast<std::size_t>(n_nodes));
-    if (!binary_) model_.source.point_line.reserve(static_cast<std::size_t>(n_nodes));
+    model_.source.point_line.reserve(static_cast<std::size_t>(n_nodes));
     unsigned long long total = 0;
     std::vector<unsigned long long> tags;
     for (unsigned long long b = 0; b < n_blocks; ++b) {
       const long long dim = s_.integer("a node block entity dimension");
       const long dim_where = s_.last();
+      if (dim < 0 || dim > 3) fail_block_dimension(dim_where, dim, "node", b, n_blocks);
       const int tag = read_tag("a node block entity tag");
       const long long parametric = s_.integer("a node block parametric flag");
       if (parametric != 0 && parametric != 1) s_.fail("the parametric flag must be 0 or 1");
@@ -429,8 +460,6 @@ class MshParser {
       } else if (dim == 3) {
         s_.fail(dim_where, "node block on volume entity " + std::to_string(tag) +
                                ": volume nodes are not supported (the model is a surface)");
-      } else {
-        s_.fail(dim_where, "node block entity dimension " + std::to_string(dim) + " is not 0..3");
       }
       total += n;
       if (total > n_nodes) {
@@ -453,7 +482,7 @@ class MshParser {
         }
         model_.points.push_back(q);
         model_.owner.push_back(owner);
-        if (!binary_) model_.source.point_line.push_back(where);
+        model_.source.point_line.push_back(where);
         if (point && point->node == kNone) point->node = index;
       }
     }
@@ -462,6 +491,19 @@ class MshParser {
                                str(total));
     }
     s_.expect("$EndNodes");
+  }
+
+  // A block dimension outside 0..3. In binary data, the bytes of a section's end
+  // marker read as a block header mean the header declares more blocks than follow.
+  [[noreturn]] void fail_block_dimension(long where, long long dim, const char* kind,
+                                         unsigned long long b, unsigned long long n_blocks) {
+    const std::string marker = s_.marker_at(where);
+    if (!marker.empty()) {
+      s_.fail(where, "found " + TextScanner::quote(marker) + " where " + kind + " block " + str(b + 1) +
+                         " belongs: the section header declares " + str(n_blocks) + " " + kind +
+                         " blocks but only " + str(b) + " follow");
+    }
+    s_.fail(where, std::string(kind) + " block entity dimension " + std::to_string(dim) + " is not 0..3");
   }
 
   std::uint32_t node(unsigned long long tag) {
@@ -480,6 +522,7 @@ class MshParser {
     for (unsigned long long b = 0; b < n_blocks; ++b) {
       const long long dim = s_.integer("an element block entity dimension");
       const long where = s_.last();
+      if (dim < 0 || dim > 3) fail_block_dimension(where, dim, "element", b, n_blocks);
       const int tag = read_tag("an element block entity tag");
       const long long type = s_.integer("an element type");
       const int per = nodes_per_element(type);
@@ -502,8 +545,6 @@ class MshParser {
         if (std::find(volumes_.begin(), volumes_.end(), tag) == volumes_.end()) {
           s_.fail(where, "element block on unknown volume entity " + std::to_string(tag));
         }
-      } else {
-        s_.fail(where, "element block entity dimension " + std::to_string(dim) + " is not 0..3");
       }
       const unsigned long long n = read_count("an element block size", static_cast<std::size_t>(per) + 1,
                                               8 * (static_cast<std::size_t>(per) + 1));
@@ -536,12 +577,12 @@ class MshParser {
   // first bounding point to its last.
   void build_curves() {
     model_.curves.resize(curves_.size());
-    if (!binary_) model_.source.curve_line.resize(curves_.size());
+    model_.source.curve_line.resize(curves_.size());
     std::unordered_map<std::uint32_t, std::array<std::uint32_t, 2>> incident;
     for (std::size_t c = 0; c < curves_.size(); ++c) {
       const CurveEntity& ce = curves_[c];
       const long where = ce.elements_where >= 0 ? ce.elements_where : ce.where;
-      if (!binary_) model_.source.curve_line[c] = where;
+      model_.source.curve_line[c] = where;
       const std::string name = "curve entity " + std::to_string(ce.tag);
       if (ce.segments.empty()) s_.fail(where, name + " has no line elements");
       incident.clear();
@@ -607,12 +648,12 @@ class MshParser {
   // Groups each surface's signed bounding curves into closed loops, in order.
   void build_patches() {
     model_.patches.resize(surfaces_.size());
-    if (!binary_) model_.source.patch_line.resize(surfaces_.size());
+    model_.source.patch_line.resize(surfaces_.size());
     for (std::size_t p = 0; p < surfaces_.size(); ++p) {
       const SurfaceEntity& f = surfaces_[p];
       Patch& patch = model_.patches[p];
       patch.tag = f.patch_tag;
-      if (!binary_) model_.source.patch_line[p] = f.where;
+      model_.source.patch_line[p] = f.where;
       const std::string name = "surface entity " + std::to_string(f.tag);
       if (f.bounding_curves.empty()) s_.fail(f.where, name + " has no bounding curves");
       Loop loop;
@@ -643,7 +684,6 @@ class MshParser {
   }
 
   Src& s_;
-  bool binary_;
   Model model_;
   std::unordered_map<int, PointEntity> points_;
   std::vector<CurveEntity> curves_;
@@ -656,7 +696,10 @@ class MshParser {
 
 }  // namespace
 
-Model read_msh_string(const std::string& bytes, const std::string& name) {
+namespace detail {
+
+Model read_msh(const std::string& bytes, const std::string& name, bool& binary) {
+  binary = false;
   TextScanner t(bytes, name);
   if (t.at_end()) t.fail(1, "empty file; expected '$MeshFormat'");
   const std::string_view magic = t.next("'$MeshFormat'");
@@ -675,14 +718,31 @@ Model read_msh_string(const std::string& bytes, const std::string& name) {
     }
     AsciiSource src(t);
     src.expect("$EndMeshFormat");
-    return MshParser<AsciiSource>(src, name, false).run();
+    return MshParser<AsciiSource>(src, name).run();
   }
   if (file_type != 1) {
     t.fail("MSH file type " + std::to_string(file_type) + " is not 0 (ASCII) or 1 (binary)");
   }
+  binary = true;
   BinarySource src(bytes, name);
   src.header();
-  return MshParser<BinarySource>(src, name, true).run();
+  return MshParser<BinarySource>(src, name).run();
+}
+
+void forget_byte_offsets(Model& model) {
+  model.source.point_line.clear();
+  model.source.curve_line.clear();
+  model.source.patch_line.clear();
+}
+
+}  // namespace detail
+
+Model read_msh_string(const std::string& bytes, const std::string& name) {
+  bool binary = false;
+  Model model = detail::read_msh(bytes, name, binary);
+  // The source map holds lines; byte offsets would read as lines in later messages.
+  if (binary) detail::forget_byte_offsets(model);
+  return model;
 }
 
 }  // namespace sdmesh

@@ -13,6 +13,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "core/predicates.h"
 #include "io/text_scanner.h"
 
 namespace sdmesh {
@@ -175,7 +176,35 @@ bool read_flag(TextScanner& s, const char* what, const char* noun) {
 }
 
 std::string plural(std::size_t n, const char* word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  const std::string w(word);
+  if (n == 1) return "1 " + w;
+  return std::to_string(n) + " " + (w == "vertex" ? std::string("vertices") : w + "s");
+}
+
+// A vertex on no segment that the ray casting put outside the domain or in a hole
+// may lie on the boundary itself, where no side holds it: say so when it does (a
+// segment end at the same place, or exactly on a segment). Error path only: O(n).
+void fail_on_boundary(const TextScanner& s, const Model& model, const std::vector<Segment>& segments,
+                      const std::vector<std::uint32_t>& degree, std::uint32_t v, long long base) {
+  const Point3& q = model.points[v];
+  const long line = model.source.point_line[v];
+  const std::string name = "vertex " + std::to_string(v + base);
+  for (std::uint32_t u = 0; u < degree.size(); ++u) {
+    if (degree[u] != 0 && model.points[u].x == q.x && model.points[u].y == q.y) {
+      s.fail(line, name + " has the same coordinates as vertex " + std::to_string(u + base) +
+                       ", an end of a segment");
+    }
+  }
+  const detail::Vec2 c{q.x, q.y};
+  for (const Segment& seg : segments) {
+    const Point3& a = model.points[seg.a];
+    const Point3& b = model.points[seg.b];
+    if (std::min(a.x, b.x) <= q.x && q.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= q.y &&
+        q.y <= std::max(a.y, b.y) && detail::orient2d({a.x, a.y}, {b.x, b.y}, c) == 0) {
+      s.fail(line, name + " lies on segment " + std::to_string(seg.number) +
+                       "; a vertex on the boundary must be an end of its segments");
+    }
+  }
 }
 
 }  // namespace
@@ -189,6 +218,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
   // Header: <#vertices> <dimension> <#attributes> <#boundary markers>.
   const long long nv_raw = s.read_integer("the number of vertices");
   if (nv_raw == 0) s.fail("vertices in a separate .node file are not supported");
+  const long header_line = s.line();
   const long long dim = s.read_integer("the dimension");
   if (dim != 2) {
     s.fail("dimension is " + std::to_string(dim) + "; only 2-dimensional .poly files are supported");
@@ -225,8 +255,11 @@ Model read_poly_string(const std::string& text, const std::string& name) {
       }
       base = number;
     } else if (number != base + static_cast<long long>(i)) {
+      // Mostly a wrong vertex count: the record read here belongs to the next section.
       s.fail("vertex number " + std::to_string(number) + " is not consecutive (expected " +
-             std::to_string(base + static_cast<long long>(i)) + ")");
+             std::to_string(base + static_cast<long long>(i)) + "); line " +
+             std::to_string(header_line) + " declares " + plural(nv, "vertex") +
+             ", does the file hold that many?");
     }
     Point3& q = model.points.emplace_back();
     q.x = s.read_double("a coordinate");
@@ -243,8 +276,14 @@ Model read_poly_string(const std::string& text, const std::string& name) {
   // Segments: <#segments> <#markers>, then <i> <a> <b> [marker].
   const std::size_t n_segments = read_count(s, "the number of segments", "number of segments");
   const long segment_header_line = s.line();
-  const bool segment_markers =
-      read_flag(s, "the number of segment markers", "the number of segment markers");
+  const long long segment_flag = s.read_integer("the number of segment markers");
+  if (segment_flag != 0 && segment_flag != 1) {
+    // A vertex record where the segment header belongs reads as a bad flag.
+    s.fail("the number of segment markers must be 0 or 1, found " + std::to_string(segment_flag) +
+           " (line " + std::to_string(header_line) + " declares " + plural(nv, "vertex") +
+           "; is this line one more vertex?)");
+  }
+  const bool segment_markers = segment_flag == 1;
   if (n_segments == 0) {
     s.fail(segment_header_line,
            "the file has no segments; the domain must be bounded by closed loops of segments");
@@ -252,11 +291,26 @@ Model read_poly_string(const std::string& text, const std::string& name) {
   std::vector<Segment> segments;
   segments.reserve(reservable(s, n_segments, 3));
   s.set_section("segments", n_segments);
+  long long segment_base = 0;
   for (std::size_t j = 0; j < n_segments; ++j) {
     s.set_records_read(j);
     Segment& seg = segments.emplace_back();
     seg.number = s.read_integer("a segment number");
     seg.line = s.line();
+    // Numbered like the vertices: from 0 or 1, consecutively. A wrong segment count
+    // shows here, before the next section's numbers are taken for segments.
+    if (j == 0) {
+      if (seg.number != 0 && seg.number != 1) {
+        s.fail("the first segment is numbered " + std::to_string(seg.number) +
+               "; numbering must start at 0 or 1");
+      }
+      segment_base = seg.number;
+    } else if (seg.number != segment_base + static_cast<long long>(j)) {
+      s.fail("segment number " + std::to_string(seg.number) + " is not consecutive (expected " +
+             std::to_string(segment_base + static_cast<long long>(j)) + "); line " +
+             std::to_string(segment_header_line) + " declares " + plural(n_segments, "segment") +
+             ", does the file hold that many?");
+    }
     std::uint32_t ends[2];
     for (std::uint32_t& e : ends) {
       const long long v = s.read_integer("a segment endpoint");
@@ -473,6 +527,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     if (degree[v] != 0) continue;
     const long l = locator.innermost(model.points[v].x, model.points[v].y);
     if (l < 0 || is_hole[static_cast<std::size_t>(l)]) {
+      fail_on_boundary(s, model, segments, degree, v, base);
       s.fail(model.source.point_line[v],
              vertex_name(v) + (l < 0 ? " lies outside the domain" : " lies in a hole") +
                  "; every point must become a mesh vertex");

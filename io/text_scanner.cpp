@@ -152,22 +152,28 @@ void TextScanner::fail_end(const char* what) {
 }
 
 std::string TextScanner::quote(std::string_view token) {
+  // At most kMaxShown characters of the message, however many escapes they take.
   constexpr std::size_t kMaxShown = 40;
+  static const char kHex[] = "0123456789abcdef";
   std::string s = "'";
-  const bool cut = token.size() > kMaxShown;
-  if (cut) token = token.substr(0, kMaxShown);
+  std::size_t shown = 0;
   for (const char c : token) {
     const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u >= 0x7f) {
-      static const char kHex[] = "0123456789abcdef";
+    const bool escape = u < 0x20 || u >= 0x7f;
+    const std::size_t width = escape ? 4 : 1;
+    if (shown + width > kMaxShown) {
+      s += "...";
+      break;
+    }
+    if (escape) {
       s += "\\x";
       s += kHex[u >> 4];
       s += kHex[u & 15];
     } else {
       s += c;
     }
+    shown += width;
   }
-  if (cut) s += "...";
   return s + "'";
 }
 
