@@ -1,5 +1,6 @@
 // The sdmesh command line (apps/cli.h).
 #include "apps/cli.h"
+#include "apps/bench_cmd.h"
 
 #include <algorithm>
 #include <charconv>
@@ -151,6 +152,7 @@ void print_help(std::ostream& out, const std::string& command) {
   if (command.empty() || command == "generate") out << kUsageGenerate;
   if (command.empty() || command == "demo") out << kUsageDemo;
   if (command.empty() || command == "batch") out << kUsageBatch;
+  if (command.empty() || command == "bench") out << kUsageBench;
   if (command.empty())
     out << "  sdmesh help [COMMAND], sdmesh COMMAND --help, sdmesh --help\n"
         << "      Print this text (or the part for COMMAND).\n"
@@ -1151,7 +1153,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "--help" || command == "-h" || command == "help") {
     const std::string topic = rest.empty() ? std::string() : rest[0];
     if (!topic.empty() && topic != "mesh" && topic != "check" && topic != "generate" && topic != "demo" &&
-        topic != "batch")
+        topic != "batch" && topic != "bench")
       usage_error("no help for unknown command '" + topic + "'");
     print_help(out, topic);
     return kExitOk;
@@ -1165,6 +1167,7 @@ int dispatch(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (command == "generate") return cmd_generate(rest, out);
   if (command == "demo") return cmd_demo(rest, out, err);
   if (command == "batch") return cmd_batch(rest, out, err);
+  if (command == "bench") return run_bench(rest, out, err);
   usage_error("unknown command '" + command + "' (see: sdmesh --help)");
 }
 

@@ -7,9 +7,9 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Build: the compiler, CMake and the six libraries. Tests: gmsh and python3-meshio
 # (written files must open in both), clang (libFuzzer targets). Bench: libcgal-dev
-# (optional peers, bench/ only).
+# with libgmp-dev and libmpfr-dev (optional peers, bench/ only).
 packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libopenmesh-dev catch2 libbenchmark-dev
-          gmsh python3-meshio clang libcgal-dev)
+          gmsh python3-meshio clang libcgal-dev libgmp-dev libmpfr-dev)
 
 missing=()
 for p in "${packages[@]}"; do

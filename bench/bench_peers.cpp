@@ -1,0 +1,270 @@
+// sdmesh beside CGAL on the very same points, in one run (built only when CGAL
+// is found). Surfaces: CGAL's Advancing Front Surface Reconstruction (default
+// parameters: radius_ratio_bound 5, beta 0.52) on sphere-cap and torus clouds.
+// Plane domains: CGAL's Constrained_Delaunay_triangulation_2 (EPICK kernel,
+// Exact_predicates_tag) with every loop segment as a constraint, then the domain
+// marked by nesting level as CGAL's polygon_triangulation example does, on
+// plane-holes and the square lattice.
+//
+// Timed, for both, on one thread, runs interleaved (ours, peer, ours, ...) so that
+// the machine's noise hits both alike; the figure to quote is the ratio peer / ours:
+//   ours: sdmesh::mesh(model, {threads 1, validate false}): model checks, each
+//         patch's domain set-up (plane: exact loop checks), meshing, assembly.
+//   AFSR: advancing_front_surface_reconstruction(points) -> index triples,
+//         including its 3D Delaunay triangulation.
+//   CDT:  inserting the points (with their index), the constraints, marking the
+//         domain and listing the domain's faces as index triples.
+// Converting points to CGAL's types is outside the timing.
+//
+// Usage: bench_peers [--runs N] [--max-points N] [--json FILE]
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <list>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <sdmesh/generate.h>
+#include <sdmesh/mesh.h>
+
+#include "bench/bench_models.h"
+
+namespace {
+
+using sdmesh::bench::Triangle;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+// --- CGAL's advancing front surface reconstruction -------------------------
+
+std::vector<Triangle> cgal_afsr(const std::vector<K::Point_3>& points) {
+  std::vector<std::array<std::size_t, 3>> facets;
+  CGAL::advancing_front_surface_reconstruction(points.begin(), points.end(), std::back_inserter(facets));
+  std::vector<Triangle> out;
+  out.reserve(facets.size());
+  for (const auto& f : facets)
+    out.push_back({static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
+                   static_cast<std::uint32_t>(f[2])});
+  return out;
+}
+
+// --- CGAL's constrained Delaunay triangulation with the domain marked --------
+
+struct FaceInfo {
+  int nesting_level = -1;
+  bool in_domain() const { return nesting_level % 2 == 1; }
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
+using Fbb = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+// Flood fill from start over unconstrained edges, setting nesting level index;
+// constrained edges met on the way go to border (CGAL's polygon_triangulation.cpp).
+void mark_from(CDT& cdt, CDT::Face_handle start, int index, std::list<CDT::Edge>& border) {
+  if (start->info().nesting_level != -1) return;
+  std::list<CDT::Face_handle> queue{start};
+  while (!queue.empty()) {
+    CDT::Face_handle fh = queue.front();
+    queue.pop_front();
+    if (fh->info().nesting_level != -1) continue;
+    fh->info().nesting_level = index;
+    for (int i = 0; i < 3; ++i) {
+      const CDT::Edge e(fh, i);
+      CDT::Face_handle n = fh->neighbor(i);
+      if (n->info().nesting_level != -1) continue;
+      if (cdt.is_constrained(e))
+        border.push_back(e);
+      else
+        queue.push_back(n);
+    }
+  }
+}
+
+void mark_domains(CDT& cdt) {
+  std::list<CDT::Edge> border;
+  mark_from(cdt, cdt.infinite_face(), 0, border);
+  while (!border.empty()) {
+    const CDT::Edge e = border.front();
+    border.pop_front();
+    CDT::Face_handle n = e.first->neighbor(e.second);
+    if (n->info().nesting_level == -1) mark_from(cdt, n, e.first->info().nesting_level + 1, border);
+  }
+}
+
+struct PlaneInput {
+  std::vector<std::pair<K::Point_2, std::uint32_t>> points;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+};
+
+std::vector<Triangle> cgal_cdt(const PlaneInput& in) {
+  CDT cdt;
+  cdt.insert(in.points.begin(), in.points.end());
+  std::vector<CDT::Vertex_handle> vh(in.points.size());
+  for (CDT::Vertex_handle v : cdt.finite_vertex_handles()) vh[v->info()] = v;
+  for (const auto& [a, b] : in.segments) cdt.insert_constraint(vh[a], vh[b]);
+  mark_domains(cdt);
+  std::vector<Triangle> out;
+  out.reserve(2 * in.points.size());
+  for (CDT::Face_handle f : cdt.finite_face_handles())
+    if (f->info().in_domain())
+      out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return out;
+}
+
+// --- the cases -------------------------------------------------------------
+
+struct Case {
+  std::string name;
+  sdmesh::Model model;
+  bool plane = false;
+  int runs = 3;
+};
+
+struct Outcome {
+  std::string name, peer;
+  std::size_t points = 0;
+  int runs = 0;
+  double ours_s = 0, peer_s = 0;
+  sdmesh::bench::MeshFigures ours, theirs;
+};
+
+Outcome run_case(const Case& c) {
+  Outcome o;
+  o.name = c.name;
+  o.peer = c.plane ? "CGAL CDT_2" : "CGAL AFSR";
+  o.points = c.model.n_points();
+  o.runs = c.runs;
+  std::vector<K::Point_3> points3;
+  PlaneInput plane;
+  if (c.plane) {
+    for (std::uint32_t i = 0; i < c.model.n_points(); ++i)
+      plane.points.emplace_back(K::Point_2(c.model.points[i].x, c.model.points[i].y), i);
+    for (std::size_t p = 0; p < c.model.patches.size(); ++p)
+      for (const auto& loop : sdmesh::patch_loops(c.model, p))
+        for (std::size_t i = 0; i < loop.size(); ++i) plane.segments.emplace_back(loop[i], loop[(i + 1) % loop.size()]);
+  } else {
+    for (const auto& p : c.model.points) points3.emplace_back(p.x, p.y, p.z);
+  }
+  sdmesh::Options opt;
+  opt.threads = 1;
+  opt.validate = false;
+  std::vector<double> t_ours, t_peer;
+  std::vector<Triangle> ours, theirs;
+  for (int r = 0; r < c.runs; ++r) {
+    auto t0 = sdmesh::bench::Clock::now();
+    sdmesh::MeshResult res = sdmesh::mesh(c.model, opt);
+    t_ours.push_back(sdmesh::bench::seconds_since(t0));
+    if (r == 0) ours = std::move(res.triangles);
+    t0 = sdmesh::bench::Clock::now();
+    std::vector<Triangle> peer = c.plane ? cgal_cdt(plane) : cgal_afsr(points3);
+    t_peer.push_back(sdmesh::bench::seconds_since(t0));
+    if (r == 0) theirs = std::move(peer);
+  }
+  o.ours_s = sdmesh::bench::median(t_ours);
+  o.peer_s = sdmesh::bench::median(t_peer);
+  o.ours = sdmesh::bench::mesh_figures(c.model, ours);
+  o.theirs = sdmesh::bench::mesh_figures(c.model, theirs);
+  return o;
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+void print_row(const Outcome& o) {
+  std::printf("%-22s %-10s %9zu %4d %10s %10s %8s %10zu %10zu %6zu/%-6zu %6zu/%-6zu %6.2f %6.2f\n", o.name.c_str(),
+              o.peer.c_str(), o.points, o.runs, fmt("%.4f", o.ours_s).c_str(), fmt("%.4f", o.peer_s).c_str(),
+              fmt("%.2fx", o.peer_s / o.ours_s).c_str(), o.ours.n_triangles, o.theirs.n_triangles, o.ours.n_holes,
+              o.ours.n_open_edges, o.theirs.n_holes, o.theirs.n_open_edges, o.ours.min_angle_deg,
+              o.theirs.min_angle_deg);
+  std::fflush(stdout);
+}
+
+std::string figures_json(const sdmesh::bench::MeshFigures& f) {
+  std::ostringstream j;
+  j << "{\"triangles\": " << f.n_triangles << ", \"holes\": " << f.n_holes << ", \"open_edges\": " << f.n_open_edges
+    << ", \"unused_points\": " << f.n_unused_points << ", \"nonmanifold_edges\": " << f.n_nonmanifold_edges
+    << ", \"min_angle_deg\": " << f.min_angle_deg << "}";
+  return j.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs_override = 0;
+  double max_points = 1e6;
+  std::string json_path = "bench_peers.json";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--runs" && has_value) {
+      runs_override = std::atoi(argv[++i]);
+    } else if (a == "--max-points" && has_value) {
+      max_points = std::atof(argv[++i]);
+    } else if (a == "--json" && has_value) {
+      json_path = argv[++i];
+    } else {
+      std::cerr << "usage: bench_peers [--runs N] [--max-points N] [--json FILE]\n";
+      return 2;
+    }
+  }
+
+  std::vector<Case> cases;
+  const auto add = [&](std::string name, double points, bool plane, int runs, auto make) {
+    if (points > max_points) return;
+    cases.push_back(Case{std::move(name), make(), plane, runs_override > 0 ? runs_override : runs});
+  };
+  for (const auto& [n, runs] : {std::pair{1e4, 7}, std::pair{1e5, 3}, std::pair{1e6, 1}})
+    add("sphere-cap " + fmt("%.0e", n), n, false, runs,
+        [n = n] { return sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(2 * n)); });
+  add("torus 1e+05", 1e5, false, 3, [] { return sdmesh::generate_torus(std::sqrt(79.7 / 1e5)); });
+  for (const auto& [n, runs] : {std::pair{1e5, 5}, std::pair{1e6, 3}}) {
+    add("plane-holes " + fmt("%.0e", n), n, true, runs,
+        [n = n] { return sdmesh::generate_plane_holes(std::sqrt(0.985 / n), 1); });
+    add("square-lattice " + fmt("%.0e", n), n, true, runs, [n = n] {
+      return sdmesh::generate_square_lattice(static_cast<int>(std::lround(std::sqrt(n))) - 1, 0.1);
+    });
+  }
+
+  std::printf("sdmesh vs CGAL %d.%d on the same points, 1 thread, medians (seconds); ratio = peer / ours.\n"
+              "holes: loops of edges used once that are not free input boundary (open edges after the /).\n\n",
+              CGAL_VERSION_NR / 10000000 % 100, CGAL_VERSION_NR / 100000 % 100);
+  std::printf("%-22s %-10s %9s %4s %10s %10s %8s %10s %10s %13s %13s %6s %6s\n", "case", "peer", "points", "runs",
+              "ours s", "peer s", "ratio", "tri ours", "tri peer", "holes ours", "holes peer", "min∠ o", "min∠ p");
+  std::vector<Outcome> outcomes;
+  for (const Case& c : cases) {
+    outcomes.push_back(run_case(c));
+    print_row(outcomes.back());
+  }
+
+  std::ostringstream j;
+  j << "{\n  \"benchmark\": \"peers\",\n  \"threads\": 1,\n  \"cgal_version\": \"" << CGAL_VERSION_STR << "\",\n"
+    << "  \"ours_times\": \"sdmesh::mesh(), validate false: model checks, domain set-up, meshing, assembly\",\n"
+    << "  \"afsr_times\": \"advancing_front_surface_reconstruction(points), default parameters, incl. 3D Delaunay\",\n"
+    << "  \"cdt_times\": \"insert points with index, insert loop segments as constraints, mark domain, list faces\",\n"
+    << "  \"cases\": [\n";
+  for (std::size_t i = 0; i < outcomes.size(); ++i) {
+    const Outcome& o = outcomes[i];
+    j << "    {\"case\": \"" << o.name << "\", \"peer\": \"" << o.peer << "\", \"points\": " << o.points
+      << ", \"runs\": " << o.runs << ", \"ours_seconds\": " << o.ours_s << ", \"peer_seconds\": " << o.peer_s
+      << ", \"peer_over_ours\": " << o.peer_s / o.ours_s << ",\n     \"ours\": " << figures_json(o.ours)
+      << ",\n     \"peer_mesh\": " << figures_json(o.theirs) << "}" << (i + 1 < outcomes.size() ? ",\n" : "\n");
+  }
+  j << "  ]\n}\n";
+  std::ofstream(json_path) << j.str();
+  std::printf("\nwritten: %s\n", json_path.c_str());
+  return 0;
+}
