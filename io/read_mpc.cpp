@@ -168,8 +168,10 @@ Model read_mpc_string(const std::string& text, const std::string& name) {
         read_inner_count(s, "a loop count", "loop count", 1,
                          "a patch needs at least 1 loop; L = 0 (a patch without boundary) is "
                          "reserved for a later version");
-    patch.loops.resize(n_loops);
-    for (Loop& loop : patch.loops) {
+    // Each loop takes at least 2 tokens (its count and one reference); grow as read.
+    patch.loops.reserve(reservable(s, n_loops, 2));
+    for (std::size_t l = 0; l < n_loops; ++l) {
+      Loop& loop = patch.loops.emplace_back();
       const std::size_t n_refs = read_inner_count(s, "a curve count", "curve count", 1,
                                                   "a loop needs at least 1 curve");
       loop.curves.resize(n_refs);
