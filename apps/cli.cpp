@@ -490,7 +490,7 @@ void write_front_obj(const std::string& path, const Model& model,
 // sdmesh mesh
 
 struct Timings {
-  double read = 0, mesh = 0, validate = 0, write = 0, total = 0;
+  double read = 0, mesh = 0, stitch = 0, validate = 0, write = 0, total = 0;
 };
 
 std::string mesh_report_json(const std::string& input, const std::string& output, const Model& model,
@@ -505,9 +505,13 @@ std::string mesh_report_json(const std::string& input, const std::string& output
   j.value("input_points", model.n_points());
   j.value("patches", result.patches.size());
   j.value("triangles", result.triangles.size());
+  j.begin_array("flipped_patches");
+  for (auto p : result.flipped_patches) j.value(nullptr, std::size_t{p});
+  j.end_array();
   j.begin_object("seconds")
       .value("read", t.read)
       .value("mesh", t.mesh)
+      .value("stitch", t.stitch)
       .value("validate", t.validate)
       .value("write", t.write)
       .value("total", t.total)
@@ -584,7 +588,8 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
     if (!debug_front.empty() && !e.front().empty()) write_front_obj(debug_front, model, e.front());
     throw;
   }
-  t.mesh = seconds_since(stage);
+  t.stitch = result.seconds_stitch;
+  t.mesh = seconds_since(stage) - t.stitch;
 
   stage = Clock::now();
   const ValidationReport v = validate(model, result);
@@ -617,8 +622,14 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
       << "Euler characteristic " << v.euler_characteristic << ", " << v.n_free_edges << " free edges, "
       << "min angle " << fixed(v.min_angle_deg, 2) << " deg (1st percentile " << fixed(v.angle_p01_deg, 2)
       << "), " << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
-      << ", validate " << fixed(t.validate, 3) << ", write " << fixed(t.write, 3) << ") -> "
-      << output << "\n";
+      << ", stitch " << fixed(t.stitch, 3) << ", validate " << fixed(t.validate, 3) << ", write "
+      << fixed(t.write, 3) << ") -> " << output << "\n";
+  if (!result.flipped_patches.empty()) {
+    out << input << ": flipped " << result.flipped_patches.size()
+        << " patch(es) so that every seam runs once each way:";
+    for (auto p : result.flipped_patches) out << " " << p;
+    out << "\n";
+  }
   return kExitOk;
 }
 
@@ -728,6 +739,7 @@ int cmd_check(const std::vector<std::string>& args, std::ostream& out, std::ostr
     throw ExitError(kExitBadInput, e.what());
   }
   stage = Clock::now();
+  result.flipped_patches = infer_flipped_patches(model, result);
   const ValidationReport v = validate(model, result);
   t.validate = seconds_since(stage);
   t.total = seconds_since(start);

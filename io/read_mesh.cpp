@@ -281,7 +281,8 @@ std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) { return (std::uint64_t
 
 // Per triangle, the patch it belongs to: the owner of one of its interior points;
 // else the patch that uses one of its edges, in the triangle's direction, as a loop
-// segment (the patch lies left of its loops); else the patch of a triangle reached
+// segment (the patch lies left of its loops); else the one patch that uses one of its
+// edges the other way (a patch flipped by stitching); else the patch of a triangle reached
 // across edges that are no loop segment; else 0. Exact for a valid mesh.
 std::vector<std::uint32_t> assign_patches(const Model& model, const std::vector<Triangle>& tris) {
   std::vector<std::uint32_t> patch(tris.size(), 0);
@@ -303,6 +304,14 @@ std::vector<std::uint32_t> assign_patches(const Model& model, const std::vector<
     return it != segments.end() && it->first == edge_key(a, b) ? it->second : kNoPatch;
   };
 
+  const auto sole_reversed_patch = [&segments](std::uint32_t a, std::uint32_t b) {
+    const auto it = std::lower_bound(segments.begin(), segments.end(),
+                                     std::make_pair(edge_key(b, a), std::uint32_t{0}));
+    if (it == segments.end() || it->first != edge_key(b, a)) return kNoPatch;
+    if (it + 1 != segments.end() && (it + 1)->first == edge_key(b, a)) return kNoPatch;  // two
+    return it->second;
+  };
+
   bool unresolved = false;
   for (std::size_t t = 0; t < tris.size(); ++t) {
     std::uint32_t p = kNoPatch;
@@ -313,6 +322,9 @@ std::vector<std::uint32_t> assign_patches(const Model& model, const std::vector<
       }
     }
     for (int k = 0; k < 3 && p == kNoPatch; ++k) p = segment_patch(tris[t][k], tris[t][(k + 1) % 3]);
+    // A patch flipped to agree with its neighbours runs its loops backwards: an edge
+    // that only one patch uses, the other way, names that patch too.
+    for (int k = 0; k < 3 && p == kNoPatch; ++k) p = sole_reversed_patch(tris[t][k], tris[t][(k + 1) % 3]);
     patch[t] = p;
     unresolved = unresolved || p == kNoPatch;
   }

@@ -1,10 +1,13 @@
 #include <sdmesh/mesh.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <memory>
 #include <mutex>
 
+#include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -12,6 +15,7 @@
 #include <sdmesh/error.h>
 
 #include "core/plane_mesher.h"
+#include "parallel/stitch.h"
 #include "patches/plane_domain.h"
 #include "patches/quality.h"
 #include "patches/surface_domain.h"
@@ -91,12 +95,15 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
     slot.report.n_delaunay_violations =
         detail::count_delaunay_violations(patch.problem.points, local);
   }
+  if (patch.reversed)  // loops clockwise: the patch normal is -z
+    for (auto& t : local) std::swap(t[1], t[2]);
   store(slot, patch.global, local, t0);
 }
 
 }  // namespace
 
 MeshResult mesh(const Model& model, const Options& options) {
+  const auto t0 = std::chrono::steady_clock::now();
   check_model(model);
   if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
   std::vector<PatchSlot> slots(model.patches.size());
@@ -120,17 +127,42 @@ MeshResult mesh(const Model& model, const Options& options) {
                           : static_cast<double>(done) / slots.size();
     options.progress(pr);
   };
+  // Largest patch first (points, then index: deterministic), handed out one at a
+  // time from a shared counter, so that the last patch to start is a small one
+  // (longest-processing-time-first list scheduling). Each patch writes its own
+  // slot, so the order of completion never shows in the result.
+  std::vector<std::uint32_t> order(slots.size());
+  for (std::uint32_t p = 0; p < order.size(); ++p) order[p] = p;
+  std::vector<std::size_t> patch_size(slots.size(), 0);
+  for (std::size_t p = 0; p < slots.size(); ++p) {
+    patch_size[p] = patch_points[p];
+    for (const auto& loop : model.patches[p].loops)
+      for (const auto& r : loop.curves) patch_size[p] += model.curves[r.curve].points.size() - 1;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return patch_size[a] > patch_size[b];
+  });
+  std::atomic<std::size_t> next{0};
   auto run_all = [&] {
-    tbb::parallel_for(std::size_t{0}, slots.size(), [&](std::size_t p) {
-      try {
-        if (cancelled()) return;
-        mesh_patch(model, p, options, slots[p]);
-        report_progress(p);
-      } catch (...) {
-        // Never let an exception escape a task: it becomes the patch's result.
-        slots[p].error = std::current_exception();
-      }
-    });
+    const std::size_t n_workers =
+        std::min<std::size_t>(slots.size(), static_cast<std::size_t>(
+                                                tbb::this_task_arena::max_concurrency()));
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n_workers, 1),
+        [&](const tbb::blocked_range<std::size_t>&) {
+          for (std::size_t k; (k = next.fetch_add(1)) < order.size();) {
+            const std::uint32_t p = order[k];
+            try {
+              if (cancelled()) return;
+              mesh_patch(model, p, options, slots[p]);
+              report_progress(p);
+            } catch (...) {
+              // Never let an exception escape a task: it becomes the patch's result.
+              slots[p].error = std::current_exception();
+            }
+          }
+        },
+        tbb::simple_partitioner());
   };
   if (options.threads > 0) {
     // An arena wider than the machine needs the process-wide limit raised for the
@@ -150,7 +182,21 @@ MeshResult mesh(const Model& model, const Options& options) {
   MeshResult result;
   if (cancelled()) throw Cancelled();
   for (std::size_t p = 0; p < slots.size(); ++p) {
-    if (slots[p].error) std::rethrow_exception(slots[p].error);  // first failing patch
+    if (!slots[p].error) continue;
+    if (!options.keep_going) std::rethrow_exception(slots[p].error);  // first failing patch
+    try {
+      std::rethrow_exception(slots[p].error);
+    } catch (const MeshError& e) {
+      slots[p].report.error = e.what();
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const InputError&) {
+      throw;  // bad input is the caller's to fix, not a patch failure
+    } catch (const std::exception& e) {
+      slots[p].report.error = e.what();
+    }
+    slots[p].triangles.clear();
+    slots[p].report.n_triangles = 0;
   }
   std::size_t total = 0;
   for (const auto& s : slots) total += s.triangles.size();
@@ -161,8 +207,16 @@ MeshResult mesh(const Model& model, const Options& options) {
                             slots[p].triangles.end());
     result.triangle_patch.insert(result.triangle_patch.end(), slots[p].triangles.size(),
                                  static_cast<std::uint32_t>(p));
-    result.patches.push_back(slots[p].report);
+    result.patches.push_back(std::move(slots[p].report));
   }
+  slots.clear();
+  const auto t1 = std::chrono::steady_clock::now();
+  result.seconds_mesh = std::chrono::duration<double>(t1 - t0).count();
+  result.flipped_patches = detail::orient_patches(model, result);
+  if (options.stitch)
+    result.mesh = detail::build_trimesh(model, result);
+  result.seconds_stitch =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return result;
 }
 

@@ -6,11 +6,16 @@
 #endif
 #include <sdmesh/openmesh.h>
 
+#include <algorithm>
+#include <iterator>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
 #include <sdmesh/error.h>
+
+#include "parallel/stitch.h"
 
 namespace sdmesh {
 namespace {
@@ -160,20 +165,23 @@ std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle,
 
 }  // namespace
 
-TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
-  check_result(model, result);
+namespace detail {
+
+std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result) {
   const std::vector<char> flip = orient(model, result);
   for (std::size_t t = 0; t < result.triangles.size(); ++t) {
     if (flip[result.triangle_patch[t]]) std::swap(result.triangles[t][1], result.triangles[t][2]);
   }
-  if (report) {
-    report->flipped_patches.clear();
-    for (std::uint32_t p = 0; p < flip.size(); ++p) {
-      if (flip[p]) report->flipped_patches.push_back(p);
-    }
+  std::vector<std::uint32_t> flipped;
+  for (std::uint32_t p = 0; p < flip.size(); ++p) {
+    if (flip[p]) flipped.push_back(p);
   }
+  return flipped;
+}
 
-  TriMesh mesh;
+std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result) {
+  auto owned = std::make_shared<TriMesh>();
+  TriMesh& mesh = *owned;
   mesh.reserve(model.n_points(), result.triangles.size() * 3 / 2 + model.n_points(),
                result.triangles.size());
   OpenMesh::VPropHandleT<bool> curve_point;
@@ -182,8 +190,7 @@ TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
   mesh.add_property(patch_tag, "patch_tag");
   for (std::size_t i = 0; i < model.n_points(); ++i) {
     const Point3& P = model.points[i];
-    const auto vh = mesh.add_vertex(TriMesh::Point(static_cast<float>(P.x), static_cast<float>(P.y),
-                                                   static_cast<float>(P.z)));
+    const auto vh = mesh.add_vertex(TriMesh::Point(P.x, P.y, P.z));
     mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
   }
   for (std::size_t t = 0; t < result.triangles.size(); ++t) {
@@ -209,7 +216,21 @@ TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
   }
   mesh.request_face_normals();
   mesh.update_face_normals();
-  return mesh;
+  return owned;
+}
+
+}  // namespace detail
+
+TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
+  check_result(model, result);
+  std::vector<std::uint32_t> flipped = detail::orient_patches(model, result);
+  // Patches flipped before (by mesh()) and now again are back to their loops' way.
+  std::vector<std::uint32_t> net;
+  std::set_symmetric_difference(result.flipped_patches.begin(), result.flipped_patches.end(),
+                                flipped.begin(), flipped.end(), std::back_inserter(net));
+  result.flipped_patches = std::move(net);
+  if (report) report->flipped_patches = std::move(flipped);
+  return std::move(*detail::build_trimesh(model, result));
 }
 
 }  // namespace sdmesh

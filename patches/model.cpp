@@ -173,17 +173,21 @@ void check_model(const Model& model) {
                                              "; the curves of a loop must chain end to start");
           }
         }
-        // A curve bounds at most two patch sides, and a seam is used once each way.
+        // A curve bounds at most two patch sides. Two patches may run their seam the
+        // same way (stitch() then flips the smaller side), but one patch running a
+        // curve twice must run it once each way: the same way twice would put both
+        // sides of the patch on the left of one curve.
         const std::uint8_t uses = ++n_uses[r.curve];
         if (uses == 1) {
           first_reversed[r.curve] = r.reversed;
           first_patch[r.curve] = static_cast<int>(p);
-        } else if (uses == 2 && first_reversed[r.curve] == r.reversed) {
+        } else if (uses == 2 && first_reversed[r.curve] == r.reversed &&
+                   first_patch[r.curve] == static_cast<int>(p)) {
           throw InputError(file, line, "curve " + std::to_string(std::size_t{r.curve} + 1) +
-                                           " is used twice in the same direction (by patch " +
-                                           std::to_string(first_patch[r.curve]) + " and patch " +
+                                           " is used twice in the same direction by patch " +
                                            std::to_string(p) +
-                                           "); a seam must be used once each way");
+                                           "; a patch that runs a curve twice must run it "
+                                           "once each way");
         } else if (uses > 2) {
           throw InputError(file, line, "curve " + std::to_string(std::size_t{r.curve} + 1) +
                                            " is used a third time (by patch " +

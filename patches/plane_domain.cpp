@@ -193,7 +193,6 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
   // Orientation and nesting: a counter-clockwise loop must lie outside every other
   // loop's winding (0), a clockwise one inside exactly one more outer than holes
   // (1), so that the domain (winding 1) lies left of every segment.
-  WindingIndex winding(P, segs);
   std::vector<long double> area2(prob.loops.size(), 0);
   for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
     const auto& loop = prob.loops[l];
@@ -205,9 +204,16 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
     }
     if (area2[l] == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
   }
-  if (std::none_of(area2.begin(), area2.end(), [](long double a) { return a > 0; }))
-    fail(patch_line, "no loop runs counter-clockwise; the outer loop must run counter-clockwise "
-                     "(seen from +z) and holes clockwise");
+  // A patch whose loops all run the other way has its normal along -z: mesh it with
+  // the loops reversed, then reverse its triangles (PlanePatch::reversed), so that
+  // every triangle is counter-clockwise seen from the patch's own normal.
+  if (std::none_of(area2.begin(), area2.end(), [](long double a) { return a > 0; })) {
+    out.reversed = true;
+    for (auto& loop : prob.loops) std::reverse(loop.begin() + 1, loop.end());
+    for (auto& s : segs) std::swap(s[0], s[1]);
+    for (auto& a : area2) a = -a;
+  }
+  WindingIndex winding(P, segs);
   double total_area = 0;
   for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
     total_area += static_cast<double>(area2[l] / 2);

@@ -16,7 +16,10 @@ namespace sdmesh::detail {
 struct PlanePatch {
   PlaneProblem problem;
   std::vector<std::uint32_t> global;  ///< local index -> model point index
-  double area = 0;                    ///< signed area enclosed by the loops
+  double area = 0;                    ///< area enclosed by the loops, as meshed (> 0)
+  /// The patch's loops all run clockwise (its normal is -z): the problem holds them
+  /// reversed, and the mesher's counter-clockwise triangles must be reversed back.
+  bool reversed = false;
 };
 
 /// Builds patch p (z ignored). Throws InputError, naming the file and line, when

@@ -123,33 +123,49 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     }
   }
 
-  long double area = 0;
-  if (plane) {
-    for (std::size_t t = 0; t < tris.size(); ++t) {
-      const Vec2 &a = P[tris[t][0]], &b = P[tris[t][1]], &c = P[tris[t][2]];
-      if (detail::orient2d(a, b, c) <= 0) {
-        ++rep.n_bad_orientation;
-        note("triangle " + std::to_string(t) + " is not counter-clockwise");
-      }
-      area += (static_cast<long double>(b.x - a.x) * (c.y - a.y) -
-               static_cast<long double>(b.y - a.y) * (c.x - a.x)) / 2;
-    }
-  }
-  rep.area_mesh = static_cast<double>(area);
+  // Each patch's triangles run like its loops (counter-clockwise seen from its
+  // normal), reversed for the patches mesh() or stitch() flipped to make the seams
+  // agree: flip[p].
+  std::vector<char> flip(model.patches.size(), 0);
+  for (auto p : result.flipped_patches)
+    if (p < flip.size()) flip[p] = 1;
 
-  // Loop segments (directed as the patch uses them) and the domain's area.
+  // Loop segments (directed as the patch's triangles must run them) and, in the
+  // plane, each patch's signed loop area: its sign is the patch normal's (+z or -z).
   std::vector<std::pair<std::uint64_t, bool>> boundary;  // key(lo,hi), forward
-  long double domain = 0;
+  std::vector<long double> loop_area(model.patches.size(), 0);
   for (std::size_t p = 0; p < model.patches.size(); ++p) {
     for (const auto& loop : patch_loops(model, p)) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
-        boundary.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), a < b});
-        domain += (static_cast<long double>(P[a].x) * P[b].y -
-                   static_cast<long double>(P[b].x) * P[a].y) / 2;
+        boundary.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b),
+                            (a < b) != (flip[p] != 0)});
+        loop_area[p] += (static_cast<long double>(P[a].x) * P[b].y -
+                         static_cast<long double>(P[b].x) * P[a].y) / 2;
       }
     }
   }
+  long double domain = 0;
+  for (auto a : loop_area) domain += a < 0 ? -a : a;
+
+  long double area = 0;
+  if (plane) {
+    for (std::size_t t = 0; t < tris.size(); ++t) {
+      const Vec2 &a = P[tris[t][0]], &b = P[tris[t][1]], &c = P[tris[t][2]];
+      const std::size_t p = patch_of(static_cast<std::uint32_t>(t));
+      const int want = (p < loop_area.size() && loop_area[p] < 0) != (p < flip.size() && flip[p])
+                           ? -1 : 1;
+      if (detail::orient2d(a, b, c) * want <= 0) {
+        ++rep.n_bad_orientation;
+        note("triangle " + std::to_string(t) + (want > 0 ? " is not counter-clockwise"
+                                                         : " is not clockwise (its patch's "
+                                                           "normal is -z)"));
+      }
+      area += want * (static_cast<long double>(b.x - a.x) * (c.y - a.y) -
+                      static_cast<long double>(b.y - a.y) * (c.x - a.x)) / 2;
+    }
+  }
+  rep.area_mesh = static_cast<double>(area);
   rep.area_domain = plane ? static_cast<double>(domain) : 0;
   std::sort(boundary.begin(), boundary.end());
 
@@ -260,6 +276,44 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     rep.angle_p01_deg = *nth;
   }
   return rep;
+}
+
+std::vector<std::uint32_t> infer_flipped_patches(const Model& model, const MeshResult& result) {
+  struct Segment {
+    std::uint64_t key;  // lo << 32 | hi
+    std::uint32_t patch;
+    bool forward;       // the loop runs lo -> hi
+    bool operator<(const Segment& o) const {
+      return key != o.key ? key < o.key : patch < o.patch;
+    }
+  };
+  std::vector<Segment> segs;
+  for (std::uint32_t p = 0; p < model.patches.size(); ++p) {
+    for (const auto& loop : patch_loops(model, p)) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        segs.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), p, a < b});
+      }
+    }
+  }
+  std::sort(segs.begin(), segs.end());
+  std::vector<long> votes(model.patches.size(), 0);  // > 0: with the loops
+  for (std::size_t t = 0; t < result.triangles.size() && t < result.triangle_patch.size(); ++t) {
+    const std::uint32_t p = result.triangle_patch[t];
+    if (p >= votes.size()) continue;
+    const auto& tri = result.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      const Segment probe{(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b), p, false};
+      for (auto it = std::lower_bound(segs.begin(), segs.end(), probe);
+           it != segs.end() && it->key == probe.key && it->patch == p; ++it)
+        votes[p] += it->forward == (a < b) ? 1 : -1;
+    }
+  }
+  std::vector<std::uint32_t> flipped;
+  for (std::uint32_t p = 0; p < votes.size(); ++p)
+    if (votes[p] < 0) flipped.push_back(p);
+  return flipped;
 }
 
 }  // namespace sdmesh

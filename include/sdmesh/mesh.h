@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,6 +11,8 @@
 #include <sdmesh/model.h>
 
 namespace sdmesh {
+
+class TriMesh;  // sdmesh/trimesh.h (OpenMesh)
 
 /// Where a mesh() call stands, passed to Options::progress.
 struct Progress {
@@ -28,6 +31,13 @@ struct Options {
   /// When set to true (from any thread), mesh() stops within a few hundred front
   /// steps and throws Cancelled; nullptr = never. The flag must outlive the call.
   const std::atomic<bool>* cancel = nullptr;
+  /// Build MeshResult::mesh, the stitched OpenMesh mesh (orientation is made
+  /// consistent across seams either way).
+  bool stitch = true;
+  /// false (default): the first failing patch (in patch order) throws MeshError.
+  /// true: a failing patch keeps its error in its PatchReport and contributes no
+  /// triangles; the other patches are meshed, oriented and stitched as usual.
+  bool keep_going = false;
 };
 
 /// What happened to one patch.
@@ -40,19 +50,32 @@ struct PatchReport {
   std::string error;              ///< empty on success
 };
 
-/// The triangles of every patch, in global point indices, counter-clockwise
-/// seen from the patch normal; triangles of patch p come before those of p+1.
+/// The triangles of every patch, in global point indices, counter-clockwise seen
+/// from the patch normal and consistently oriented across seams (see
+/// flipped_patches); triangles of patch p come before those of p+1.
 struct MeshResult {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_patch;  ///< per triangle: patch index
   std::vector<PatchReport> patches;
+  /// Patches whose triangles were reversed against their loops' orientation so
+  /// that every seam is run once each way (per connected part of the patch graph
+  /// the side with fewer triangles is flipped; tie: the lowest patch stays), ascending.
+  std::vector<std::uint32_t> flipped_patches;
+  /// The stitched half-edge mesh (Options::stitch): vertex i = model point i, face f
+  /// = triangles[f], properties as sdmesh/trimesh.h says (include it to use the
+  /// mesh). Null when not asked for.
+  std::shared_ptr<TriMesh> mesh;
+  double seconds_mesh = 0;    ///< wall time of meshing all patches
+  double seconds_stitch = 0;  ///< wall time of orienting and building `mesh`
 };
 
 /// Meshes every patch of the model (check_model() is called first). Safe to call
 /// from several host threads at once (no shared mutable state).
 /// Throws InputError for invalid geometry (self-intersecting loops, a hole outside
-/// its outer loop, duplicate points), MeshError when a patch cannot be finished,
-/// Cancelled when Options::cancel was raised.
+/// its outer loop, duplicate points) or a patch graph that cannot be oriented
+/// (Moebius-like), MeshError when a patch cannot be finished (unless
+/// Options::keep_going) or OpenMesh refuses a face, Cancelled when Options::cancel
+/// was raised.
 MeshResult mesh(const Model& model, const Options& options = {});
 
 }  // namespace sdmesh

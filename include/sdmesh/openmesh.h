@@ -1,18 +1,14 @@
 #pragma once
-/// Stitching the per-patch triangles of mesh() into one OpenMesh half-edge mesh.
-/// This is the one header that names the OpenMesh mesh type.
+/// Stitching per-patch triangles into one OpenMesh half-edge mesh. mesh() does this
+/// itself (Options::stitch); stitch() serves results made or changed by hand.
 #include <cstdint>
 #include <vector>
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
+#include <sdmesh/trimesh.h>
 
 namespace sdmesh {
-
-/// The half-edge triangle mesh sdmesh stitches into (OpenMesh default traits).
-using TriMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
 /// What stitch() changed.
 struct StitchReport {

@@ -44,6 +44,13 @@ struct ValidationReport {
 /// and orientation across every edge, folds and degenerate triangles, and the
 /// Delaunay property of interior edges (exact in the plane, Definition 4 d) on
 /// surfaces). Works on any mesh against its model. O(T log T).
+/// Runs against result.flipped_patches: those patches' triangles must run against
+/// their loops (so that every seam is used once each way), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);
+
+/// The patches whose triangles mostly run their own loop segments against the
+/// loops' direction, ascending: what MeshResult::flipped_patches should be for a
+/// mesh read from a file (sdmesh check). O(T log T).
+std::vector<std::uint32_t> infer_flipped_patches(const Model& model, const MeshResult& result);
 
 }  // namespace sdmesh

@@ -304,8 +304,14 @@ TEST_CASE("check_model reports bad loops and owners of read files", "[io][mpc]")
       "2 1  1 -1\n"      // 12
       "3 1  1 1\n";      // 13
   require_error(three_patches, 13, "curve 1 is used a third time (by patch 2)", true);
-  require_error(with_line(12, "2 1  1 1", three_patches), 12,
-                "curve 1 is used twice in the same direction (by patch 0 and patch 1)", true);
+  // Two patches running their seam the same way is valid (stitch() flips one);
+  // one patch running a curve the same way twice is not.
+  const std::string head =
+      "mpc 1\npoints 5\n0 0 0 -1\n1 0 0 -1\n1 1 0 -1\n0 1 0 -1\n0.5 0.4 0 0\n"
+      "curves 1\n5 0 1 2 3 0\npatches 2\n";                         // lines 1-10
+  CHECK_NOTHROW(sdmesh::read_mpc_string(head + "1 1  1 1\n2 1  1 1\n", "seam.mpc"));
+  require_error((head + "1 2  1 1  1 1\n2 1  1 -1\n").c_str(), 11,
+                "curve 1 is used twice in the same direction by patch 0", true);
 
   // Owners: a curve point with a patch, and an owner -1 point on no curve.
   require_error(with_line(3, "0 0 0 0"), 3, "point 0 lies on curve 1 but has owner 0", true);

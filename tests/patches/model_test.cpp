@@ -141,9 +141,11 @@ TEST_CASE("check_model reports each rule at the record's line", "[patches][model
   require_error(m, 12, "patch 0, loop 1 does not close: it starts at point 0 but ends at point 2");
   m = base;
   m.patches.push_back(m.patches[0]);
-  require_error(m, 0, "curve 1 is used twice in the same direction (by patch 0 and patch 1)");
   m.source.patch_line.push_back(13);
-  require_error(m, 13, "curve 1 is used twice in the same direction");
+  CHECK_NOTHROW(sdmesh::check_model(m));  // two patches, one seam run the same way: valid
+  m = base;
+  m.patches[0].loops.push_back(m.patches[0].loops[0]);
+  require_error(m, 12, "curve 1 is used twice in the same direction by patch 0");
   m = base;
   m.owner[1] = 0;
   require_error(m, 4, "point 1 lies on curve 1 but has owner 0; curve points must have owner -1");

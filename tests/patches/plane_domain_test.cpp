@@ -5,6 +5,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
+#include <sdmesh/validate.h>
 
 using namespace sdmesh;
 
@@ -77,9 +78,25 @@ TEST_CASE("interior point outside the domain or in a hole or on the boundary", "
             .find("on a boundary segment") != std::string::npos);
 }
 
-TEST_CASE("outer loop running clockwise", "[plane][bad]") {
+TEST_CASE("outer loop running clockwise: the patch normal is -z", "[plane]") {
+  // Every loop of the patch runs clockwise: valid, the patch faces -z, and its
+  // triangles run clockwise seen from +z (counter-clockwise from its normal).
   const std::string text =
-      "mpc 1\npoints 4\n0 0 0 -1\n0 1 0 -1\n1 1 0 -1\n1 0 0 -1\n"
+      "mpc 1\npoints 5\n0 0 0 -1\n0 1 0 -1\n1 1 0 -1\n1 0 0 -1\n0.4 0.45 0 0\n"
       "curves 1\n5 0 1 2 3 0\npatches 1\n1 1 1 1\n";
-  CHECK(input_error(text, 10).find("no loop runs counter-clockwise") != std::string::npos);
+  const Model m = read_mpc_string(text, "cw.mpc");
+  const MeshResult r = mesh(m);
+  REQUIRE(r.triangles.size() == 4);
+  for (const auto& t : r.triangles) {
+    const Point3 &a = m.points[t[0]], &b = m.points[t[1]], &c = m.points[t[2]];
+    CHECK((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) < 0);
+  }
+  CHECK(r.flipped_patches.empty());
+  CHECK(validate(m, r).ok());
+  // A clockwise "hole" inside a clockwise outer loop is still an error.
+  const std::string nested =
+      "mpc 1\npoints 8\n0 0 0 -1\n0 4 0 -1\n4 4 0 -1\n4 0 0 -1\n"
+      "1 1 0 -1\n1 2 0 -1\n2 2 0 -1\n2 1 0 -1\n"
+      "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
+  CHECK(input_error(nested, 15).find("lies inside another loop") != std::string::npos);
 }
