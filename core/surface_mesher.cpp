@@ -299,8 +299,13 @@ class SurfaceMesher {
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
       std::uint32_t id = cell_ids_.find(cell);
       if (id == EdgeMap::kNone) {
-        id = static_cast<std::uint32_t>(cells_.size());
-        cells_.emplace_back();
+        if (!free_cells_.empty()) {
+          id = free_cells_.back();
+          free_cells_.pop_back();
+        } else {
+          id = static_cast<std::uint32_t>(cells_.size());
+          cells_.emplace_back();
+        }
         cell_ids_.insert(cell, id);
       }
       cells_[id].push_back(slot);
@@ -329,9 +334,16 @@ class SurfaceMesher {
     const std::uint32_t slot = front_.find(key);
     front_.erase(key);
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
-      auto& list = cells_[cell_ids_.find(cell)];
+      const std::uint32_t id = cell_ids_.find(cell);
+      auto& list = cells_[id];
       *std::find(list.begin(), list.end(), slot) = list.back();
       list.pop_back();
+      // A cube the front has left goes back to the pool (with its capacity), so the
+      // map holds only the cubes near the front and stays in cache.
+      if (list.empty()) {
+        cell_ids_.erase(cell);
+        free_cells_.push_back(id);
+      }
     });
     for (std::uint32_t v : {a, b}) {
       // Unlink slot from v's short list.
@@ -575,6 +587,7 @@ class SurfaceMesher {
   double grid_cell_ = 1;
   EdgeMap cell_ids_;                            // packed cube coordinates -> cells_ index
   std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> free_cells_;       // cells_ entries of empty cubes, for reuse
   std::vector<std::uint32_t> stamp_;            // per segment slot, for de-duplication
   std::uint32_t query_stamp_ = 0;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
