@@ -10,11 +10,14 @@
 #include <limits>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 #include <sdmesh/model.h>
+
+#include "io/text_scanner.h"
 
 using namespace sdmesh;
 
@@ -508,4 +511,58 @@ TEST_CASE("read_model reads .msh files", "[io][msh]") {
   std::remove(ascii.c_str());
   std::remove(binary.c_str());
   ::rmdir(tmpl);
+}
+
+TEST_CASE("read_model gives the byte offset of model errors found in binary files", "[io][msh]") {
+  // Corpus cases whose problem is found after parsing (check_model, the plane checks).
+  const std::string bad = std::string(SDMESH_TEST_DATA) + "/bad/msh-binary/";
+  const std::pair<const char*, const char*> cases[] = {
+      {"curve-three-uses.msh", "curve 1 is used a third time"},
+      {"duplicate-points.msh", "point 11 has the same coordinates as point 10"},
+      {"hole-outside.msh", "lies outside its outer loop"},
+  };
+  for (const auto& [name, fragment] : cases) {
+    CAPTURE(name);
+    try {
+      read_model(bad + name);
+      FAIL("no InputError");
+    } catch (const InputError& e) {
+      CAPTURE(e.what());
+      CHECK(e.line() == 0);
+      CHECK(e.byte_offset() > 0);
+      CHECK(std::string(e.what()).find(": byte " + std::to_string(e.byte_offset()) + ": ") !=
+            std::string::npos);
+      CHECK(e.problem().find(fragment) != std::string::npos);
+    }
+  }
+  // A valid binary file keeps no byte offsets where later messages would read lines.
+  const Model m = read_msh_string(square_binary(), "sq.msh");
+  CHECK(m.source.point_line.empty());
+  CHECK(m.source.patch_line.empty());
+}
+
+TEST_CASE("read_msh says where a binary section really ends when its sizes are wrong", "[io][msh]") {
+  const std::string full = square_binary();
+  // Drop the last node's coordinates: the blocks claim 24 bytes more than there are.
+  const std::size_t end = full.find("\n$EndNodes");
+  const std::string cut = full.substr(0, end - 24) + full.substr(end);
+  require_error(cut, 0, static_cast<long>(end),
+                "is at byte " + std::to_string(end - 24 + 1) + ", so the data of $Nodes is 24 bytes shorter");
+  // A node block count one too large: the end marker is read as a block header.
+  std::string more = full;
+  const std::size_t counts = more.find("$Nodes\n") + 7;
+  std::uint64_t n_blocks = 0;
+  std::memcpy(&n_blocks, &more[counts], 8);
+  ++n_blocks;
+  std::memcpy(&more[counts], &n_blocks, 8);
+  require_error(more, 0, static_cast<long>(end),
+                "found '$EndNodes' where node block " + std::to_string(n_blocks) + " belongs");
+}
+
+TEST_CASE("TextScanner::quote caps what it prints, escapes included", "[io]") {
+  CHECK(detail::TextScanner::quote("abc") == "'abc'");
+  CHECK(detail::TextScanner::quote(std::string(50, 'x')) == "'" + std::string(40, 'x') + "...'");
+  // Ten escapes fill the 40 characters.
+  CHECK(detail::TextScanner::quote(std::string(20, '\0')) ==
+        "'" + [] { std::string s; for (int i = 0; i < 10; ++i) s += "\\x00"; return s; }() + "...'");
 }

@@ -254,3 +254,23 @@ TEST_CASE("read_poly reports a vertex in a hole", "[io][poly]") {
   const Model m = read_poly_string(with_line(28, "0", without_line(29, text)), "t.poly");
   CHECK(m.patches.size() == 2);
 }
+
+TEST_CASE("read_poly numbers segments consecutively and names a wrong count", "[io][poly]") {
+  require_error(with_line(8, "2 1 2"), 8, "the first segment is numbered 2; numbering must start at 0 or 1");
+  require_error(with_line(10, "4 3 4"), 10, "segment number 4 is not consecutive (expected 3)");
+  // One segment too many declared: the hole count is read as a segment number.
+  require_error(with_line(7, "5 0"), 12, "segment number 0 is not consecutive (expected 5); line 7 declares 5 segments");
+  // One vertex too many declared: the segment header is read as a vertex.
+  require_error(with_line(1, "6 2 0 0"), 7, "vertex number 4 is not consecutive (expected 6); line 1 declares 6 vertices");
+  // One vertex too few: the last vertex is read as the segment header.
+  require_error(with_line(1, "4 2 0 0", with_line(6, "5 3 0")), 6,
+                "the number of segment markers must be 0 or 1, found 3 (line 1 declares 4 vertices");
+  // 0-based segments are fine.
+  CHECK_NOTHROW(read_poly_string(with_line(8, "0 1 2", with_line(9, "1 2 3", with_line(10, "2 3 4",
+                                 with_line(11, "3 4 1")))), "t.poly"));
+}
+
+TEST_CASE("read_poly reports a free vertex on the boundary", "[io][poly]") {
+  require_error(with_line(6, "5 1 0.5"), 6, "vertex 5 lies on segment 2; a vertex on the boundary must be an end");
+  require_error(with_line(6, "5 1 1"), 6, "vertex 5 has the same coordinates as vertex 3, an end of a segment");
+}
