@@ -163,7 +163,9 @@ std::string svg_plot(const std::string& title, const std::string& xlabel, const 
       x0 = std::min(x0, x), x1 = std::max(x1, x), y1 = std::max(y1, y);
     }
   if (x0 > x1) x0 = 1, x1 = 10;
-  if (log_x) x0 = std::pow(10, std::floor(std::log10(x0))), x1 = std::pow(10, std::ceil(std::log10(x1)));
+  // Whole decades; a size a little above one (1003652) does not open the next.
+  if (log_x)
+    x0 = std::pow(10, std::floor(std::log10(x0) + 0.05)), x1 = std::pow(10, std::ceil(std::log10(x1) - 0.05));
   if (!log_x) x0 = 1, x1 = std::max(x1, 2.0);
   if (diagonal) y1 = std::max(y1, x1);
   // A "nice" y step: 1, 2 or 5 times a power of ten, about five ticks.
@@ -265,8 +267,12 @@ int main(int argc, char** argv) {
   for (int t = 2; t < cores; t *= 2) thread_counts.push_back(t);
   if (cores > 1) thread_counts.push_back(cores);
 
+  double load[1] = {0};
+  if (getloadavg(load, 1) != 1) load[0] = -1;
   std::printf("bench_scaling: mesh() with validate off, median of runs (10^3: 9, 10^4: 5, 10^5: 3, larger: 1);\n"
-              "peak = the child process's max RSS (model generation + meshing). %d cores.\n\n", cores);
+              "peak = the child process's max RSS (model generation + meshing). %d cores, load average %.2f\n"
+              "at the start (above 0 means other work shares the cores: speed-ups are then understated).\n\n",
+              cores, load[0]);
   std::printf("| case | patches | points | triangles | time, 1 thread | ns / triangle | peak MB | MB per 10^6 triangles |\n"
               "|------|---------|--------|-----------|----------------|---------------|---------|------------------------|\n");
   std::fflush(stdout);
@@ -325,7 +331,8 @@ int main(int argc, char** argv) {
   std::ofstream(svg2) << svg_plot(title, "threads", "speed-up over 1 thread", speedup, false, true);
 
   std::ostringstream j;
-  j << "{\n  \"benchmark\": \"scaling\",\n  \"cores\": " << cores << ",\n  \"sizes\": [\n";
+  j << "{\n  \"benchmark\": \"scaling\",\n  \"cores\": " << cores << ",\n  \"load_average_at_start\": " << load[0]
+    << ",\n  \"sizes\": [\n";
   bool first = true;
   const auto put = [&j, &first](const Measure& m) {
     j << (first ? "" : ",\n") << "    {\"case\": \"" << m.name << "\", \"patches\": " << m.patches

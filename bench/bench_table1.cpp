@@ -1,8 +1,9 @@
 // The paper's Table 1 (section 6): the 3-patch sphere cap at 326 .. 10279
 // triangles, one thread. BM_table1_mesh times sdmesh::mesh() (no validation);
 // BM_table1_end_to_end times read MPC + mesh + stitch + write MSH (scratch files
-// in the system temporary folder). Counters: triangles, the paper's CPU seconds,
-// the ratio paper / ours (per iteration) and triangles per second.
+// on /dev/shm when it exists, else the temporary folder). Counters: triangles, the
+// paper's CPU seconds, the ratio paper / ours (shown with a "/s" suffix: it is a
+// rate counter) and triangles per second.
 // `sdmesh bench table1` prints the same figures as a table.
 #include <benchmark/benchmark.h>
 
@@ -60,7 +61,12 @@ void BM_table1_mesh(benchmark::State& state) {
 
 void BM_table1_end_to_end(benchmark::State& state) {
   const auto& e = sdmesh::cli::kPaperTable1[state.range(0)];
-  const fs::path dir = fs::temp_directory_path();
+  // tmpfs when there is one (as `sdmesh bench table1`): the write stage then times
+  // formatting and the atomic rename, not this machine's disk.
+  std::error_code shm_ec;
+  const fs::path dir = fs::is_directory("/dev/shm", shm_ec) && ::access("/dev/shm", W_OK) == 0
+                           ? fs::path("/dev/shm")
+                           : fs::temp_directory_path();
   const std::string stem = "sdmesh-bench-table1-" + std::to_string(::getpid()) + "-" + std::to_string(state.range(0));
   const std::string mpc = (dir / (stem + ".mpc")).string();
   const std::string msh = (dir / (stem + ".msh")).string();
