@@ -491,6 +491,33 @@ class MshParser {
                                str(total));
     }
     s_.expect("$EndNodes");
+    number_by_tag();
+  }
+
+  // Model point i is the node with the i-th smallest tag (node tags 1..N give
+  // point i = node i+1, whatever order the blocks list them in).
+  void number_by_tag() {
+    std::vector<std::pair<unsigned long long, std::uint32_t>> by_tag(node_index_.begin(), node_index_.end());
+    std::sort(by_tag.begin(), by_tag.end());
+    bool in_order = true;
+    for (std::size_t k = 0; k < by_tag.size() && in_order; ++k) in_order = by_tag[k].second == k;
+    if (in_order) return;
+    std::vector<std::uint32_t> new_index(by_tag.size());
+    for (std::size_t k = 0; k < by_tag.size(); ++k) new_index[by_tag[k].second] = static_cast<std::uint32_t>(k);
+    std::vector<Point3> points(model_.points.size());
+    std::vector<int> owner(model_.owner.size());
+    std::vector<long> line(model_.source.point_line.size());
+    for (std::size_t i = 0; i < new_index.size(); ++i) {
+      points[new_index[i]] = model_.points[i];
+      owner[new_index[i]] = model_.owner[i];
+      line[new_index[i]] = model_.source.point_line[i];
+    }
+    model_.points = std::move(points);
+    model_.owner = std::move(owner);
+    model_.source.point_line = std::move(line);
+    for (auto& [tag, index] : node_index_) index = new_index[index];
+    for (auto& [tag, point] : points_)
+      if (point.node != kNone) point.node = new_index[point.node];
   }
 
   // A block dimension outside 0..3. In binary data, the bytes of a section's end
@@ -607,14 +634,18 @@ class MshParser {
         end = entity_node(ce.bounding_points.back());
       }
       if (start == kNone || !incident.count(start)) {
-        // No usable bounding point: an end of the chain, or any node when it closes.
+        // No usable bounding point: the end of the chain that its line element
+        // leaves (elements run along the curve), else the lowest-numbered end, else
+        // (closed) the first element's first node. Deterministic either way.
         start = ce.segments[0][0];
+        std::uint32_t leaving = kNone, any_end = kNone;
         for (const auto& [v, slot] : incident) {
-          if (slot[1] == kNone) {
-            start = v;
-            break;
-          }
+          if (slot[1] != kNone) continue;
+          if (ce.segments[slot[0]][0] == v && (leaving == kNone || v < leaving)) leaving = v;
+          if (any_end == kNone || v < any_end) any_end = v;
         }
+        if (leaving != kNone) start = leaving;
+        else if (any_end != kNone) start = any_end;
       }
       std::vector<std::uint32_t>& pts = model_.curves[c].points;
       pts.reserve(ce.segments.size() + 1);

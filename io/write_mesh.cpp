@@ -160,7 +160,9 @@ void write_vtk(detail::TextWriter& out, const Model& model, const MeshResult& re
 void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& result) {
   const std::size_t n = model.points.size();
   const std::size_t m = result.triangles.size();
-  // One surface entity per patch (at least one, to hold the nodes).
+  const std::size_t n_curves = model.curves.size();
+  // One surface entity per patch (at least one, to hold the nodes), one curve
+  // entity per model curve.
   const std::size_t n_entities = std::max<std::size_t>(1, model.patches.size());
 
   // Physical groups: one per distinct patch tag; its number is the tag itself when
@@ -175,25 +177,35 @@ void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& re
   std::vector<std::vector<std::size_t>> by_patch(n_entities);
   for (std::size_t t = 0; t < m; ++t) by_patch[result.triangle_patch[t]].push_back(t);
 
-  // Each node goes to the first patch (in element order) whose triangle uses it;
-  // unused nodes go to patch 0 (entity 1).
-  std::vector<std::uint32_t> node_entity(n, UINT32_MAX);
-  for (std::size_t p = 0; p < n_entities; ++p) {
-    for (std::size_t t : by_patch[p]) {
-      for (std::uint32_t v : result.triangles[t]) {
-        if (node_entity[v] == UINT32_MAX) node_entity[v] = static_cast<std::uint32_t>(p);
+  // Nodes are classified as the model says: a curve point on the first curve
+  // through it (entity dim 1), an interior point on its patch's surface (dim 2);
+  // a point on neither (not a valid model) on surface 1.
+  std::vector<std::vector<std::uint32_t>> surface_nodes(n_entities), curve_nodes(n_curves);
+  std::vector<char> placed(n, 0);
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    for (std::uint32_t v : model.curves[c].points) {
+      if (v < n && !placed[v]) {
+        placed[v] = 1;
+        curve_nodes[c].push_back(v);
       }
     }
   }
-  std::vector<std::vector<std::uint32_t>> nodes(n_entities);
   for (std::size_t i = 0; i < n; ++i) {
-    if (node_entity[i] == UINT32_MAX) node_entity[i] = 0;
-    nodes[node_entity[i]].push_back(static_cast<std::uint32_t>(i));
+    if (placed[i]) continue;
+    const int o = i < model.owner.size() ? model.owner[i] : -1;
+    surface_nodes[o >= 0 && static_cast<std::size_t>(o) < n_entities ? o : 0].push_back(
+        static_cast<std::uint32_t>(i));
   }
+  std::vector<char> flipped(n_entities, 0);
+  for (auto p : result.flipped_patches)
+    if (p < n_entities) flipped[p] = 1;
 
+  // Every curve entity is in the 1D physical group 1, "curves" (readers such as
+  // meshio want a physical tag on every element block).
   out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n");
-  out.put_integer(count(physical.size()));
+  out.put_integer(count(physical.size() + (n_curves > 0 ? 1 : 0)));
   out.put('\n');
+  if (n_curves > 0) out.put("1 1 \"curves\"\n");
   for (const auto& [tag, number] : physical) {
     out.put("2 ");
     out.put_integer(number);
@@ -201,14 +213,15 @@ void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& re
     out.put_integer(tag);
     out.put("\"\n");
   }
-  out.put("$EndPhysicalNames\n$Entities\n0 0 ");
+  out.put("$EndPhysicalNames\n$Entities\n0 ");
+  out.put_integer(count(n_curves));
+  out.put(' ');
   out.put_integer(count(n_entities));
   out.put(" 0\n");
-  for (std::size_t p = 0; p < n_entities; ++p) {
-    // Bounding box of the patch's triangles and of the nodes placed on it.
+  auto put_box = [&](const auto& for_each_point) {
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
     bool any = false;
-    auto add = [&](std::uint32_t v) {
+    for_each_point([&](std::uint32_t v) {
       const Point3& q = model.points[v];
       const double c[3] = {q.x, q.y, q.z};
       for (int k = 0; k < 3; ++k) {
@@ -216,27 +229,56 @@ void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& re
         hi[k] = any ? std::max(hi[k], c[k]) : c[k];
       }
       any = true;
-    };
-    for (std::size_t t : by_patch[p]) {
-      for (std::uint32_t v : result.triangles[t]) add(v);
-    }
-    for (std::uint32_t v : nodes[p]) add(v);
-    out.put_integer(count(p + 1));
+    });
     for (double c : {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]}) {
       out.put(' ');
       out.put_double(c);
     }
+  };
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    out.put_integer(count(c + 1));
+    put_box([&](auto&& add) {
+      for (std::uint32_t v : model.curves[c].points) add(v);
+    });
+    out.put(" 1 1 0\n");  // physical group 1 ("curves"), no bounding points
+  }
+  for (std::size_t p = 0; p < n_entities; ++p) {
+    out.put_integer(count(p + 1));
+    put_box([&](auto&& add) {
+      for (std::size_t t : by_patch[p])
+        for (std::uint32_t v : result.triangles[t]) add(v);
+      for (std::uint32_t v : surface_nodes[p]) add(v);
+    });
     if (p < model.patches.size()) {
       out.put(" 1 ");
       out.put_integer(physical.at(model.patches[p].tag));
-      out.put(" 0\n");
+      // Bounding curves, signed, loop after loop, running the way the patch's
+      // triangles do (a flipped patch's loops backwards): reading the file back
+      // gives the same, consistently oriented model.
+      std::vector<long long> bounding;
+      for (const Loop& loop : model.patches[p].loops) {
+        const std::size_t first = bounding.size();
+        for (const CurveRef& r : loop.curves) {
+          const long long tag = static_cast<long long>(r.curve) + 1;
+          bounding.push_back(r.reversed != (flipped[p] != 0) ? -tag : tag);
+        }
+        if (flipped[p]) std::reverse(bounding.begin() + static_cast<long>(first), bounding.end());
+      }
+      out.put(' ');
+      out.put_integer(count(bounding.size()));
+      for (long long b : bounding) {
+        out.put(' ');
+        out.put_integer(b);
+      }
+      out.put('\n');
     } else {
       out.put(" 0 0\n");
     }
   }
   out.put("$EndEntities\n$Nodes\n");
   std::size_t node_blocks = 0;
-  for (const auto& b : nodes) node_blocks += b.empty() ? 0 : 1;
+  for (const auto& b : curve_nodes) node_blocks += b.empty() ? 0 : 1;
+  for (const auto& b : surface_nodes) node_blocks += b.empty() ? 0 : 1;
   out.put_integer(count(node_blocks));
   out.put(' ');
   out.put_integer(count(n));
@@ -245,28 +287,37 @@ void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& re
     out.put_integer(count(n));
     out.put('\n');
   }
-  for (std::size_t p = 0; p < n_entities; ++p) {
-    if (nodes[p].empty()) continue;
-    out.put("2 ");
-    out.put_integer(count(p + 1));
+  auto put_node_block = [&](int dim, std::size_t entity, const std::vector<std::uint32_t>& block) {
+    if (block.empty()) return;
+    out.put_integer(dim);
+    out.put(' ');
+    out.put_integer(count(entity));
     out.put(" 0 ");
-    out.put_integer(count(nodes[p].size()));
+    out.put_integer(count(block.size()));
     out.put('\n');
-    for (std::uint32_t v : nodes[p]) {
+    for (std::uint32_t v : block) {
       out.put_integer(static_cast<long long>(v) + 1);
       out.put('\n');
     }
-    for (std::uint32_t v : nodes[p]) put_point(out, model.points[v]);
-  }
+    for (std::uint32_t v : block) put_point(out, model.points[v]);
+  };
+  for (std::size_t c = 0; c < n_curves; ++c) put_node_block(1, c + 1, curve_nodes[c]);
+  for (std::size_t p = 0; p < n_entities; ++p) put_node_block(2, p + 1, surface_nodes[p]);
   out.put("$EndNodes\n$Elements\n");
+  std::size_t n_lines = 0;
   std::size_t element_blocks = 0;
   for (const auto& b : by_patch) element_blocks += b.empty() ? 0 : 1;
+  for (const Curve& c : model.curves) {
+    if (c.points.size() >= 2) ++element_blocks;
+    n_lines += c.points.size() >= 2 ? c.points.size() - 1 : 0;
+  }
+  const std::size_t n_elements = m + n_lines;
   out.put_integer(count(element_blocks));
   out.put(' ');
-  out.put_integer(count(m));
-  out.put(m == 0 ? " 0 0\n" : " 1 ");
-  if (m != 0) {
-    out.put_integer(count(m));
+  out.put_integer(count(n_elements));
+  out.put(n_elements == 0 ? " 0 0\n" : " 1 ");
+  if (n_elements != 0) {
+    out.put_integer(count(n_elements));
     out.put('\n');
   }
   long long element = 1;
@@ -281,6 +332,24 @@ void write_msh(detail::TextWriter& out, const Model& model, const MeshResult& re
       out.put_integer(element++);
       out.put(' ');
       put_triangle(out, result.triangles[t], 1);
+    }
+  }
+  // Each curve's segments in order (line elements, type 1), tags after the triangles.
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    const auto& pts = model.curves[c].points;
+    if (pts.size() < 2) continue;
+    out.put("1 ");
+    out.put_integer(count(c + 1));
+    out.put(" 1 ");
+    out.put_integer(count(pts.size() - 1));
+    out.put('\n');
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      out.put_integer(element++);
+      out.put(' ');
+      out.put_integer(static_cast<long long>(pts[i]) + 1);
+      out.put(' ');
+      out.put_integer(static_cast<long long>(pts[i + 1]) + 1);
+      out.put('\n');
     }
   }
   out.put("$EndElements\n");

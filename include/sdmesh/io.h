@@ -7,7 +7,8 @@
 
 namespace sdmesh {
 
-/// Reads .mpc (MPC 1) or .poly (Triangle) into a model and runs check_model().
+/// Reads .mpc (MPC 1), .poly (Triangle) or .msh (Gmsh 4.1) into a model and runs
+/// check_model() and the patches' geometric checks.
 /// Throws InputError (file, line, problem) or IoError (cannot open/read).
 Model read_model(const std::string& path);
 
@@ -19,8 +20,10 @@ Model read_poly_string(const std::string& text, const std::string& name);
 /// from memory; name is used in messages. Surface entities become patches (tag: the
 /// first physical tag, else the entity tag), their signed bounding curves loops
 /// (a new loop starts when one closes); curve entities become curves ordered by
-/// their 2-node line elements; nodes on points and curves get owner -1, nodes on a
-/// surface that patch's index. Surface elements are ignored. Throws InputError with
+/// their 2-node line elements (a curve without bounding points starts at the end
+/// its line element leaves); nodes on points and curves get owner -1, nodes on a
+/// surface that patch's index; model point i is the node with the i-th smallest
+/// tag (tags 1..N: point i = node i+1). Surface elements are ignored. Throws InputError with
 /// the line (ASCII) or byte offset (binary) of the problem. Does not run check_model().
 Model read_msh_string(const std::string& bytes, const std::string& name);
 
@@ -45,10 +48,14 @@ MeshResult read_mesh(const std::string& path, const Model& model);
 /// facet per triangle with its unit normal, 0 0 0 when degenerate), .msh (Gmsh
 /// MSH 4.1 ASCII: one surface entity per patch, tag = patch index + 1; one 2D
 /// physical group "patch_<tag>" per distinct patch tag, numbered by the tag when
-/// every tag is positive, else 1, 2, ... in increasing tag order; node i+1 =
-/// input point i, placed on the entity of the first patch using it, unused
-/// points on entity 1; triangles (type 2) one block per patch, element tags
-/// 1..M in patch order) or .vtk (legacy VTK 3.0 ASCII unstructured grid,
+/// every tag is positive, else 1, 2, ... in increasing tag order; one curve entity
+/// per model curve, tag = curve index + 1, all in the 1D physical group 1
+/// "curves"; each surface's bounding curves signed, loop after loop, the way its
+/// triangles run (a patch in result.flipped_patches lists its loops reversed), so
+/// reading the file back gives the oriented model; node i+1 = input point i, on
+/// the first curve through it, else on its patch's surface; triangles (type 2) one
+/// block per patch, element tags 1..M in patch order, then each curve's segments
+/// as line elements (type 1) in curve order) or .vtk (legacy VTK 3.0 ASCII unstructured grid,
 /// triangles with cell data `patch_tag`). Except in STL, vertex i = input point
 /// i, in input order, every point written even if no triangle uses it. STL keeps
 /// no vertex identity (each facet repeats its three coordinates) and no patches.

@@ -4,4 +4,5 @@ target_sources(sdmesh_tests PRIVATE
   read_msh_test.cpp
   read_mesh_test.cpp
   write_mesh_test.cpp
+  roundtrip_test.cpp
 )

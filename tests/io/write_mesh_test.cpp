@@ -463,7 +463,10 @@ struct Msh {
   std::map<long, std::string> physical_names;  // 2D physical tag -> name
   std::map<long, long> surface_physical;        // surface tag -> its physical tag
   std::map<long, std::array<std::string, 3>> nodes;  // node tag -> coordinates
-  std::map<long, long> node_entity;
+  std::map<long, long> node_entity;             // node tag -> 100 * dim + entity
+  std::map<long, std::vector<long>> surface_bounding;  // surface tag -> signed curves
+  long n_curves = 0;
+  std::vector<std::array<long, 3>> lines;        // curve entity, node, node
   struct Element {
     long tag, entity;
     std::array<long, 3> nodes;
@@ -492,16 +495,32 @@ Msh parse_msh(const std::string& text) {
     } else if (name == "PhysicalNames") {
       const long n = number();
       for (long i = 0; i < n; ++i) {
-        CHECK(number() == 2);
+        const long dim = number();
         const long tag = number();
+        const std::string group = next();
+        if (dim == 1) {  // every curve is in the 1D group 1, "curves"
+          CHECK(tag == 1);
+          CHECK(group == "\"curves\"");
+          continue;
+        }
+        CHECK(dim == 2);
         CHECK(msh.physical_names.count(tag) == 0);
-        msh.physical_names[tag] = next();
+        msh.physical_names[tag] = group;
       }
     } else if (name == "Entities") {
       CHECK(number() == 0);
-      CHECK(number() == 0);
+      msh.n_curves = number();
       const long surfaces = number();
       CHECK(number() == 0);
+      for (long c = 0; c < msh.n_curves; ++c) {
+        CHECK(number() == c + 1);
+        double box[6];
+        for (double& b : box) b = std::strtod(next().c_str(), nullptr);
+        for (int k = 0; k < 3; ++k) CHECK(box[k] <= box[k + 3]);
+        CHECK(number() == 1);  // one physical tag: 1 ("curves")
+        CHECK(number() == 1);
+        CHECK(number() == 0);  // no bounding points
+      }
       for (long s = 0; s < surfaces; ++s) {
         const long tag = number();
         double box[6];
@@ -509,7 +528,8 @@ Msh parse_msh(const std::string& text) {
         for (int k = 0; k < 3; ++k) CHECK(box[k] <= box[k + 3]);
         CHECK(number() == 1);
         msh.surface_physical[tag] = number();
-        CHECK(number() == 0);  // no bounding curves
+        const long nb = number();
+        for (long b = 0; b < nb; ++b) msh.surface_bounding[tag].push_back(number());
       }
     } else if (name == "Nodes") {
       const long blocks = number(), n = number(), min_tag = number(), max_tag = number();
@@ -517,8 +537,9 @@ Msh parse_msh(const std::string& text) {
       CHECK(max_tag == n);
       long seen = 0;
       for (long b = 0; b < blocks; ++b) {
-        CHECK(number() == 2);
-        const long entity = number();
+        const long dim = number();
+        CHECK((dim == 1 || dim == 2));
+        const long entity = 100 * dim + number();
         CHECK(number() == 0);  // not parametric
         const long count = number();
         std::vector<long> tags;
@@ -537,19 +558,26 @@ Msh parse_msh(const std::string& text) {
       CHECK(min_tag == 1);
       CHECK(max_tag == n);
       for (long b = 0; b < blocks; ++b) {
-        CHECK(number() == 2);
+        const long dim = number();
         const long entity = number();
-        CHECK(number() == 2);  // 3-node triangle
+        CHECK(number() == (dim == 2 ? 2 : 1));  // 3-node triangle or 2-node line
         const long count = number();
         for (long i = 0; i < count; ++i) {
           Msh::Element e{};
           e.tag = number();
           e.entity = entity;
+          if (dim == 1) {
+            CHECK(e.tag == static_cast<long>(msh.elements.size() + msh.lines.size()) + 1);
+            const long a = number();
+            msh.lines.push_back({entity, a, number()});
+            continue;
+          }
+          CHECK(dim == 2);
           for (long& v : e.nodes) v = number();
           msh.elements.push_back(e);
         }
       }
-      CHECK(static_cast<long>(msh.elements.size()) == n);
+      CHECK(static_cast<long>(msh.elements.size() + msh.lines.size()) == n);
     } else {
       FAIL("unexpected section " << name);
     }
@@ -578,9 +606,23 @@ TEST_CASE("write_mesh writes Gmsh MSH 4.1 with a physical group per patch tag", 
     REQUIRE(it != msh.nodes.end());
     check_coords(m.points[i], it->second[0], it->second[1], it->second[2]);
   }
-  // Shared points 1 and 4 and unused point 6 are on patch 1's entity.
-  CHECK(msh.node_entity == std::map<long, long>{{1, 1}, {2, 1}, {3, 2}, {4, 2},
-                                                {5, 1}, {6, 1}, {7, 1}});
+  // Curve points on the first curve through them, the interior point on its
+  // patch's surface (100 * dim + entity).
+  CHECK(msh.node_entity == std::map<long, long>{{1, 102}, {2, 101}, {3, 103}, {4, 103},
+                                                {5, 101}, {6, 102}, {7, 201}});
+  // Bounding curves as the loops run; each curve's segments as line elements.
+  CHECK(msh.n_curves == 3);
+  CHECK(msh.surface_bounding == std::map<long, std::vector<long>>{{1, {2, 1}}, {2, {3, -1}}});
+  CHECK(msh.lines == std::vector<std::array<long, 3>>{
+                         {1, 2, 5}, {2, 5, 6}, {2, 6, 1}, {2, 1, 2}, {3, 2, 3}, {3, 3, 4}, {3, 4, 5}});
+  // A flipped patch lists its loops backwards (the way its triangles run).
+  {
+    MeshResult f = r;
+    f.flipped_patches = {1};
+    write_mesh(dir + "/flipped.msh", m, f);
+    const Msh fm = parse_msh(read_text(dir + "/flipped.msh"));
+    CHECK(fm.surface_bounding == std::map<long, std::vector<long>>{{1, {2, 1}}, {2, {1, -3}}});
+  }
   REQUIRE(msh.elements.size() == 4);
   for (std::size_t t = 0; t < 4; ++t) {
     const Msh::Element& e = msh.elements[t];
@@ -609,7 +651,7 @@ TEST_CASE("write_mesh writes Gmsh MSH 4.1 with a physical group per patch tag", 
   }
   CHECK(msh2.elements[0].nodes == std::array<long, 3>{1, 2, 5});
   CHECK(msh2.elements[2].nodes == std::array<long, 3>{2, 3, 4});
-  CHECK(msh2.node_entity.at(2) == 1);  // point 1: first used by patch 1's block
+  CHECK(msh2.node_entity.at(2) == 101);  // point 1: on curve 1
   remove_dir(dir);
 }
 
