@@ -34,6 +34,8 @@
 #include <sdmesh/validate.h>
 #include <sdmesh/version.h>
 
+#include "apps/progress_bar.h"
+
 namespace sdmesh::cli {
 namespace {
 
@@ -65,7 +67,8 @@ constexpr const char* kUsageMesh =
     "      --threads N           worker threads, N >= 0 (0 = all cores; default 0)\n"
     "      --report FILE.json    write timings, sizes and validation counts as JSON\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
-    "                            left of it as OBJ line segments over every input point\n";
+    "                            left of it as OBJ line segments over every input point\n"
+    "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
 
 constexpr const char* kUsageCheck =
     "  sdmesh check INPUT MESH [--report FILE.json]\n"
@@ -124,7 +127,7 @@ constexpr const char* kUsageBatch =
     "                            most severe failure (1 over 3 over 2). Without it, no\n"
     "                            new input starts after a failure and the exit code is\n"
     "                            that of the first failed input in LIST's order\n"
-    "      On a terminal, stderr gets one progress line per finished input.\n";
+    "      On a terminal, stderr shows a progress bar and one line per finished input.\n";
 
 constexpr const char* kUsageTail =
     "Formats:\n"
@@ -567,6 +570,8 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
   Timings t;
   const Clock::time_point start = Clock::now();
+  ProgressBar bar(::isatty(2) != 0);
+  bar.update("reading", 0);
   Model model;
   try {
     model = read_model(input);
@@ -579,6 +584,13 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   Options options;
   options.threads = threads;
   options.validate = false;  // validate() below checks everything once, per patch too
+  const std::string n_patches = std::to_string(model.patches.size());
+  bar.update("meshing", 0, "0/" + n_patches + " patches");
+  if (bar.enabled()) {
+    options.progress = [&bar, &n_patches](const Progress& p) {
+      bar.update("meshing", p.fraction, std::to_string(p.patches_done) + "/" + n_patches + " patches");
+    };
+  }
   Clock::time_point stage = Clock::now();
   MeshResult result;
   try {
@@ -591,6 +603,7 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   t.stitch = result.seconds_stitch;
   t.mesh = seconds_since(stage) - t.stitch;
 
+  bar.update("validating", 0);
   stage = Clock::now();
   const ValidationReport v = validate(model, result);
   t.validate = seconds_since(stage);
@@ -599,14 +612,17 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
     result.patches[p].n_delaunay_violations = v.patch_delaunay_violations[p];
   }
   if (!v.ok()) {
+    bar.finish();
     print_validation_failure(err, input, v);
     return kExitMeshFailed;
   }
 
+  bar.update("writing", 0);
   stage = Clock::now();
   write_mesh(output, model, result);
   t.write = seconds_since(stage);
   t.total = seconds_since(start);
+  bar.finish();
 
   if (!report.empty()) {
     try {
@@ -1079,7 +1095,9 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
   const int total = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int jobs = static_cast<int>(std::min<std::size_t>({2, items.size(), static_cast<std::size_t>(total)}));
   const int per_job = std::max(1, total / jobs);
-  const bool progress = ::isatty(2) != 0;
+  ProgressBar bar(::isatty(2) != 0);
+  const std::string n_items = std::to_string(items.size());
+  bar.update("batch", 0, "0/" + n_items + " inputs");
 
   std::mutex mutex;
   std::size_t next = 0, finished = 0;
@@ -1098,10 +1116,13 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
       item->done = true;
       ++finished;
       if (item->code != kExitOk && !keep_going) stop = true;
-      if (progress) {
-        err << "[" << finished << "/" << items.size() << "] " << fs::path(item->entry).filename().string() << " "
-            << (item->code == kExitOk ? std::string("ok") : "FAIL (exit " + std::to_string(item->code) + ")")
-            << std::endl;
+      if (bar.enabled()) {
+        bar.print_line("[" + std::to_string(finished) + "/" + n_items + "] " +
+                       fs::path(item->entry).filename().string() + " " +
+                       (item->code == kExitOk ? std::string("ok")
+                                              : "FAIL (exit " + std::to_string(item->code) + ")"));
+        bar.update("batch", static_cast<double>(finished) / items.size(),
+                   std::to_string(finished) + "/" + n_items + " inputs");
       }
     }
   };
@@ -1115,6 +1136,7 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
   }
   worker();
   for (std::thread& t : pool) t.join();
+  bar.finish();
 
   // The summary, in input order.
   std::size_t width = 5;

@@ -48,21 +48,27 @@ void check_result(const Model& model, const MeshResult& result) {
   }
 }
 
-// Every seam use, from hashing the undirected edges: each later use of an edge by
-// another patch is tied to the edge's first use. O(T) expected.
-std::vector<Seam> find_seams(const MeshResult& result) {
+// Every seam use. A seam is a loop segment of two patches, so only edges between
+// two curve points (owner -1) can be one: those alone are hashed, and each later
+// use of such an edge by another patch is tied to its first use. O(T) time,
+// hashing O(boundary edges).
+std::vector<Seam> find_seams(const Model& model, const MeshResult& result) {
   struct FirstUse {
     std::uint32_t patch;
     bool forward;  // runs lo -> hi
   };
   std::unordered_map<std::uint64_t, FirstUse> first;
-  first.reserve(result.triangles.size() * 2);
+  std::size_t n_curve_points = 0;
+  for (int o : model.owner) n_curve_points += o == -1 ? 1 : 0;
+  first.reserve(2 * n_curve_points);
+  auto on_curve = [&](std::uint32_t v) { return v < model.owner.size() && model.owner[v] == -1; };
   std::vector<Seam> seams;
   for (std::size_t t = 0; t < result.triangles.size(); ++t) {
     const auto& tri = result.triangles[t];
     const std::uint32_t patch = result.triangle_patch[t];
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (!on_curve(a) || !on_curve(b)) continue;
       const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
       const std::uint64_t key = (std::uint64_t{lo} << 32) | hi;
       const auto [it, inserted] = first.try_emplace(key, FirstUse{patch, a < b});
@@ -107,7 +113,7 @@ Adjacency build_adjacency(const std::vector<Seam>& seams, std::size_t n_patches)
 // index order), two colours per component, the colour with fewer triangles flipped.
 std::vector<char> orient(const Model& model, const MeshResult& result) {
   const std::size_t n_patches = model.patches.size();
-  const Adjacency adj = build_adjacency(find_seams(result), n_patches);
+  const Adjacency adj = build_adjacency(find_seams(model, result), n_patches);
   std::vector<std::size_t> n_tris(n_patches, 0);
   for (auto p : result.triangle_patch) ++n_tris[p];
 
@@ -200,11 +206,23 @@ std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& res
         TriMesh::VertexHandle(static_cast<int>(tri[0])),
         TriMesh::VertexHandle(static_cast<int>(tri[1])),
         TriMesh::VertexHandle(static_cast<int>(tri[2]))};
-    std::string why = refusal(mesh, v);
+    // The cheap checks first (Debian's OpenMesh asserts on a repeated vertex); a
+    // complex edge OpenMesh detects itself, refusing without changing the mesh, so
+    // the reason is worked out afterwards, for the message.
+    std::string why;
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) why = "a vertex is repeated";
+    for (int k = 0; k < 3 && why.empty(); ++k) {
+      if (!mesh.is_boundary(v[k]))
+        why = "vertex " + std::to_string(v[k].idx()) +
+              " is already surrounded by faces (non-manifold vertex)";
+    }
     TriMesh::FaceHandle fh;
     if (why.empty()) {
       fh = mesh.add_face(v[0], v[1], v[2]);
-      if (!fh.is_valid()) why = "add_face returned an invalid handle";
+      if (!fh.is_valid()) {
+        why = refusal(mesh, v);
+        if (why.empty()) why = "OpenMesh could not link it into the faces around its vertices";
+      }
     }
     if (!why.empty())
       throw MeshError(static_cast<int>(p), "OpenMesh refused face " + std::to_string(t) + " (" +
