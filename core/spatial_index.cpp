@@ -117,4 +117,8 @@ std::vector<std::uint32_t> PointIndex3::reorder_to_tree(std::vector<Vec3>& point
   return reorder(impl_->tree.vAcc, points);
 }
 
+std::vector<std::uint32_t> PointIndex3::leaf_order() const {
+  return std::vector<std::uint32_t>(impl_->tree.vAcc.begin(), impl_->tree.vAcc.end());
+}
+
 }  // namespace sdmesh::detail

@@ -50,6 +50,9 @@ class PointIndex3 {
 
   /// As PointIndex2::reorder_to_tree: points into leaf order, returns new -> old.
   std::vector<std::uint32_t> reorder_to_tree(std::vector<Vec3>& points);
+  /// The point indices in the tree's leaf order (neighbours in space end up near
+  /// each other); the points stay where they are. O(n).
+  std::vector<std::uint32_t> leaf_order() const;
 
  private:
   struct Impl;

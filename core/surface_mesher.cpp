@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/edge_map.h"
+#include "core/point_grid.h"
 #include "core/spatial_index.h"
 
 namespace sdmesh::detail {
@@ -18,6 +19,7 @@ constexpr double kMaxReach = 64.0;        // ... and, after passes without progr
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
+constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mean loop segments
 
 // A front segment a -> b, the patch's unmeshed part on its left seen from normal.
 struct FrontSegment {
@@ -30,19 +32,18 @@ struct FrontSegment {
 class SurfaceMesher {
  public:
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel)
-      : pts_(problem.points),
-        index_(pts_),
-        original_(index_.reorder_to_tree(pts_)),
-        on_loop_(pts_.size(), 0),
-        ever_on_front_(pts_.size(), 0),
-        first_(pts_.size(), kNone),
-        front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(pts_.size())))),
-        closed_nbr_(kInline * pts_.size()),
-        closed_count_(pts_.size(), 0),
+      : index_(problem.points),
+        on_loop_(problem.points.size(), 0),
+        ever_on_front_(problem.points.size(), 0),
+        first_(problem.points.size(), kNone),
+        front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(problem.points.size())))),
+        closed_nbr_(kInline * problem.points.size()),
+        closed_count_(problem.points.size(), 0),
         stats_(stats),
         cancel_(cancel) {
-    Vec3 lo = pts_.empty() ? Vec3{} : pts_[0], hi = lo;
-    for (const Vec3& p : pts_) {
+    const std::vector<Vec3>& input = problem.points;
+    Vec3 lo = input.empty() ? Vec3{} : input[0], hi = lo;
+    for (const Vec3& p : input) {
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
@@ -50,29 +51,41 @@ class SurfaceMesher {
     tiny_ = 16 * std::numeric_limits<double>::epsilon() *
             std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
                       std::abs(hi.y), std::abs(hi.z), diameter_});
-    // Work in the k-d tree's leaf order (queries read neighbouring memory).
-    std::vector<std::uint32_t> renamed(pts_.size());
-    for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
+    double loop_length = 0;
+    std::size_t n_loop_segments = 0;
+    for (const auto& loop : problem.loops) {
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        loop_length += norm(input[loop[(i + 1) % loop.size()]] - input[loop[i]]);
+        ++n_loop_segments;
+      }
+    }
+    const double mean = n_loop_segments ? loop_length / n_loop_segments : diameter_;
+    // Work in the point grid's order: the points of one cube together, the cubes in
+    // the k-d tree's leaf order (queries read neighbouring memory). The tree stays
+    // over the input's order; renamed_ maps its answers.
+    original_ = grid_.build(input, index_.leaf_order(), lo, std::max({kPointCell * mean, diameter_ * 1e-6, 1e-300}));
+    pts_.resize(input.size());
+    renamed_.resize(input.size());
+    for (std::uint32_t i = 0; i < input.size(); ++i) {
+      pts_[i] = input[original_[i]];
+      renamed_[original_[i]] = i;
+    }
+    grid_.attach(pts_);
     std::vector<std::vector<std::uint32_t>> loops = problem.loops;
     for (auto& loop : loops)
-      for (auto& v : loop) v = renamed[v];
+      for (auto& v : loop) v = renamed_[v];
     for (const auto& loop : loops)
       for (std::uint32_t v : loop) on_loop_[v] = 1;
     has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
-    double loop_length = 0;
-    std::size_t n_loop_segments = 0;
     for (const auto& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
         constraints_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
-        loop_length += norm(pts_[b] - pts_[a]);
-        ++n_loop_segments;
       }
     }
     // The front grid: cubes of about three loop segments, so that the box around a
     // new triangle meets a handful of them.
     grid_origin_ = lo;
-    const double mean = n_loop_segments ? loop_length / n_loop_segments : diameter_;
     grid_cell_ = std::max({3 * mean, diameter_ * 1e-6, 1e-300});
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
@@ -152,7 +165,14 @@ class SurfaceMesher {
     for (std::uint32_t t = 0; t < n_tri; ++t)
       for (std::uint32_t k = 0; k < 3; ++k)
         half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
+    // An undirected edge is keyed with its end of smaller tree rank first, which
+    // decides the order the queue takes its edges in.
+    const std::vector<std::uint32_t> rank = tree_rank();
+    auto undirected = [&](std::uint32_t x, std::uint32_t y) {
+      return rank[x] < rank[y] ? edge_key(x, y) : edge_key(y, x);
+    };
     std::vector<std::uint64_t> queue = std::move(suspects_);
+    for (auto& key : queue) key = undirected(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
     auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
       Vec3 centre;
       double r2;
@@ -189,7 +209,7 @@ class SurfaceMesher {
         for (std::uint32_t k = 0; k < 3; ++k)
           half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
       for (auto [x, y] : {std::pair{c, u}, std::pair{u, d}, std::pair{d, v}, std::pair{v, c}})
-        queue.push_back(edge_key(std::min(x, y), std::max(x, y)));
+        queue.push_back(undirected(x, y));
       ++flips;
     }
     return flips;
@@ -198,7 +218,8 @@ class SurfaceMesher {
   // What is left of the front, in the problem's indices (for --debug-front).
   std::vector<std::array<std::uint32_t, 2>> front_left() const {
     std::vector<std::array<std::uint32_t, 2>> out;
-    for (std::uint32_t v = 0; v < first_.size(); ++v) {
+    for (std::uint32_t leaf : index_.leaf_order()) {
+      const std::uint32_t v = renamed_[leaf];
       for (std::uint32_t slot = first_[v]; slot != kNone;
            slot = segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b) {
         if (segments_[slot].a == v) out.push_back({original_[v], original_[segments_[slot].b]});
@@ -250,7 +271,7 @@ class SurfaceMesher {
       // on the segment: the domain side is right there, across no boundary. Failing
       // that (after widening the search), the interior point nearest the segment.
       for (std::size_t k = 16;; k *= 4) {
-        index_.nearest(0.5 * (A + B), k, near);
+        nearest(0.5 * (A + B), k, near);
         const bool last = k >= 1024 || near.size() >= pts_.size();
         double best = std::numeric_limits<double>::infinity();
         Vec3 best_n;
@@ -270,7 +291,7 @@ class SurfaceMesher {
         if (last) break;
       }
     }
-    index_.nearest(0.5 * (A + B), 16, near);
+    nearest(0.5 * (A + B), 16, near);
     for (std::uint32_t q : near) {
       if (q == a || q == b) continue;
       Vec3 n = cross(u, pts_[q] - A);
@@ -278,6 +299,30 @@ class SurfaceMesher {
       return normalized(dot(n, newell) < 0 ? -1.0 * n : n);
     }
     return normalized(newell);
+  }
+
+  // The k-d tree's k nearest points, nearest first, in our order.
+  void nearest(const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out) const {
+    index_.nearest(centre, k, out);
+    for (auto& q : out) q = renamed_[q];
+  }
+
+  // Appends the points closer than radius to centre: from the point grid, or for a
+  // ball too big for it from the k-d tree (the same floating-point test).
+  void radius_query(const Vec3& centre, double radius, std::vector<std::uint32_t>& out) {
+    if (grid_.radius_query(centre, radius, out)) return;
+    const std::size_t from = out.size();
+    index_.radius_query(centre, radius, out);
+    for (std::size_t i = from; i < out.size(); ++i) out[i] = renamed_[out[i]];
+  }
+
+  // Per point, its place in the k-d tree's leaf order: the order the mesher once
+  // numbered its points in, which the repair pass's edge order still follows.
+  std::vector<std::uint32_t> tree_rank() const {
+    const std::vector<std::uint32_t> leaf = index_.leaf_order();
+    std::vector<std::uint32_t> rank(leaf.size());
+    for (std::uint32_t i = 0; i < leaf.size(); ++i) rank[renamed_[leaf[i]]] = i;
+    return rank;
   }
 
   void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone) {
@@ -415,7 +460,7 @@ class SurfaceMesher {
       const double t_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
       const Vec3 c = O + t_r * u2;
       seen_.clear();
-      index_.radius_query(c, r * (1 + kQueryInflation) + tiny_, seen_);
+      radius_query(c, r * (1 + kQueryInflation) + tiny_, seen_);
       std::size_t k = 0;
       for (std::uint32_t q : seen_)
         if (q != a && q != b && available(q) && dot(pts_[q] - O, u2) > 0) seen_[k++] = q;
@@ -565,9 +610,11 @@ class SurfaceMesher {
            strictly_inside_sphere(centre, r2, pts_[c]);
   }
 
-  std::vector<Vec3> pts_;  // the patch's points in k-d tree order
-  PointIndex3 index_;
-  std::vector<std::uint32_t> original_;  // tree order -> the problem's index
+  PointIndex3 index_;      // over the problem's points, in its order
+  PointGrid3 grid_;        // over pts_
+  std::vector<Vec3> pts_;  // the patch's points in the point grid's order
+  std::vector<std::uint32_t> original_;  // our order -> the problem's index
+  std::vector<std::uint32_t> renamed_;   // the problem's index -> ours
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap front_;                          // front segments -> slot
