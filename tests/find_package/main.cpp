@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include <sdmesh/mesh.h>
+#include <sdmesh/trimesh.h>
 #include <sdmesh/validate.h>
 
 int main() {
@@ -14,7 +15,10 @@ int main() {
   p.loops.push_back({{{0, false}}});
   m.patches.push_back(p);
   const sdmesh::MeshResult r = sdmesh::mesh(m);
-  const bool ok = sdmesh::validate(m, r).ok() && r.triangles.size() == 4;
+  // The stitched OpenMesh mesh comes with the package (OpenMesh found by sdmeshConfig).
+  const bool ok = sdmesh::validate(m, r).ok() && r.triangles.size() == 4 && r.mesh &&
+                  r.mesh->n_faces() == 4 && r.mesh->n_vertices() == 5 &&
+                  r.mesh->point(r.mesh->vertex_handle(4))[1] == 0.4;
   std::printf("%zu triangles, %s\n", r.triangles.size(), ok ? "ok" : "FAIL");
   return ok ? 0 : 1;
 }

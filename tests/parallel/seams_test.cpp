@@ -12,10 +12,15 @@
 #include <sdmesh/openmesh.h>
 #include <sdmesh/validate.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -370,4 +375,36 @@ TEST_CASE("keep_going: a failing patch keeps its error, the others are meshed", 
   }
   REQUIRE(r.mesh);
   CHECK(r.mesh->n_faces() == r.triangles.size());
+}
+
+TEST_CASE("the same bytes at 1, 2, 3 and 4 threads", "[stitch][determinism]") {
+  // Many patches of different sizes, some reversed, two bodies.
+  Model m = concatenate(generate_torus(0.1), shifted(generate_sphere_cap(0.05), 6));
+  for (std::size_t p = 0; p < m.patches.size(); p += 3) reverse_loops(m, p);
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("sdmesh-determinism-" + std::to_string(::getpid()))).string();
+  std::filesystem::create_directories(dir);
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  std::string first_obj, first_msh;
+  for (int threads : {1, 2, 3, 4}) {
+    INFO(threads << " threads");
+    Options o;
+    o.threads = threads;
+    const MeshResult r = mesh(m, o);
+    write_mesh(dir + "/m.obj", m, r);
+    write_mesh(dir + "/m.msh", m, r);
+    if (threads == 1) {
+      first_obj = bytes(dir + "/m.obj");
+      first_msh = bytes(dir + "/m.msh");
+      CHECK(validate(m, r).ok());
+      CHECK_FALSE(r.flipped_patches.empty());
+    } else {
+      CHECK(bytes(dir + "/m.obj") == first_obj);
+      CHECK(bytes(dir + "/m.msh") == first_msh);
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
