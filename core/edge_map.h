@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/huge_pages.h"
+
 namespace sdmesh::detail {
 
 /// Key of the directed edge a -> b.
@@ -81,8 +83,10 @@ class EdgeMap {
     return static_cast<std::size_t>(key) & mask_;
   }
   void rehash(std::size_t capacity) {
-    std::vector<std::uint64_t> old_keys(capacity, kEmpty);
-    std::vector<std::uint32_t> old_values(capacity);
+    std::vector<std::uint64_t> old_keys;
+    std::vector<std::uint32_t> old_values;
+    assign_huge(old_keys, capacity, kEmpty);
+    assign_huge(old_values, capacity, std::uint32_t{0});
     old_keys.swap(keys_);
     old_values.swap(values_);
     mask_ = capacity - 1;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/edge_map.h"
+#include "core/huge_pages.h"
 #include "core/vec3.h"
 
 namespace sdmesh::detail {
@@ -30,7 +31,8 @@ class PointGrid3 {
     cell_ = cell;
     ids_ = EdgeMap(points.size() / 4 + 16);
     start_.clear();
-    std::vector<std::uint32_t> cube(points.size());
+    std::vector<std::uint32_t> cube;
+    assign_huge(cube, points.size(), std::uint32_t{0});
     for (std::uint32_t i : order) {
       const std::uint64_t key = key_of(points[i]);
       std::uint32_t id = ids_.find(key);
@@ -51,7 +53,8 @@ class PointGrid3 {
     }
     start_.push_back(sum);
     std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-    std::vector<std::uint32_t> new_to_old(points.size());
+    std::vector<std::uint32_t> new_to_old;
+    assign_huge(new_to_old, points.size(), std::uint32_t{0});
     for (std::uint32_t i : order) new_to_old[next[cube[i]]++] = i;
     return new_to_old;
   }
@@ -102,7 +105,7 @@ class PointGrid3 {
  private:
   std::uint64_t coord(double v, double o) const {
     const double t = (v - o) / cell_;
-    return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(t) : std::uint64_t{2000000});
+    return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
   }
   std::uint64_t key_of(const Vec3& p) const {
     return (coord(p.x, origin_.x) << 42) | (coord(p.y, origin_.y) << 21) | coord(p.z, origin_.z);

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "core/edge_map.h"
+#include "core/huge_pages.h"
 #include "core/point_grid.h"
 #include "core/spatial_index.h"
 
@@ -21,6 +23,19 @@ constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
 constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mean loop segments
 
+// orient2d (core/predicates.h) with its floating-point stage inline: the sign of the
+// rounded determinant where it is certain (twice the error bound that orient2d
+// itself uses), else orient2d; so always the exact sign.
+inline int orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double left = (b.x - a.x) * (c.y - a.y);
+  const double right = (b.y - a.y) * (c.x - a.x);
+  const double det = left - right;
+  const double bound = 8 * std::numeric_limits<double>::epsilon() * (std::abs(left) + std::abs(right)) + 0x1p-1000;
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return orient2d(a, b, c);
+}
+
 // A front segment a -> b, the patch's unmeshed part on its left seen from normal.
 struct FrontSegment {
   std::uint32_t a = 0, b = 0;
@@ -35,13 +50,15 @@ class SurfaceMesher {
       : index_(problem.points),
         on_loop_(problem.points.size(), 0),
         ever_on_front_(problem.points.size(), 0),
-        first_(problem.points.size(), kNone),
         front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(problem.points.size())))),
-        closed_nbr_(kInline * problem.points.size()),
-        closed_count_(problem.points.size(), 0),
+        // Written before read (closed_count_ says how many): no need to clear it.
+        closed_nbr_(new std::uint32_t[kInline * problem.points.size()]),
         stats_(stats),
         cancel_(cancel) {
     const std::vector<Vec3>& input = problem.points;
+    advise_huge_pages(closed_nbr_.get(), kInline * input.size() * sizeof(std::uint32_t));
+    assign_huge(first_, input.size(), kNone);
+    assign_huge(closed_count_, input.size(), std::uint32_t{0});
     Vec3 lo = input.empty() ? Vec3{} : input[0], hi = lo;
     for (const Vec3& p : input) {
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
@@ -64,8 +81,8 @@ class SurfaceMesher {
     // the k-d tree's leaf order (queries read neighbouring memory). The tree stays
     // over the input's order; renamed_ maps its answers.
     original_ = grid_.build(input, index_.leaf_order(), lo, std::max({kPointCell * mean, diameter_ * 1e-6, 1e-300}));
-    pts_.resize(input.size());
-    renamed_.resize(input.size());
+    assign_huge(pts_, input.size(), Vec3{});
+    assign_huge(renamed_, input.size(), std::uint32_t{0});
     for (std::uint32_t i = 0; i < input.size(); ++i) {
       pts_[i] = input[original_[i]];
       renamed_[original_[i]] = i;
@@ -96,6 +113,7 @@ class SurfaceMesher {
   std::vector<std::array<std::uint32_t, 3>> run() {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     triangles_.reserve(max_triangles);
+    advise_huge_pages(triangles_.data(), max_triangles * sizeof(triangles_[0]));
     // Work bound: a front step either makes a triangle (fewer than 2n + 2 of them)
     // or defers a segment; a cloud that keeps the front from closing (far from any
     // surface) ends here instead of spinning.
@@ -363,7 +381,7 @@ class SurfaceMesher {
   void for_each_cell(const Vec3& lo, const Vec3& hi, F&& f) const {
     auto index = [&](double v, double o) {
       const double t = (v - o) / grid_cell_;
-      return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(t) : std::uint64_t{2000000});
+      return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
     };
     const std::uint64_t x0 = index(std::min(lo.x, hi.x), grid_origin_.x), x1 = index(std::max(lo.x, hi.x), grid_origin_.x);
     const std::uint64_t y0 = index(std::min(lo.y, hi.y), grid_origin_.y), y1 = index(std::max(lo.y, hi.y), grid_origin_.y);
@@ -528,11 +546,16 @@ class SurfaceMesher {
     auto flat = [&](const Vec3& q) { return Vec2{dot(q - A, ex), dot(q - A, ey)}; };
     auto near_plane = [&](const Vec3& q) { return std::abs(dot(q - A, nz)) < band; };
     const Vec2 a2{0, 0}, b2 = flat(B), p2 = flat(P);
+    // A point outside the triangle's box is outside the triangle (the orientations
+    // below are exact on these very coordinates).
+    const double x_lo = std::min({0.0, b2.x, p2.x}), x_hi = std::max({0.0, b2.x, p2.x});
+    const double y_lo = std::min({0.0, b2.y, p2.y}), y_hi = std::max({0.0, b2.y, p2.y});
     // No available point in the closed triangle (other than its corners).
     for (std::uint32_t q : seen_) {
       if (q == p || !near_plane(pts_[q])) continue;
       const Vec2 q2 = flat(pts_[q]);
-      if (orient2d(a2, b2, q2) >= 0 && orient2d(b2, p2, q2) >= 0 && orient2d(p2, a2, q2) >= 0)
+      if (q2.x < x_lo || q2.x > x_hi || q2.y < y_lo || q2.y > y_hi) continue;
+      if (orient(a2, b2, q2) >= 0 && orient(b2, p2, q2) >= 0 && orient(p2, a2, q2) >= 0)
         return false;
     }
     // No front segment near the triangle crossing AP or BP: those registered in the
@@ -568,9 +591,13 @@ class SurfaceMesher {
   static bool crosses(std::uint32_t u, std::uint32_t v, const FrontSegment& e, const Vec2& U,
                       const Vec2& V, const Vec2& E, const Vec2& F) {
     if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
-    const int s1 = orient2d(U, V, E), s2 = orient2d(U, V, F);
+    // Segments whose boxes are apart do not meet (exact, as the orientations are).
+    if (std::max(E.x, F.x) < std::min(U.x, V.x) || std::min(E.x, F.x) > std::max(U.x, V.x) ||
+        std::max(E.y, F.y) < std::min(U.y, V.y) || std::min(E.y, F.y) > std::max(U.y, V.y))
+      return false;
+    const int s1 = orient(U, V, E), s2 = orient(U, V, F);
     if (s1 * s2 > 0) return false;
-    const int s3 = orient2d(E, F, U), s4 = orient2d(E, F, V);
+    const int s3 = orient(E, F, U), s4 = orient(E, F, V);
     return s3 * s4 <= 0 && !(s1 == 0 && s2 == 0);
   }
 
@@ -619,7 +646,7 @@ class SurfaceMesher {
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap front_;                          // front segments -> slot
   EdgeMap constraints_;                    // loop segments (never flipped)
-  std::vector<std::uint32_t> closed_nbr_;  // per point, kInline ends of its closed edges
+  std::unique_ptr<std::uint32_t[]> closed_nbr_;  // per point, kInline ends of its closed edges
   std::vector<std::uint32_t> closed_count_;
   EdgeMap closed_overflow_;                // closed edges at points with full lists
   SurfaceStats& stats_;
