@@ -28,3 +28,9 @@ if(CGAL_FOUND)
 else()
   message(STATUS "bench_peers: CGAL not found, not built")
 endif()
+
+# Patches in parallel: balanced and dominant-patch models at 1 and 2 threads,
+# stitching included (issue 4's speed-up and stitching-share targets).
+add_executable(bench_patches bench_patches.cpp)
+target_link_libraries(bench_patches PRIVATE sdmesh::sdmesh benchmark::benchmark sdmesh_warnings)
+target_include_directories(bench_patches PRIVATE ${PROJECT_SOURCE_DIR})

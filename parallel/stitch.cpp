@@ -185,13 +185,15 @@ std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result
   return flipped;
 }
 
-std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result) {
+namespace {
+
+// The vertices and the two properties, before any face.
+std::shared_ptr<TriMesh> new_trimesh(const Model& model, std::size_t n_faces,
+                                     OpenMesh::FPropHandleT<int>& patch_tag) {
   auto owned = std::make_shared<TriMesh>();
   TriMesh& mesh = *owned;
-  mesh.reserve(model.n_points(), result.triangles.size() * 3 / 2 + model.n_points(),
-               result.triangles.size());
+  mesh.reserve(model.n_points(), n_faces * 3 / 2 + model.n_points(), n_faces);
   OpenMesh::VPropHandleT<bool> curve_point;
-  OpenMesh::FPropHandleT<int> patch_tag;
   mesh.add_property(curve_point, "curve_point");
   mesh.add_property(patch_tag, "patch_tag");
   for (std::size_t i = 0; i < model.n_points(); ++i) {
@@ -199,6 +201,17 @@ std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& res
     const auto vh = mesh.add_vertex(TriMesh::Point(P.x, P.y, P.z));
     mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
   }
+  return owned;
+}
+
+}  // namespace
+
+// Face by face through OpenMesh's add_face: the authority on what it refuses, used
+// when the bulk construction below finds the faces are not a manifold.
+std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult& result) {
+  OpenMesh::FPropHandleT<int> patch_tag;
+  auto owned = new_trimesh(model, result.triangles.size(), patch_tag);
+  TriMesh& mesh = *owned;
   for (std::size_t t = 0; t < result.triangles.size(); ++t) {
     const auto& tri = result.triangles[t];
     const std::uint32_t p = result.triangle_patch[t];
@@ -235,6 +248,150 @@ std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& res
   mesh.request_face_normals();
   mesh.update_face_normals();
   return owned;
+}
+
+// The half-edge structure written directly (OpenMesh's low-level ArrayKernel
+// calls), in O(T * degree): corners grouped by their start vertex (with their end
+// vertex beside them, so a vertex's corners are one contiguous scan) find their
+// twins; edges are numbered in face order (deterministic); the arrays are sized
+// once; boundary half-edges are chained through the one boundary half-edge leaving
+// each boundary vertex. Returns null when the faces are not an oriented 2-manifold
+// (a repeated vertex, a directed edge used twice, a vertex with two boundary gaps or
+// two fans): the caller then asks add_face, which names the face it refuses.
+std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& result) {
+  const auto& tris = result.triangles;
+  const std::size_t n = model.n_points(), T = tris.size();
+  constexpr std::uint32_t kNo = ~std::uint32_t{0};
+  // Corners (half-edges of faces) c = 3 f + k run tris[f][k] -> tris[f][k + 1].
+  struct Corner {
+    std::uint32_t c, to;
+  };
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (const auto& t : tris) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return nullptr;
+    for (auto v : t) ++start[v + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Corner> out(3 * T);
+  std::vector<std::uint32_t> first_corner(n, kNo);  // the lowest corner leaving v
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t c = 0; c < 3 * T; ++c) {
+      const auto& t = tris[c / 3];
+      if (first_corner[t[c % 3]] == kNo) first_corner[t[c % 3]] = c;
+      out[fill[t[c % 3]]++] = {c, t[(c % 3 + 1) % 3]};
+    }
+  }
+  // Twins, and no directed edge twice.
+  std::vector<std::uint32_t> twin(3 * T, kNo);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
+      const std::uint32_t c = out[i].c, b = out[i].to;
+      for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
+        if (out[j].to == b) return nullptr;  // a -> b twice: complex edge
+      if (twin[c] != kNo) continue;
+      for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
+        if (out[j].to == a) {
+          twin[c] = out[j].c;
+          twin[out[j].c] = c;
+          break;
+        }
+      }
+    }
+  }
+  out.clear();
+  out.shrink_to_fit();
+  // Edge numbers in corner order: the corner that opens an edge owns half-edge
+  // 2e, its twin (or the boundary) 2e + 1.
+  std::vector<std::uint32_t> halfedge(3 * T, kNo);
+  std::uint32_t n_edges = 0;
+  for (std::uint32_t c = 0; c < 3 * T; ++c) {
+    if (halfedge[c] != kNo) continue;
+    halfedge[c] = 2 * n_edges;
+    if (twin[c] != kNo) halfedge[twin[c]] = 2 * n_edges + 1;
+    ++n_edges;
+  }
+
+  OpenMesh::FPropHandleT<int> patch_tag;
+  OpenMesh::VPropHandleT<bool> curve_point;
+  auto owned = std::make_shared<TriMesh>();
+  TriMesh& mesh = *owned;
+  mesh.resize(n, n_edges, T);
+  mesh.add_property(curve_point, "curve_point");
+  mesh.add_property(patch_tag, "patch_tag");
+  using VH = TriMesh::VertexHandle;
+  using HH = TriMesh::HalfedgeHandle;
+  using FH = TriMesh::FaceHandle;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point3& P = model.points[i];
+    const VH vh(static_cast<int>(i));
+    mesh.set_point(vh, TriMesh::Point(P.x, P.y, P.z));
+    mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
+  }
+  auto H = [](std::uint32_t h) { return HH(static_cast<int>(h)); };
+  for (std::uint32_t c = 0; c < 3 * T; ++c) {
+    const auto& t = tris[c / 3];
+    const std::uint32_t from = t[c % 3], to = t[(c % 3 + 1) % 3], h = halfedge[c];
+    mesh.set_vertex_handle(H(h), VH(static_cast<int>(to)));
+    if (twin[c] == kNo) mesh.set_vertex_handle(H(h ^ 1), VH(static_cast<int>(from)));
+  }
+  for (std::uint32_t f = 0; f < T; ++f) {
+    const FH fh(static_cast<int>(f));
+    mesh.set_halfedge_handle(fh, H(halfedge[3 * f]));
+    for (int k = 0; k < 3; ++k) {
+      mesh.set_face_handle(H(halfedge[3 * f + k]), fh);
+      mesh.set_next_halfedge_handle(H(halfedge[3 * f + k]), H(halfedge[3 * f + (k + 1) % 3]));
+    }
+    mesh.property(patch_tag, fh) = model.patches[result.triangle_patch[f]].tag;
+  }
+  // Boundary half-edges: the opposites of corners without a twin, each leaving the
+  // corner's end vertex; at most one may leave a vertex. resize() left their faces
+  // invalid, as a boundary half-edge's must be.
+  std::vector<HH> boundary_out(n);
+  for (std::uint32_t c = 0; c < 3 * T; ++c) {
+    if (twin[c] != kNo) continue;
+    const std::uint32_t v = tris[c / 3][(c % 3 + 1) % 3];
+    if (boundary_out[v].is_valid()) return nullptr;  // two boundary gaps at v
+    boundary_out[v] = H(halfedge[c] ^ 1);
+  }
+  for (std::uint32_t c = 0; c < 3 * T; ++c) {
+    if (twin[c] != kNo) continue;
+    // halfedge[c] ^ 1 runs to(c) -> from(c); the boundary goes on from from(c).
+    mesh.set_next_halfedge_handle(H(halfedge[c] ^ 1), boundary_out[tris[c / 3][c % 3]]);
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    const std::uint32_t degree = start[v + 1] - start[v];
+    if (degree == 0) continue;  // isolated: no half-edge
+    const VH vh(static_cast<int>(v));
+    const HH h0 = boundary_out[v].is_valid() ? boundary_out[v] : H(halfedge[first_corner[v]]);
+    mesh.set_halfedge_handle(vh, h0);
+    // One fan: turning around v from its half-edge meets every face at v.
+    std::uint32_t seen = 0;
+    HH h = h0;
+    do {
+      if (mesh.face_handle(h).is_valid()) ++seen;
+      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+    } while (h != h0 && seen <= degree);
+    if (seen != degree) return nullptr;  // two fans at v
+  }
+  // Unit face normals (a zero vector for a degenerate face).
+  mesh.request_face_normals();
+  for (std::uint32_t f = 0; f < T; ++f) {
+    const auto& t = tris[f];
+    const Point3 &a = model.points[t[0]], &b = model.points[t[1]], &c = model.points[t[2]];
+    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+    TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+    const double len = nrm.norm();
+    if (len > 0) nrm /= len;
+    mesh.set_normal(FH(static_cast<int>(f)), nrm);
+  }
+  return owned;
+}
+
+std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result) {
+  if (auto mesh = build_in_bulk(model, result)) return mesh;
+  return build_by_add_face(model, result);
 }
 
 }  // namespace detail
