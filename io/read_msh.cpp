@@ -457,7 +457,8 @@ class MshParser {
           s_.fail(dim_where, "node block on unknown surface entity " + std::to_string(tag));
         }
         owner = it->second;
-      } else if (dim == 3) {
+      } else if (dim == 3 && n > 0) {
+        // An empty volume block is what Gmsh writes for a solid meshed in 2D only.
         s_.fail(dim_where, "node block on volume entity " + std::to_string(tag) +
                                ": volume nodes are not supported (the model is a surface)");
       }
@@ -611,7 +612,15 @@ class MshParser {
       const long where = ce.elements_where >= 0 ? ce.elements_where : ce.where;
       model_.source.curve_line[c] = where;
       const std::string name = "curve entity " + std::to_string(ce.tag);
-      if (ce.segments.empty()) s_.fail(where, name + " has no line elements");
+      if (ce.segments.empty()) {
+        // A degenerate curve (a sphere's pole, a cone's apex: both ends one point,
+        // as OpenCASCADE makes them) has no line elements; its surfaces' loops skip it.
+        const bool degenerate = ce.bounding_points.size() <= 1 ||
+                                ce.bounding_points.front() == ce.bounding_points.back();
+        if (!degenerate) s_.fail(where, name + " has no line elements");
+        degenerate_.push_back(static_cast<std::uint32_t>(c));
+        continue;
+      }
       incident.clear();
       for (std::uint32_t i = 0; i < ce.segments.size(); ++i) {
         for (const std::uint32_t v : ce.segments[i]) {
@@ -689,11 +698,19 @@ class MshParser {
       if (f.bounding_curves.empty()) s_.fail(f.where, name + " has no bounding curves");
       Loop loop;
       std::uint32_t loop_start = kNone, loop_end = kNone;
+      std::vector<CurveRef> used;  // this surface's curve uses so far
       for (const int signed_tag : f.bounding_curves) {
         const int a = signed_tag < 0 ? (signed_tag == INT_MIN ? INT_MAX : -signed_tag) : signed_tag;
         CurveRef r;
         r.curve = curve_index_.at(a);
         r.reversed = signed_tag < 0;
+        if (std::binary_search(degenerate_.begin(), degenerate_.end(), r.curve)) continue;
+        // A seam of one surface is run once each way. Gmsh lists the seams of some
+        // OpenCASCADE faces unsigned (a torus: "1 2 1 2"): the second use of a curve
+        // in the same direction is its way back.
+        for (const CurveRef& u : used)
+          if (u.curve == r.curve && u.reversed == r.reversed) r.reversed = !r.reversed;
+        used.push_back(r);
         const std::vector<std::uint32_t>& pts = model_.curves[r.curve].points;
         const std::uint32_t s = r.reversed ? pts.back() : pts.front();
         const std::uint32_t e = r.reversed ? pts.front() : pts.back();
@@ -712,6 +729,122 @@ class MshParser {
       }
       if (!loop.curves.empty()) s_.fail(f.where, name + ": its bounding curves do not close into loops");
     }
+    drop_degenerate_curves();
+    orient_loops();
+  }
+
+  // Gmsh's bounding-curve signs are not reliable for OpenCASCADE faces: an inner
+  // wire can come out running the same way as the outer one (a plate with a round
+  // hole lists "6 8 9 7 5"). The loops of each patch are made to agree:
+  //  - in a plane model (every z == 0) by nesting: the loop enclosing the largest
+  //    area is the outer one, every other loop must turn the other way;
+  //  - on a surface from the seams: a curve used by two loops ties them (a
+  //    consistent surface runs it once each way), a breadth-first search over the
+  //    loops gives each the reversal that agrees with its part's first loop, and
+  //    within a patch the loops tied to its first loop are reversed where they
+  //    disagree with it. Loops tied to nothing, or in a part whose ties contradict
+  //    each other, stay as written (the later checks judge them).
+  // Which side of a patch is its front is left to the stitcher (flipped_patches).
+  void orient_loops() {
+    const bool plane = std::all_of(model_.points.begin(), model_.points.end(),
+                                   [](const Point3& q) { return q.z == 0; });
+    auto reverse = [](Loop& loop) {
+      std::reverse(loop.curves.begin(), loop.curves.end());
+      for (CurveRef& r : loop.curves) r.reversed = !r.reversed;
+    };
+    if (plane) {
+      for (std::size_t p = 0; p < model_.patches.size(); ++p) {
+        Patch& patch = model_.patches[p];
+        if (patch.loops.size() < 2) continue;
+        std::vector<long double> area(patch.loops.size(), 0);
+        for (std::size_t l = 0; l < patch.loops.size(); ++l) {
+          for (const CurveRef& r : patch.loops[l].curves) {
+            const auto& pts = model_.curves[r.curve].points;
+            for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+              const Point3 &a = model_.points[pts[i]], &b = model_.points[pts[i + 1]];
+              area[l] += (r.reversed ? -1 : 1) *
+                         (static_cast<long double>(a.x) * b.y - static_cast<long double>(b.x) * a.y);
+            }
+          }
+        }
+        std::size_t outer = 0;
+        for (std::size_t l = 1; l < area.size(); ++l)
+          if (std::fabs(area[l]) > std::fabs(area[outer])) outer = l;
+        for (std::size_t l = 0; l < area.size(); ++l)
+          if (l != outer && (area[l] > 0) == (area[outer] > 0) && area[l] != 0) reverse(patch.loops[l]);
+      }
+      return;
+    }
+    // Loops numbered across patches; each curve's uses (loop, reversed).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> loop_id;  // (patch, loop)
+    std::vector<std::vector<std::pair<std::uint32_t, bool>>> uses(model_.curves.size());
+    for (std::uint32_t p = 0; p < model_.patches.size(); ++p)
+      for (std::uint32_t l = 0; l < model_.patches[p].loops.size(); ++l) {
+        const auto id = static_cast<std::uint32_t>(loop_id.size());
+        loop_id.push_back({p, l});
+        for (const CurveRef& r : model_.patches[p].loops[l].curves) uses[r.curve].push_back({id, r.reversed});
+      }
+    const std::size_t n = loop_id.size();
+    // Ties: x[l] ^ x[m] == 1 ^ d_l ^ d_m for a curve used by loops l and m.
+    std::vector<std::vector<std::pair<std::uint32_t, int>>> ties(n);
+    for (const auto& u : uses) {
+      if (u.size() != 2 || u[0].first == u[1].first) continue;
+      const int want = 1 ^ (u[0].second ? 1 : 0) ^ (u[1].second ? 1 : 0);
+      ties[u[0].first].push_back({u[1].first, want});
+      ties[u[1].first].push_back({u[0].first, want});
+    }
+    std::vector<int> x(n, -1), part(n, -1);
+    std::vector<char> contradicted;
+    std::vector<std::uint32_t> queue;
+    for (std::uint32_t root = 0; root < n; ++root) {
+      if (x[root] >= 0) continue;
+      const int id = static_cast<int>(contradicted.size());
+      contradicted.push_back(0);
+      x[root] = 0;
+      part[root] = id;
+      queue.assign(1, root);
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t l = queue[head];
+        for (auto [m, want] : ties[l]) {
+          if (x[m] < 0) {
+            x[m] = x[l] ^ want;
+            part[m] = id;
+            queue.push_back(m);
+          } else if ((x[l] ^ x[m]) != want) {
+            contradicted[static_cast<std::size_t>(id)] = 1;
+          }
+        }
+      }
+    }
+    std::uint32_t first = 0;  // id of the current patch's first loop
+    for (std::uint32_t id = 0; id < n; ++id) {
+      const auto [p, l] = loop_id[id];
+      if (l == 0) {
+        first = id;
+        continue;
+      }
+      if (part[id] == part[first] && !contradicted[static_cast<std::size_t>(part[id])] && x[id] != x[first])
+        reverse(model_.patches[p].loops[l]);
+    }
+  }
+
+  // Removes the degenerate curves from the model, renumbering the others.
+  void drop_degenerate_curves() {
+    if (degenerate_.empty()) return;
+    std::vector<std::uint32_t> new_index(model_.curves.size(), kNone);
+    std::vector<Curve> curves;
+    std::vector<long> lines;
+    for (std::uint32_t c = 0; c < model_.curves.size(); ++c) {
+      if (std::binary_search(degenerate_.begin(), degenerate_.end(), c)) continue;
+      new_index[c] = static_cast<std::uint32_t>(curves.size());
+      curves.push_back(std::move(model_.curves[c]));
+      lines.push_back(model_.source.curve_line[c]);
+    }
+    model_.curves = std::move(curves);
+    model_.source.curve_line = std::move(lines);
+    for (Patch& patch : model_.patches)
+      for (Loop& loop : patch.loops)
+        for (CurveRef& r : loop.curves) r.curve = new_index[r.curve];
   }
 
   Src& s_;
@@ -723,6 +856,7 @@ class MshParser {
   std::unordered_map<int, int> surface_index_;
   std::vector<int> volumes_;
   std::unordered_map<unsigned long long, std::uint32_t> node_index_;
+  std::vector<std::uint32_t> degenerate_;  // curve indices, ascending
 };
 
 }  // namespace

@@ -5,4 +5,5 @@ target_sources(sdmesh_tests PRIVATE
   read_mesh_test.cpp
   write_mesh_test.cpp
   roundtrip_test.cpp
+  cad_msh_test.cpp
 )

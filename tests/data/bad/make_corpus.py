@@ -653,8 +653,10 @@ def msh_model_cases():
     m = square()
     m.surfaces[0] = (1, [7], [1, 2, 3, 4, 1, 2, 3, 4])
     case("curve-twice-same-patch", m,
-         lambda t: f"line {line_of(t, '1 0 0 0 4 4 0 1 7')}: curve 1 is used twice in the same direction by patch 0",
-         lambda w: f"byte {w.marks[('surface', 1)]}: curve 1 is used twice in the same direction by patch 0")
+         # The reader takes a seam's second use by one surface as its way back (Gmsh
+         # lists some OpenCASCADE seams unsigned), so the loops no longer chain.
+         lambda t: f"line {line_of(t, '1 0 0 0 4 4 0 1 7')}: surface entity 1: bounding curve 2 does not start where the previous one ends",
+         lambda w: f"byte {w.marks[('surface', 1)]}: surface entity 1: bounding curve 2 does not start where the previous one ends")
     m = square()
     # Interior node 9 also ends the line elements of curve 1 instead of node 5.
     m.elements[0] = (1, 1, 1, [(1, [1, 9]), (2, [9, 2])])
