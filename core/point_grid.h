@@ -3,7 +3,9 @@
 /// ball queries (Algorithm 3, step 3): the points of one cube are stored together,
 /// so a query reads a few short runs of memory instead of walking the k-d tree.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/edge_map.h"
@@ -13,7 +15,7 @@
 namespace sdmesh::detail {
 
 /// Cubes of side `cell` from `origin`; cube coordinates clamp to [0, 2e6].
-/// Thread safety: concurrent queries on one grid are safe.
+/// Thread safety: concurrent radius queries on one grid are safe; nearest() is not.
 class PointGrid3 {
  public:
   /// Balls that span more cubes than this, or whose cubes hold more points, are
@@ -21,46 +23,124 @@ class PointGrid3 {
   static constexpr std::uint32_t kMaxCells = 64;
   static constexpr std::uint32_t kMaxPoints = 512;
 
-  /// Orders the points by cube, the cubes in the order in which `order` (every
-  /// index once, e.g. the k-d tree's leaf order) first meets them, the points of a
-  /// cube in that order; returns new -> old. Call attach() with the points
-  /// permuted that way before any query. O(n).
-  std::vector<std::uint32_t> build(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& order,
-                                   const Vec3& origin, double cell) {
+  /// Orders the points by cube, the cubes along a Morton curve, the points of a
+  /// cube in their given order; returns new -> old. Call attach() with the points
+  /// permuted that way before any query. O(n + cubes log cubes).
+  std::vector<std::uint32_t> build(const std::vector<Vec3>& points, const Vec3& origin, double cell) {
     origin_ = origin;
     cell_ = cell;
-    ids_ = EdgeMap(points.size() / 4 + 16);
-    start_.clear();
+    clamped_ = false;
+    EdgeMap first_seen(points.size() / 4 + 16);
+    std::vector<std::uint64_t> keys;
     std::vector<std::uint32_t> cube;
     assign_huge(cube, points.size(), std::uint32_t{0});
-    for (std::uint32_t i : order) {
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
       const std::uint64_t key = key_of(points[i]);
-      std::uint32_t id = ids_.find(key);
+      std::uint32_t id = first_seen.find(key);
       if (id == EdgeMap::kNone) {
-        id = static_cast<std::uint32_t>(start_.size());
-        ids_.insert(key, id);
-        start_.push_back(0);
+        id = static_cast<std::uint32_t>(keys.size());
+        first_seen.insert(key, id);
+        keys.push_back(key);
       }
       cube[i] = id;
-      ++start_[id];
     }
-    // Counts -> first index of each cube (start_[id] .. start_[id + 1]).
-    std::uint32_t sum = 0;
-    for (auto& s : start_) {
-      const std::uint32_t c = s;
-      s = sum;
-      sum += c;
+    // Cube numbers along the Morton curve of their coordinates.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> by_curve(keys.size());
+    for (std::uint32_t id = 0; id < keys.size(); ++id) {
+      const std::uint64_t x = keys[id] >> 42, y = (keys[id] >> 21) & kMask, z = keys[id] & kMask;
+      if (x >= kClamp || y >= kClamp || z >= kClamp) clamped_ = true;
+      by_curve[id] = {spread(x) << 2 | spread(y) << 1 | spread(z), id};
     }
-    start_.push_back(sum);
+    std::sort(by_curve.begin(), by_curve.end());
+    std::vector<std::uint32_t> rank(keys.size());
+    ids_ = EdgeMap(keys.size());
+    start_.assign(keys.size() + 1, 0);
+    for (std::uint32_t r = 0; r < by_curve.size(); ++r) {
+      rank[by_curve[r].second] = r;
+      ids_.insert(keys[by_curve[r].second], r);
+    }
+    for (std::uint32_t& c : cube) {
+      c = rank[c];
+      ++start_[c + 1];
+    }
+    for (std::size_t r = 1; r < start_.size(); ++r) start_[r] += start_[r - 1];
     std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
     std::vector<std::uint32_t> new_to_old;
     assign_huge(new_to_old, points.size(), std::uint32_t{0});
-    for (std::uint32_t i : order) new_to_old[next[cube[i]]++] = i;
+    for (std::uint32_t i = 0; i < points.size(); ++i) new_to_old[next[cube[i]]++] = i;
     return new_to_old;
   }
 
   /// The points in the order build() returned (kept by reference).
   void attach(const std::vector<Vec3>& points) { points_ = &points; }
+
+  /// The k nearest points to c, nearest first, with the k-d tree's distance
+  /// (the same sums as radius_query). Where points lie at one distance the tree's
+  /// order decides, which the grid cannot know; a caller that skips the points for
+  /// which ignored(q) holds sees the same list whatever that order when each such
+  /// tie holds at most one point it keeps, and a tie at the k-th place none. True
+  /// when that is so; false, out cleared, otherwise or when the search gets long.
+  template <class Ignored>
+  bool nearest(const Vec3& c, std::size_t k, std::vector<std::uint32_t>& out, Ignored&& ignored) const {
+    out.clear();
+    const std::size_t n = points_->size();
+    k = std::min(k, n);
+    if (k == 0) return true;
+    const double tx = (c.x - origin_.x) / cell_, ty = (c.y - origin_.y) / cell_, tz = (c.z - origin_.z) / cell_;
+    if (clamped_ || !(tx >= 0 && tx < 1e6 && ty >= 0 && ty < 1e6 && tz >= 0 && tz < 1e6)) return false;
+    const std::int64_t qx = static_cast<std::int64_t>(tx), qy = static_cast<std::int64_t>(ty),
+                       qz = static_cast<std::int64_t>(tz);
+    const Vec3* p = points_->data();
+    found_.clear();
+    const double slack = 1e-9 * (cell_ + std::abs(c.x) + std::abs(c.y) + std::abs(c.z) + std::abs(origin_.x) +
+                                 std::abs(origin_.y) + std::abs(origin_.z));
+    for (std::int64_t ring = 0; ring <= 32; ++ring) {
+      for (std::int64_t x = qx - ring; x <= qx + ring; ++x)
+        for (std::int64_t y = qy - ring; y <= qy + ring; ++y)
+          for (std::int64_t z = qz - ring; z <= qz + ring; ++z) {
+            if (std::max({std::abs(x - qx), std::abs(y - qy), std::abs(z - qz)}) != ring) continue;
+            if (x < 0 || y < 0 || z < 0) continue;
+            const std::uint32_t id = ids_.find(pack(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y),
+                                                    static_cast<std::uint64_t>(z)));
+            if (id == EdgeMap::kNone) continue;
+            for (std::uint32_t i = start_[id]; i < start_[id + 1]; ++i) {
+              const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
+              double d2 = dx * dx;
+              d2 += dy * dy;
+              d2 += dz * dz;
+              found_.push_back({d2, i});
+            }
+          }
+      // Every point not seen yet lies outside the cubes within `ring`: farther than
+      // the distance from c to that block's faces (less a margin for rounding).
+      const double gap = std::min({c.x - (origin_.x + static_cast<double>(qx - ring) * cell_),
+                                   origin_.x + static_cast<double>(qx + ring + 1) * cell_ - c.x,
+                                   c.y - (origin_.y + static_cast<double>(qy - ring) * cell_),
+                                   origin_.y + static_cast<double>(qy + ring + 1) * cell_ - c.y,
+                                   c.z - (origin_.z + static_cast<double>(qz - ring) * cell_),
+                                   origin_.z + static_cast<double>(qz + ring + 1) * cell_ - c.z}) -
+                         slack;
+      const bool all = found_.size() == n;
+      if (!all && (found_.size() <= k || gap <= 0)) continue;
+      const std::size_t m = std::min(k + 1, found_.size());
+      std::partial_sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(m), found_.end());
+      if (!all && !(found_[k].first < gap * gap * (1 - 1e-9))) continue;
+      // Runs of equal distances among the k nearest: at most one kept point each.
+      for (std::size_t i = 0; i < k;) {
+        std::size_t j = i + 1, kept = ignored(found_[i].second) ? 0 : 1;
+        for (; j < k && found_[j].first == found_[i].first; ++j) kept += ignored(found_[j].second) ? 0 : 1;
+        if (kept > 1) return false;
+        i = j;
+      }
+      // A run across the k-th place: every point at that distance ignored.
+      if (m > k && found_[k].first == found_[k - 1].first)
+        for (const auto& f : found_)
+          if (f.first == found_[k - 1].first && !ignored(f.second)) return false;
+      for (std::size_t i = 0; i < k; ++i) out.push_back(found_[i].second);
+      return true;
+    }
+    return false;
+  }
 
   /// Appends to out the indices of the points q with
   /// (c.x-q.x)^2 + (c.y-q.y)^2 + (c.z-q.z)^2 < radius^2, summed in that order: the
@@ -103,12 +183,25 @@ class PointGrid3 {
   }
 
  private:
+  static constexpr std::uint64_t kClamp = 2000000;
+  // Bits 0, 1, 2 .. of v at bits 0, 3, 6 .. (21 bits).
+  static std::uint64_t spread(std::uint64_t v) {
+    v &= kMask;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  }
   std::uint64_t coord(double v, double o) const {
     const double t = (v - o) / cell_;
     return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
   }
+  static constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+  static std::uint64_t pack(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return (x << 42) | (y << 21) | z; }
   std::uint64_t key_of(const Vec3& p) const {
-    return (coord(p.x, origin_.x) << 42) | (coord(p.y, origin_.y) << 21) | coord(p.z, origin_.z);
+    return pack(coord(p.x, origin_.x), coord(p.y, origin_.y), coord(p.z, origin_.z));
   }
 
   Vec3 origin_;
@@ -116,6 +209,8 @@ class PointGrid3 {
   EdgeMap ids_;                       // packed cube coordinates -> cube number
   std::vector<std::uint32_t> start_;  // cube number -> its first point; one past the end last
   const std::vector<Vec3>* points_ = nullptr;
+  bool clamped_ = false;  // some point beyond cube 2e6 - 1 on an axis: nearest() declines
+  mutable std::vector<std::pair<double, std::uint32_t>> found_;  // nearest()'s scratch
 };
 
 }  // namespace sdmesh::detail

@@ -47,7 +47,7 @@ struct FrontSegment {
 class SurfaceMesher {
  public:
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel)
-      : index_(problem.points),
+      : input_(&problem.points),
         on_loop_(problem.points.size(), 0),
         ever_on_front_(problem.points.size(), 0),
         front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(problem.points.size())))),
@@ -77,10 +77,10 @@ class SurfaceMesher {
       }
     }
     const double mean = n_loop_segments ? loop_length / n_loop_segments : diameter_;
-    // Work in the point grid's order: the points of one cube together, the cubes in
-    // the k-d tree's leaf order (queries read neighbouring memory). The tree stays
-    // over the input's order; renamed_ maps its answers.
-    original_ = grid_.build(input, index_.leaf_order(), lo, std::max({kPointCell * mean, diameter_ * 1e-6, 1e-300}));
+    // Work in the point grid's order: the points of one cube together, the cubes
+    // along a Morton curve (queries read neighbouring memory). The k-d tree, built
+    // only when needed, is over the input's order; renamed_ maps its answers.
+    original_ = grid_.build(input, lo, std::max({kPointCell * mean, diameter_ * 1e-6, 1e-300}));
     assign_huge(pts_, input.size(), Vec3{});
     assign_huge(renamed_, input.size(), std::uint32_t{0});
     for (std::uint32_t i = 0; i < input.size(); ++i) {
@@ -236,7 +236,7 @@ class SurfaceMesher {
   // What is left of the front, in the problem's indices (for --debug-front).
   std::vector<std::array<std::uint32_t, 2>> front_left() const {
     std::vector<std::array<std::uint32_t, 2>> out;
-    for (std::uint32_t leaf : index_.leaf_order()) {
+    for (std::uint32_t leaf : tree().leaf_order()) {
       const std::uint32_t v = renamed_[leaf];
       for (std::uint32_t slot = first_[v]; slot != kNone;
            slot = segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b) {
@@ -289,7 +289,7 @@ class SurfaceMesher {
       // on the segment: the domain side is right there, across no boundary. Failing
       // that (after widening the search), the interior point nearest the segment.
       for (std::size_t k = 16;; k *= 4) {
-        nearest(0.5 * (A + B), k, near);
+        nearest(0.5 * (A + B), k, near, [&](std::uint32_t q) { return q == a || q == b || on_loop_[q]; });
         const bool last = k >= 1024 || near.size() >= pts_.size();
         double best = std::numeric_limits<double>::infinity();
         Vec3 best_n;
@@ -309,7 +309,7 @@ class SurfaceMesher {
         if (last) break;
       }
     }
-    nearest(0.5 * (A + B), 16, near);
+    nearest(0.5 * (A + B), 16, near, [&](std::uint32_t q) { return q == a || q == b; });
     for (std::uint32_t q : near) {
       if (q == a || q == b) continue;
       Vec3 n = cross(u, pts_[q] - A);
@@ -319,9 +319,20 @@ class SurfaceMesher {
     return normalized(newell);
   }
 
-  // The k-d tree's k nearest points, nearest first, in our order.
-  void nearest(const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out) const {
-    index_.nearest(centre, k, out);
+  // The k-d tree over the input's points, built on first use: for the balls too big
+  // for the point grid, the nearest points where the grid finds ties, and the
+  // order the repair pass and --debug-front follow.
+  const PointIndex3& tree() const {
+    if (!tree_) tree_ = std::make_unique<PointIndex3>(*input_);
+    return *tree_;
+  }
+
+  // The k-d tree's k nearest points, nearest first, in our order: from the point
+  // grid when it is sure to give the same list, else from the tree.
+  template <class Ignored>
+  void nearest(const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out, Ignored&& ignored) const {
+    if (grid_.nearest(centre, k, out, ignored)) return;
+    tree().nearest(centre, k, out);
     for (auto& q : out) q = renamed_[q];
   }
 
@@ -330,14 +341,14 @@ class SurfaceMesher {
   void radius_query(const Vec3& centre, double radius, std::vector<std::uint32_t>& out) {
     if (grid_.radius_query(centre, radius, out)) return;
     const std::size_t from = out.size();
-    index_.radius_query(centre, radius, out);
+    tree().radius_query(centre, radius, out);
     for (std::size_t i = from; i < out.size(); ++i) out[i] = renamed_[out[i]];
   }
 
   // Per point, its place in the k-d tree's leaf order: the order the mesher once
   // numbered its points in, which the repair pass's edge order still follows.
   std::vector<std::uint32_t> tree_rank() const {
-    const std::vector<std::uint32_t> leaf = index_.leaf_order();
+    const std::vector<std::uint32_t> leaf = tree().leaf_order();
     std::vector<std::uint32_t> rank(leaf.size());
     for (std::uint32_t i = 0; i < leaf.size(); ++i) rank[renamed_[leaf[i]]] = i;
     return rank;
@@ -637,7 +648,8 @@ class SurfaceMesher {
            strictly_inside_sphere(centre, r2, pts_[c]);
   }
 
-  PointIndex3 index_;      // over the problem's points, in its order
+  const std::vector<Vec3>* input_;                // the problem's points
+  mutable std::unique_ptr<PointIndex3> tree_;    // over *input_, in its order; see tree()
   PointGrid3 grid_;        // over pts_
   std::vector<Vec3> pts_;  // the patch's points in the point grid's order
   std::vector<std::uint32_t> original_;  // our order -> the problem's index
