@@ -16,6 +16,12 @@ constexpr double kQueryInflation = 1e-6;
 // Definition 3's r at the first try, in units of |AB| (the paper: a multiple of
 // |AB|). Smaller disks return fewer points; most Delaunay circles fit.
 constexpr double kInitialRadius = 0.8;
+// Radius growths per front step before the query takes every point of the patch:
+// D_r doubles from 0.8|AB| and is complete once r > 2 * diameter, which takes at
+// most 60 doublings unless |AB| is below 2^-58 of the patch or the diameter
+// overflowed (coordinates near the largest double); then the step goes complete
+// at this count instead of doubling r towards infinity.
+constexpr int kMaxRadiusGrowths = 60;
 
 class PlaneMesher {
  public:
@@ -57,7 +63,8 @@ class PlaneMesher {
 
   std::vector<std::array<std::uint32_t, 3>> run() {
     triangles_.reserve(2 * pts_.size());
-    // Bound: a triangulation of n points has fewer than 2n triangles.
+    // Bound: every front step makes one triangle or throws (step()), and a
+    // triangulation of n points has fewer than 2n triangles: at most 2n + 3 steps.
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     Segment s;
     while (front_.next(s)) {
@@ -157,11 +164,14 @@ class PlaneMesher {
     const double len = std::sqrt((B.x - A.x) * (B.x - A.x) + (B.y - A.y) * (B.y - A.y));
     const double nx = -(B.y - A.y) / len, ny = (B.x - A.x) / len;  // v axis, to the left
     rejected_.clear();
-    for (double r = kInitialRadius * len;; r *= 2) {
+    // Bound: at most kMaxRadiusGrowths + 1 disks; the complete one ends the step
+    // with a triangle or a FrontError. Per disk, each candidate is tried once.
+    double r = kInitialRadius * len;
+    for (int growth = 0;; ++growth, r *= 2) {
       // Once the disk would exceed the patch, query every point instead: then the
       // candidate set is complete and the minimal point needs no bound (a sliver
       // next to a long constraint can have a circle far larger than the patch).
-      const bool complete = r > 2 * diameter_;
+      const bool complete = !(r <= 2 * diameter_) || growth >= kMaxRadiusGrowths;
       // The disk D_r: radius r, through A and B, center to the left of AB.
       const double v_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
       const Vec2 c = complete ? center_

@@ -268,7 +268,7 @@ TEST_CASE("cli: lattices and OFF output", "[cli]") {
   }
 }
 
-TEST_CASE("cli: the same seed gives byte-identical files", "[cli]") {
+TEST_CASE("cli: the same seed gives byte-identical files", "[cli][parallel]") {
   const Sandbox box;
   REQUIRE(box.run("generate plane-holes --rho 0.05 --seed 3 -o a.mpc").code == 0);
   REQUIRE(box.run("generate plane-holes --rho=0.05 --seed=3 --output b.mpc").code == 0);
@@ -568,7 +568,7 @@ std::set<std::string> names_in(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("cli: batch meshes every input of a list and prints them in list order", "[cli][batch]") {
+TEST_CASE("cli: batch meshes every input of a list and prints them in list order", "[cli][batch][parallel]") {
   const Sandbox box;
   make_batch_inputs(box);
   fs::create_directories(box.at("lists"));
@@ -599,7 +599,7 @@ TEST_CASE("cli: batch meshes every input of a list and prints them in list order
   CHECK(fs::is_regular_file(box.at("out/c.off")));
 }
 
-TEST_CASE("cli: batch stops after a failure unless --keep-going", "[cli][batch]") {
+TEST_CASE("cli: batch stops after a failure unless --keep-going", "[cli][batch][parallel]") {
   const Sandbox box;
   make_batch_inputs(box);
   write_text(box.at("in.txt"), "a.mpc\nbad.mpc\nc.mpc\n");

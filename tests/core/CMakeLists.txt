@@ -3,4 +3,5 @@ target_sources(sdmesh_tests PRIVATE
   plane_mesher_test.cpp
   surface_mesher_test.cpp
   mesh_api_test.cpp
+  bounded_work_test.cpp
 )

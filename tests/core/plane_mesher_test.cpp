@@ -163,7 +163,7 @@ TEST_CASE("long constraint segments with dense points behind them", "[plane]") {
   require_cdt(m, mesh(m));
 }
 
-TEST_CASE("plane-holes generator meshes to a valid CDT, deterministically", "[plane]") {
+TEST_CASE("plane-holes generator meshes to a valid CDT, deterministically", "[plane][parallel]") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     CAPTURE(seed);
     const Model m = generate_plane_holes(0.02, seed);

@@ -7,3 +7,9 @@ target_sources(sdmesh_tests PRIVATE
   roundtrip_test.cpp
   cad_msh_test.cpp
 )
+# Replays the fuzz corpora (tests/fuzz) through the fuzz targets' own bodies.
+target_sources(sdmesh_tests PRIVATE
+  fuzz_regressions_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_targets.cpp
+)
+target_compile_definitions(sdmesh_tests PRIVATE SDMESH_FUZZ_DIR="${PROJECT_SOURCE_DIR}/tests/fuzz")

@@ -164,7 +164,7 @@ TEST_CASE("Gmsh re-saves our MSH and we read its file", "[io][msh][gmsh][roundtr
   }
 }
 
-TEST_CASE("meshio reads every format we write", "[io][meshio][roundtrip]") {
+TEST_CASE("meshio reads every format we write", "[io][meshio][roundtrip][slow]") {
   if (!have_meshio()) {
     WARN("python3-meshio is not installed: skipped (scripts/setup.sh installs it)");
     return;
