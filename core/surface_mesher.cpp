@@ -50,7 +50,6 @@ class SurfaceMesher {
       : input_(&problem.points),
         on_loop_(problem.points.size(), 0),
         ever_on_front_(problem.points.size(), 0),
-        front_(64 + 4 * static_cast<std::size_t>(std::sqrt(static_cast<double>(problem.points.size())))),
         // Written before read (closed_count_ says how many): no need to clear it.
         closed_nbr_(new std::uint32_t[kInline * problem.points.size()]),
         stats_(stats),
@@ -126,13 +125,13 @@ class SurfaceMesher {
         if ((stats_.n_steps & 255) == 255 && cancel_ && cancel_->load(std::memory_order_relaxed))
           throw CancelledError();
         if (++stats_.n_steps > max_steps) {
-          const FrontSegment& s = segments_[front_.find(key)];
+          const FrontSegment& s = segments_[find_segment(key)];
           throw FrontError(original_[s.a], original_[s.b],
                            "work bound reached (" + std::to_string(max_steps) +
                                " front steps): the points do not look like a surface here",
                            front_left());
         }
-        const std::uint32_t slot = front_.find(key);
+        const std::uint32_t slot = find_segment(key);
         if (!step(slot, reach)) {
           ++stats_.n_deferred;
           deferred_.push_back(key);
@@ -145,14 +144,14 @@ class SurfaceMesher {
       // Keep only deferred segments still on the front.
       std::size_t k = 0;
       for (std::uint64_t d : deferred_)
-        if (front_.find(d) != EdgeMap::kNone) deferred_[k++] = d;
+        if (find_segment(d) != kNone) deferred_[k++] = d;
       deferred_.resize(k);
       if (deferred_.empty()) break;
       // A pass without a new triangle widens the reach; past the whole patch, the
       // front cannot close.
       if (triangles_.size() == made_at_last_pass) {
         if (reach >= kMaxReach || reach * min_deferred_length() > 4 * diameter_) {
-          const FrontSegment& s = segments_[front_.find(deferred_.front())];
+          const FrontSegment& s = segments_[find_segment(deferred_.front())];
           throw FrontError(original_[s.a], original_[s.b],
                            "no point forms an acceptable triangle with this segment", front_left());
         }
@@ -247,6 +246,24 @@ class SurfaceMesher {
   }
 
   bool available(std::uint32_t v) const { return !ever_on_front_[v] || first_[v] != kNone; }
+
+  // The slot of front segment a -> b, or kNone: a walk along a's short list (the
+  // segments at a point of the front, usually two), memory near the front.
+  std::uint32_t find_segment(std::uint32_t a, std::uint32_t b) const {
+    for (std::uint32_t slot = first_[a]; slot != kNone;) {
+      const FrontSegment& s = segments_[slot];
+      if (s.a == a) {
+        if (s.b == b) return slot;
+        slot = s.next_a;
+      } else {
+        slot = s.next_b;
+      }
+    }
+    return kNone;
+  }
+  std::uint32_t find_segment(std::uint64_t key) const {
+    return find_segment(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
+  }
 
   // The link from segment slot to the next one in point v's list.
   std::uint32_t& link(std::uint32_t slot, std::uint32_t v) {
@@ -367,7 +384,6 @@ class SurfaceMesher {
     segments_[slot] = {a, b, normal, first_[a], first_[b], behind};
     first_[a] = first_[b] = slot;
     const std::uint64_t key = edge_key(a, b);
-    front_.insert(key, slot);
     ever_on_front_[a] = ever_on_front_[b] = 1;
     stack_.push_back(key);
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
@@ -404,9 +420,7 @@ class SurfaceMesher {
 
   void erase(std::uint32_t a, std::uint32_t b) {
     close_edge(a, b);
-    const std::uint64_t key = edge_key(a, b);
-    const std::uint32_t slot = front_.find(key);
-    front_.erase(key);
+    const std::uint32_t slot = find_segment(a, b);
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
       const std::uint32_t id = cell_ids_.find(cell);
       auto& list = cells_[id];
@@ -432,7 +446,7 @@ class SurfaceMesher {
     while (!stack_.empty()) {
       key = stack_.back();
       stack_.pop_back();
-      if (front_.find(key) != EdgeMap::kNone) return true;
+      if (find_segment(key) != kNone) return true;
     }
     return false;
   }
@@ -440,7 +454,7 @@ class SurfaceMesher {
   double min_deferred_length() const {
     double m = std::numeric_limits<double>::infinity();
     for (std::uint64_t d : deferred_) {
-      const FrontSegment& s = segments_[front_.find(d)];
+      const FrontSegment& s = segments_[find_segment(d)];
       m = std::min(m, norm(pts_[s.b] - pts_[s.a]));
     }
     return m;
@@ -613,7 +627,7 @@ class SurfaceMesher {
   }
 
   bool front_contains(std::uint32_t a, std::uint32_t b) const {
-    return front_.find(edge_key(a, b)) != EdgeMap::kNone;
+    return find_segment(a, b) != kNone;
   }
 
 
@@ -623,7 +637,7 @@ class SurfaceMesher {
     // Each edge the new triangle closes now has both its triangles: note it for the
     // repair pass when the pair breaks Definition 4 d).
     auto close = [&](std::uint32_t u, std::uint32_t v, std::uint32_t opposite) {
-      const std::uint32_t slot = front_.find(edge_key(u, v));
+      const std::uint32_t slot = find_segment(u, v);
       const std::uint32_t other = segments_[slot].behind;
       if (other != kNone && breaks_d(u, v, opposite, other))
         suspects_.push_back(edge_key(std::min(u, v), std::max(u, v)));
@@ -656,7 +670,6 @@ class SurfaceMesher {
   std::vector<std::uint32_t> renamed_;   // the problem's index -> ours
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
-  EdgeMap front_;                          // front segments -> slot
   EdgeMap constraints_;                    // loop segments (never flipped)
   std::unique_ptr<std::uint32_t[]> closed_nbr_;  // per point, kInline ends of its closed edges
   std::vector<std::uint32_t> closed_count_;
