@@ -133,9 +133,11 @@ constexpr const char* kUsageTail =
     "Formats:\n"
     "  input   .mpc  MPC 1 multipatch point cloud (docs/formats.md)\n"
     "          .poly Triangle's planar straight-line graph\n"
-    "  output  .obj, .off: vertex i is input point i; coordinates in shortest\n"
-    "          round-trip form ('check' reads them back: triangles only, vertex i\n"
-    "          exactly at point i)\n"
+    "          .msh  Gmsh MSH 4.1, ASCII or binary (nodes on curves and surfaces;\n"
+    "                the triangles in it are ignored)\n"
+    "  output  .obj, .off, .ply, .stl, .msh, .vtk: vertex i is input point i (not\n"
+    "          STL); coordinates in shortest round-trip form ('check' reads .obj and\n"
+    "          .off back: triangles only, vertex i exactly at point i)\n"
     "\n"
     "Exit codes:\n"
     "  0  success\n"
@@ -148,7 +150,8 @@ constexpr const char* kUsageTail =
 
 void print_help(std::ostream& out, const std::string& command) {
   out << "sdmesh " << kVersion
-      << " - triangulate plane domains with the semi-Delaunay advancing front\n\n"
+      << " - triangulate points on plane domains and surfaces with the semi-Delaunay\n"
+         "  advancing front\n\n"
       << "Usage:\n";
   if (command.empty() || command == "mesh") out << kUsageMesh;
   if (command.empty() || command == "check") out << kUsageCheck;
