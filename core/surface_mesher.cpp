@@ -531,6 +531,10 @@ class SurfaceMesher {
         }
         const std::uint32_t p = cand_[best];
         if (best_t > t_r) break;  // the class may not be minimal overall
+        // The front update will write p's lists: start fetching them now.
+        __builtin_prefetch(&first_[p], 1);
+        __builtin_prefetch(&closed_count_[p], 1);
+        __builtin_prefetch(&closed_nbr_[std::size_t{p} * kInline], 1);
         if (acceptable(a, b, p, u3)) {
           if (singular) ++stats_.n_singular;
           add_triangle(a, b, p);
