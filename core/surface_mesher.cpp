@@ -380,12 +380,15 @@ class SurfaceMesher {
       slot = static_cast<std::uint32_t>(segments_.size());
       segments_.emplace_back();
       stamp_.push_back(0);
+      seg_cells_.emplace_back();
     }
     segments_[slot] = {a, b, normal, first_[a], first_[b], behind};
     first_[a] = first_[b] = slot;
     const std::uint64_t key = edge_key(a, b);
     ever_on_front_[a] = ever_on_front_[b] = 1;
     stack_.push_back(key);
+    SegmentCells& mine = seg_cells_[slot];
+    mine.n = 0;
     for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
       std::uint32_t id = cell_ids_.find(cell);
       if (id == EdgeMap::kNone) {
@@ -395,10 +398,14 @@ class SurfaceMesher {
         } else {
           id = static_cast<std::uint32_t>(cells_.size());
           cells_.emplace_back();
+          cell_key_.emplace_back();
         }
         cell_ids_.insert(cell, id);
+        cell_key_[id] = cell;
       }
       cells_[id].push_back(slot);
+      if (mine.n < SegmentCells::kMax) mine.id[mine.n] = id;
+      ++mine.n;
     });
   }
 
@@ -421,18 +428,24 @@ class SurfaceMesher {
   void erase(std::uint32_t a, std::uint32_t b) {
     close_edge(a, b);
     const std::uint32_t slot = find_segment(a, b);
-    for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
-      const std::uint32_t id = cell_ids_.find(cell);
+    auto leave = [&](std::uint32_t id) {
       auto& list = cells_[id];
       *std::find(list.begin(), list.end(), slot) = list.back();
       list.pop_back();
       // A cube the front has left goes back to the pool (with its capacity), so the
       // map holds only the cubes near the front and stays in cache.
       if (list.empty()) {
-        cell_ids_.erase(cell);
+        cell_ids_.erase(cell_key_[id]);
         free_cells_.push_back(id);
       }
-    });
+    };
+    // The cubes noted on insert; a segment over more of them looks them up again.
+    const SegmentCells& mine = seg_cells_[slot];
+    if (mine.n <= SegmentCells::kMax) {
+      for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
+    } else {
+      for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) { leave(cell_ids_.find(cell)); });
+    }
     for (std::uint32_t v : {a, b}) {
       // Unlink slot from v's short list.
       std::uint32_t* at = &first_[v];
@@ -691,6 +704,14 @@ class SurfaceMesher {
   EdgeMap cell_ids_;                            // packed cube coordinates -> cells_ index
   std::vector<std::vector<std::uint32_t>> cells_;
   std::vector<std::uint32_t> free_cells_;       // cells_ entries of empty cubes, for reuse
+  std::vector<std::uint64_t> cell_key_;         // per cells_ entry, its cube's key
+  // Per segment slot, the cells_ entries it is registered in (when at most kMax).
+  struct SegmentCells {
+    static constexpr std::uint32_t kMax = 4;
+    std::uint32_t n = 0;
+    std::uint32_t id[kMax];
+  };
+  std::vector<SegmentCells> seg_cells_;
   std::vector<std::uint32_t> stamp_;            // per segment slot, for de-duplication
   std::uint32_t query_stamp_ = 0;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
