@@ -22,6 +22,8 @@ class PointGrid3 {
   /// left to the caller (the k-d tree does them better).
   static constexpr std::uint32_t kMaxCells = 64;
   static constexpr std::uint32_t kMaxPoints = 512;
+  /// nearest() gives up after looking up this many cubes.
+  static constexpr std::size_t kMaxRingCubes = 4096;
 
   /// Orders the points by cube, the cubes along a Morton curve, the points of a
   /// cube in their given order; returns new -> old. Call attach() with the points
@@ -94,12 +96,16 @@ class PointGrid3 {
     found_.clear();
     const double slack = 1e-9 * (cell_ + std::abs(c.x) + std::abs(c.y) + std::abs(c.z) + std::abs(origin_.x) +
                                  std::abs(origin_.y) + std::abs(origin_.z));
+    std::size_t n_cubes = 0;  // looked up so far; past kMaxRingCubes the tree does it
     for (std::int64_t ring = 0; ring <= 32; ++ring) {
       for (std::int64_t x = qx - ring; x <= qx + ring; ++x)
-        for (std::int64_t y = qy - ring; y <= qy + ring; ++y)
-          for (std::int64_t z = qz - ring; z <= qz + ring; ++z) {
-            if (std::max({std::abs(x - qx), std::abs(y - qy), std::abs(z - qz)}) != ring) continue;
+        for (std::int64_t y = qy - ring; y <= qy + ring; ++y) {
+          // The shell only: every z on its sides, its top and bottom cube elsewhere.
+          const bool side = std::abs(x - qx) == ring || std::abs(y - qy) == ring;
+          const std::int64_t z_step = side || ring == 0 ? 1 : 2 * ring;
+          for (std::int64_t z = qz - ring; z <= qz + ring; z += z_step) {
             if (x < 0 || y < 0 || z < 0) continue;
+            if (++n_cubes > kMaxRingCubes) return false;
             const std::uint32_t id = ids_.find(pack(static_cast<std::uint64_t>(x), static_cast<std::uint64_t>(y),
                                                     static_cast<std::uint64_t>(z)));
             if (id == EdgeMap::kNone) continue;
@@ -111,6 +117,7 @@ class PointGrid3 {
               found_.push_back({d2, i});
             }
           }
+        }
       // Every point not seen yet lies outside the cubes within `ring`: farther than
       // the distance from c to that block's faces (less a margin for rounding).
       const double gap = std::min({c.x - (origin_.x + static_cast<double>(qx - ring) * cell_),
@@ -120,6 +127,7 @@ class PointGrid3 {
                                    c.z - (origin_.z + static_cast<double>(qz - ring) * cell_),
                                    origin_.z + static_cast<double>(qz + ring + 1) * cell_ - c.z}) -
                          slack;
+      if (!(gap == gap)) return false;  // not a number: a degenerate grid
       const bool all = found_.size() == n;
       if (!all && (found_.size() <= k || gap <= 0)) continue;
       const std::size_t m = std::min(k + 1, found_.size());
