@@ -91,16 +91,25 @@ class PlaneMesher {
   // A point may be a candidate while it is unused or still on the front (Sigma^i).
   bool is_available(std::uint32_t v) const { return !ever_on_front_[v] || front_.n_incident(v) > 0; }
 
-  // v coordinate of the center of the circle through A, B, P in the frame of
-  // Fig. 3a (origin at the midpoint of AB, v to the left); used only to bound
-  // the search disk, never to decide topology.
-  static double center_v(const Vec2& a, const Vec2& b, const Vec2& p) {
-    const double ux = b.x - a.x, uy = b.y - a.y;
-    const double len = std::sqrt(ux * ux + uy * uy);
-    const double ox = 0.5 * (a.x + b.x), oy = 0.5 * (a.y + b.y);
-    const double px = p.x - ox, py = p.y - oy;
-    const double pu = (px * ux + py * uy) / len, pv = (-px * uy + py * ux) / len;
-    return (pu * pu + pv * pv - 0.25 * len * len) / (2 * pv);
+  // Whether the part left of AB of the circle through A, B, P (P strictly left of
+  // AB) lies inside D_r, the disk through A and B whose center is v_r to the left
+  // of AB's midpoint: the circle's center v coordinate (P-A).(P-B) / (2 pv), pv =
+  // ((B-A) x (P-A)) / |AB|, is at most v_r. A certificate, never a guess: the dot
+  // and cross products carry their rounding bounds, and an uncertain answer is
+  // "no" (the disk then grows, up to the complete query, which needs none).
+  // (A floating-point center_v, off by far more than its size for a nearly
+  // collinear P, once certified a circle that reached past the disk.)
+  static bool circle_within(const Vec2& A, const Vec2& B, const Vec2& P, double len, double v_r) {
+    constexpr double e = 8 * std::numeric_limits<double>::epsilon();
+    const double pax = P.x - A.x, pay = P.y - A.y, pbx = P.x - B.x, pby = P.y - B.y;
+    const double bax = B.x - A.x, bay = B.y - A.y;
+    const double dot = pax * pbx + pay * pby;
+    const double dot_hi = dot + e * (std::abs(pax * pbx) + std::abs(pay * pby));
+    if (dot_hi <= 0) return true;  // the circle's left part lies within AB's half-disk
+    const double cross = bax * pay - bay * pax;
+    const double cross_lo = cross - e * (std::abs(bax * pay) + std::abs(bay * pax));
+    if (!(cross_lo > 0)) return false;
+    return dot_hi * len * (1 + e) <= 2 * v_r * cross_lo * (1 - e);
   }
 
   // The minimal candidate class by the circle order (Theorem 1, decided by the
@@ -194,7 +203,7 @@ class PlaneMesher {
         const std::size_t i = choose(A, B, singular);
         const std::uint32_t p = cand_[i];
         // Only a class whose circle lies inside D_r is known to be minimal overall.
-        if (!complete && center_v(A, B, pts_[p]) > v_r) break;
+        if (!complete && !circle_within(A, B, pts_[p], len, v_r)) break;
         if (acceptable(a, b, p)) {
           if (singular) ++stats_.n_singular;
           add_triangle(a, b, p, !singular);

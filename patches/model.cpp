@@ -11,6 +11,10 @@
 namespace sdmesh {
 
 namespace {
+constexpr double kMaxCoordinate = 1e75;
+}  // namespace
+
+namespace {
 
 constexpr std::uint32_t kNone = UINT32_MAX;
 
@@ -103,6 +107,14 @@ void check_model(const Model& model) {
     if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
       throw InputError(file, line_at(src.point_line, i),
                        "point " + std::to_string(i) + " has a coordinate that is not finite");
+    }
+    // The meshers multiply up to three coordinate differences in floating point
+    // (a circumsphere): beyond 1e75 those products could overflow.
+    if (std::max({std::abs(q.x), std::abs(q.y), std::abs(q.z)}) > kMaxCoordinate) {
+      throw InputError(file, line_at(src.point_line, i),
+                       "point " + std::to_string(i) +
+                           " has a coordinate beyond 1e75 in magnitude; sdmesh supports |x|, |y|, "
+                           "|z| <= 1e75 (scale the model)");
     }
     const int o = model.owner[i];
     if (o < -1 || o >= static_cast<long long>(n_patches)) {

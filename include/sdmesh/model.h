@@ -63,7 +63,8 @@ std::vector<std::vector<std::uint32_t>> patch_loops(const Model& model, std::siz
 /// The interior points (owner == p) of every patch, in input order.
 std::vector<std::vector<std::uint32_t>> interior_points(const Model& model);
 
-/// Checks the combinatorial rules of MPC 1 (indices in range, curves with >= 2
+/// Checks the rules of MPC 1 (every coordinate finite and at most 1e75 in
+/// magnitude, indices in range, curves with >= 2
 /// points, loops that chain and close, curve use <= 2 and consistent, owners
 /// valid, every curve point owned by -1 and every -1 point on a curve).
 /// Throws InputError naming the file and line of the offending record.

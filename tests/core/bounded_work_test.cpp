@@ -202,22 +202,22 @@ TEST_CASE("bounded work: two sheets, noise and extreme coordinates", "[core][bou
   require_bounded("coordinates near 1e200", loop_model(square_loop(4, 1e200), huge));
 }
 
-// Open finding (docs/architecture.md, Reliability): 200 plane points within 2e-13
-// of each other, nearly on the line x + y = 0.5, come back quickly as a mesh that
-// validate() finds not locally Delaunay (plane mesher or validate, core/).
-TEST_CASE("bounded work (open finding): 200 points within 2e-13 mesh to a non-Delaunay result",
-          "[core][bounded][open][!mayfail]") {
+// Once a finding: 200 plane points within 2e-13 of each other, nearly on the line
+// x + y = 0.5, came back as a mesh that was not locally Delaunay (the plane
+// mesher's floating-point "circle within the disk" test; now a certificate).
+TEST_CASE("bounded work: 200 points within 2e-13 mesh to the exact CDT",
+          "[core][bounded]") {
   std::vector<Point3> clustered;
   for (int i = 0; i < 200; ++i) clustered.push_back({0.25 + 1e-15 * i, 0.25 - 1e-15 * i, 0});
   require_bounded("200 points within 2e-13", loop_model(square_loop(4), clustered));
 }
 
-// Open finding (docs/architecture.md, Reliability): in core/surface_mesher.cpp,
-// step()'s radius loop never ends when |AB| overflows to infinity (both of its exit
-// tests compare inf > inf). It hangs, so it runs through the CLI in a child process
-// under `timeout` instead of in-process; [open] keeps it out of the sanitizer runs.
-TEST_CASE("bounded work (open finding): surface coordinates near 1e200, through the CLI",
-          "[core][bounded][open][!mayfail]") {
+// Once a finding: the surface mesher's radius loop never ended when |AB|
+// overflowed to infinity (both exit tests compared inf > inf). check_model() now
+// refuses coordinates beyond 1e75 (exit 2); run through the CLI under `timeout` so
+// that a regression shows as a failure, not a hang.
+TEST_CASE("bounded work: surface coordinates near 1e200, through the CLI",
+          "[core][bounded]") {
   Rng rng(65);
   std::vector<Point3> huge_3d;
   for (int i = 0; i < 50; ++i)
@@ -231,5 +231,5 @@ TEST_CASE("bounded work (open finding): surface coordinates near 1e200, through 
   const int status = std::system(command.c_str());
   std::system(("rm -rf " + dir).c_str());
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  CHECK((code == 0 || code == 2 || code == 3));  // 124: still meshing at the deadline
+  CHECK(code == 2);  // refused as input; 124 would be: still meshing at the deadline
 }

@@ -26,19 +26,19 @@ void run_read_mpc(const std::string& bytes);
 void run_read_poly(const std::string& bytes);
 /// read_msh_string (ASCII or binary), then check_model() and patch_loops().
 void run_read_msh(const std::string& bytes);
-/// Coordinates beyond this make squared lengths overflow to infinity. Two open
-/// findings (tests/fuzz/regressions/open/mesh/, docs/architecture.md, Reliability)
-/// hang or hit undefined behaviour there, so the mesh target skips such models
-/// while skip_open_findings is set; the reader targets still parse them.
+/// Coordinates beyond this once made squared lengths overflow to infinity (a hang
+/// in the surface mesher, undefined behaviour in the plane checks: the inputs are in
+/// tests/fuzz/regressions/mesh/); check_model() now refuses |coordinate| > 1e75, so
+/// the mesh target skips such models only when skip_open_findings is set.
 constexpr double kMaxMeshCoordinate = 1e150;
 
 /// read_mpc_string; a model of at most kMaxMeshPoints points is meshed with one
 /// thread and the result validated: a returned mesh must keep every point.
-void run_mesh(const std::string& bytes, bool skip_open_findings = true);
+void run_mesh(const std::string& bytes, bool skip_open_findings = false);
 
 /// The fuzz targets by name (the folder names under tests/fuzz/corpus).
 std::vector<std::string> target_names();
 /// Runs the named target on bytes; throws std::invalid_argument for an unknown name.
-void run_target(const std::string& name, const std::string& bytes, bool skip_open_findings = true);
+void run_target(const std::string& name, const std::string& bytes, bool skip_open_findings = false);
 
 }  // namespace sdmesh::fuzz

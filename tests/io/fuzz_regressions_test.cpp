@@ -67,22 +67,3 @@ TEST_CASE("fuzz seed corpus: every reader and the mesher accept or reject each s
 TEST_CASE("fuzz regressions: inputs that once crashed a fuzz target end cleanly", "[io][fuzz]") {
   replay(kFuzzDir / "regressions");
 }
-
-// Open findings outside io/ (described in docs/architecture.md, Reliability): some
-// hang, so each runs through the CLI in a child process under `timeout`; it must
-// end with exit 0, 2 or 3. [open] keeps them out of the sanitizer runs until fixed.
-TEST_CASE("fuzz open findings (not fixed yet) end within 10 s through the CLI",
-          "[io][fuzz][open][!mayfail]") {
-  const fs::path scratch = fs::temp_directory_path() / ("sdmesh_fuzz_open_" + std::to_string(::getpid()));
-  fs::create_directories(scratch);
-  for (const fs::path& file : files_under(kFuzzDir / "regressions" / "open" / "mesh")) {
-    CAPTURE(file.string());
-    const std::string command = "timeout 10 '" + std::string(SDMESH_CLI_PATH) + "' mesh '" +
-                                file.string() + "' -o '" + (scratch / "out.obj").string() +
-                                "' >/dev/null 2>&1";
-    const int status = std::system(command.c_str());
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    CHECK((code == 0 || code == 2 || code == 3));
-  }
-  fs::remove_all(scratch);
-}
