@@ -24,6 +24,8 @@ class PointGrid3 {
   static constexpr std::uint32_t kMaxPoints = 512;
   /// nearest() gives up after looking up this many cubes.
   static constexpr std::size_t kMaxRingCubes = 4096;
+  /// nearest() on at most this many points looks at all of them.
+  static constexpr std::size_t kAllPoints = 256;
 
   /// Orders the points by cube, the cubes along a Morton curve, the points of a
   /// cube in their given order; returns new -> old. Call attach() with the points
@@ -97,7 +99,9 @@ class PointGrid3 {
     const double slack = 1e-9 * (cell_ + std::abs(c.x) + std::abs(c.y) + std::abs(c.z) + std::abs(origin_.x) +
                                  std::abs(origin_.y) + std::abs(origin_.z));
     std::size_t n_cubes = 0;  // looked up so far; past kMaxRingCubes the tree does it
-    for (std::int64_t ring = 0; ring <= 32; ++ring) {
+    // A small patch, or nearly all of it asked for: every point, no rings.
+    const bool every_point = n <= kAllPoints || 4 * k >= n;
+    for (std::int64_t ring = every_point ? 33 : 0; ring <= 32; ++ring) {
       for (std::int64_t x = qx - ring; x <= qx + ring; ++x)
         for (std::int64_t y = qy - ring; y <= qy + ring; ++y) {
           // The shell only: every z on its sides, its top and bottom cube elsewhere.
@@ -127,27 +131,27 @@ class PointGrid3 {
                                    c.z - (origin_.z + static_cast<double>(qz - ring) * cell_),
                                    origin_.z + static_cast<double>(qz + ring + 1) * cell_ - c.z}) -
                          slack;
+      if (found_.size() == n) break;
       if (!(gap == gap)) return false;  // not a number: a degenerate grid
-      const bool all = found_.size() == n;
-      if (!all && (found_.size() <= k || gap <= 0)) continue;
-      const std::size_t m = std::min(k + 1, found_.size());
-      std::partial_sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(m), found_.end());
-      if (!all && !(found_[k].first < gap * gap * (1 - 1e-9))) continue;
-      // Runs of equal distances among the k nearest: at most one kept point each.
-      for (std::size_t i = 0; i < k;) {
-        std::size_t j = i + 1, kept = ignored(found_[i].second) ? 0 : 1;
-        for (; j < k && found_[j].first == found_[i].first; ++j) kept += ignored(found_[j].second) ? 0 : 1;
-        if (kept > 1) return false;
-        i = j;
-      }
-      // A run across the k-th place: every point at that distance ignored.
-      if (m > k && found_[k].first == found_[k - 1].first)
-        for (const auto& f : found_)
-          if (f.first == found_[k - 1].first && !ignored(f.second)) return false;
-      for (std::size_t i = 0; i < k; ++i) out.push_back(found_[i].second);
-      return true;
+      if (found_.size() <= k || gap <= 0) continue;
+      // The (k + 1)-th nearest so far must lie closer than any point not seen yet.
+      std::nth_element(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(k), found_.end());
+      if (!(found_[k].first < gap * gap * (1 - 1e-9))) continue;
+      return take_nearest(k, out, ignored);
     }
-    return false;
+    if (found_.size() < n) {
+      if (!every_point) return false;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
+        double d2 = dx * dx;
+        d2 += dy * dy;
+        d2 += dz * dz;
+        found_.push_back({d2, i});
+      }
+    }
+    if (found_.size() > k)
+      std::nth_element(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(k), found_.end());
+    return take_nearest(k, out, ignored);
   }
 
   /// Appends to out the indices of the points q with
@@ -191,6 +195,27 @@ class PointGrid3 {
   }
 
  private:
+  // found_ holds every point within the (k + 1)-th smallest distance, its k + 1
+  // smallest first (in any order): sorts those, checks the ties (see nearest()).
+  template <class Ignored>
+  bool take_nearest(std::size_t k, std::vector<std::uint32_t>& out, Ignored&& ignored) const {
+    const std::size_t m = std::min(k + 1, found_.size());
+    std::sort(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(m));
+    // Runs of equal distances among the k nearest: at most one kept point each.
+    for (std::size_t i = 0; i < k;) {
+      std::size_t j = i + 1, kept = ignored(found_[i].second) ? 0 : 1;
+      for (; j < k && found_[j].first == found_[i].first; ++j) kept += ignored(found_[j].second) ? 0 : 1;
+      if (kept > 1) return false;
+      i = j;
+    }
+    // A run across the k-th place: every point at that distance ignored.
+    if (m > k && found_[k].first == found_[k - 1].first)
+      for (const auto& f : found_)
+        if (f.first == found_[k - 1].first && !ignored(f.second)) return false;
+    for (std::size_t i = 0; i < k; ++i) out.push_back(found_[i].second);
+    return true;
+  }
+
   static constexpr std::uint64_t kClamp = 2000000;
   // Bits 0, 1, 2 .. of v at bits 0, 3, 6 .. (21 bits).
   static std::uint64_t spread(std::uint64_t v) {

@@ -348,7 +348,8 @@ class SurfaceMesher {
   // grid when it is sure to give the same list, else from the tree.
   template <class Ignored>
   void nearest(const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out, Ignored&& ignored) const {
-    if (grid_.nearest(centre, k, out, ignored)) return;
+    // Once a tie has built the tree, it answers (no second try on the grid).
+    if (!tree_ && grid_.nearest(centre, k, out, ignored)) return;
     tree().nearest(centre, k, out);
     for (auto& q : out) q = renamed_[q];
   }
