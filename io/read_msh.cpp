@@ -699,7 +699,20 @@ class MshParser {
       Loop loop;
       std::uint32_t loop_start = kNone, loop_end = kNone;
       std::vector<CurveRef> used;  // this surface's curve uses so far
-      for (const int signed_tag : f.bounding_curves) {
+      // The point the k-th bounding curve starts from (either end of a closed one),
+      // kNone past the list; degenerate curves are skipped.
+      auto start_of_next = [&](std::size_t k) {
+        for (; k < f.bounding_curves.size(); ++k) {
+          const int t = f.bounding_curves[k];
+          const std::uint32_t c = curve_index_.at(t < 0 ? (t == INT_MIN ? INT_MAX : -t) : t);
+          if (std::binary_search(degenerate_.begin(), degenerate_.end(), c)) continue;
+          const auto& pts = model_.curves[c].points;
+          return t < 0 ? pts.back() : pts.front();
+        }
+        return kNone;
+      };
+      for (std::size_t k = 0; k < f.bounding_curves.size(); ++k) {
+        const int signed_tag = f.bounding_curves[k];
         const int a = signed_tag < 0 ? (signed_tag == INT_MIN ? INT_MAX : -signed_tag) : signed_tag;
         CurveRef r;
         r.curve = curve_index_.at(a);
@@ -722,7 +735,9 @@ class MshParser {
         }
         loop.curves.push_back(r);
         loop_end = e;
-        if (loop_end == loop_start) {
+        // A loop closes when it is back at its start and the next curve does not go
+        // on from there: a cylinder's side runs a closed rim, then on down its seam.
+        if (loop_end == loop_start && start_of_next(k + 1) != loop_end) {
           patch.loops.push_back(std::move(loop));
           loop = Loop{};
         }
@@ -775,6 +790,27 @@ class MshParser {
       }
       return;
     }
+    // A face that runs a seam both ways (a cylinder's side: rim, seam down, other
+    // rim, seam up) has its two rims between the seam's two uses. Closed rims chain
+    // either way round, so their signs cannot be checked by chaining, and Gmsh may
+    // list both unsigned; on the unrolled face they run opposite ways, so their
+    // vector areas (Newell) must point opposite ways: if not, the second is turned.
+    for (Patch& patch : model_.patches) {
+      for (Loop& loop : patch.loops) {
+        const std::size_t k = loop.curves.size();
+        if (k != 4) continue;  // rim, seam, rim, seam back
+        for (std::size_t i = 0; i < 2; ++i) {
+          const CurveRef &s1 = loop.curves[(i + 1) % 4], &s2 = loop.curves[(i + 3) % 4];
+          CurveRef &r1 = loop.curves[i], &r2 = loop.curves[i + 2];
+          if (s1.curve != s2.curve || s1.reversed == s2.reversed || r1.curve == r2.curve) continue;
+          const auto& c1 = model_.curves[r1.curve].points;
+          const auto& c2 = model_.curves[r2.curve].points;
+          if (c1.front() != c1.back() || c2.front() != c2.back()) continue;
+          const Point3 n1 = newell(c1, r1.reversed), n2 = newell(c2, r2.reversed);
+          if (n1.x * n2.x + n1.y * n2.y + n1.z * n2.z > 0) r2.reversed = !r2.reversed;
+        }
+      }
+    }
     // Loops numbered across patches; each curve's uses (loop, reversed).
     std::vector<std::pair<std::uint32_t, std::uint32_t>> loop_id;  // (patch, loop)
     std::vector<std::vector<std::pair<std::uint32_t, bool>>> uses(model_.curves.size());
@@ -826,6 +862,19 @@ class MshParser {
       if (part[id] == part[first] && !contradicted[static_cast<std::size_t>(part[id])] && x[id] != x[first])
         reverse(model_.patches[p].loops[l]);
     }
+  }
+
+  // The vector area (Newell's normal) of a closed polyline, run as used.
+  Point3 newell(const std::vector<std::uint32_t>& pts, bool reversed) const {
+    Point3 n;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Point3 &a = model_.points[pts[i]], &b = model_.points[pts[i + 1]];
+      n.x += (a.y - b.y) * (a.z + b.z);
+      n.y += (a.z - b.z) * (a.x + b.x);
+      n.z += (a.x - b.x) * (a.y + b.y);
+    }
+    if (reversed) n = {-n.x, -n.y, -n.z};
+    return n;
   }
 
   // Removes the degenerate curves from the model, renumbering the others.

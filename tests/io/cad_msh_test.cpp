@@ -2,10 +2,11 @@
 // nodes re-meshed by sdmesh, ASCII and binary. What CAD output brings: seams run
 // the same way by two faces (the box), one face running its seam both ways (the
 // cylinder, the torus with its four-fold corner), degenerate curves at a pole or an
-// apex (sphere, cone), bounding-curve signs that do not tell a hole from the outer
+// apex (sphere), bounding-curve signs that do not tell a hole from the outer
 // loop (the plate), several bodies in one file, a boolean union. Each must give a
 // closed (or correctly bounded) consistently oriented surface with the right Euler
-// characteristic, every node a vertex, passing validate().
+// characteristic, every node a vertex, passing validate(). (cone.msh is not here:
+// its apex still gives one fold, see docs/formats.md.)
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/trimesh.h>
@@ -49,6 +50,15 @@ void check_cad(const CadCase& c, const std::string& file) {
 TEST_CASE("CAD meshes from Gmsh re-meshed: box, sphere, torus, plate", "[io][msh][cad]") {
   for (const CadCase& c : {CadCase{"box", 2, 0}, CadCase{"sphere", 2, 0}, CadCase{"torus", 0, 0},
                            CadCase{"plate", 0, 1}}) {
+    for (const char* suffix : {".msh", ".bin.msh"})
+      check_cad(c, std::string(SDMESH_TEST_DATA) + "/cad/" + c.name + suffix);
+  }
+}
+
+TEST_CASE("CAD meshes from Gmsh re-meshed: cylinder, union, several bodies", "[io][msh][cad]") {
+  // The cylinder's side is one loop: rim, seam down, other rim, seam up, with both
+  // rims listed unsigned by Gmsh (the reader turns one).
+  for (const CadCase& c : {CadCase{"cylinder", 2, 0}, CadCase{"fused", 2, 0}, CadCase{"bodies", 6, 0}}) {
     for (const char* suffix : {".msh", ".bin.msh"})
       check_cad(c, std::string(SDMESH_TEST_DATA) + "/cad/" + c.name + suffix);
   }

@@ -655,8 +655,8 @@ def msh_model_cases():
     case("curve-twice-same-patch", m,
          # The reader takes a seam's second use by one surface as its way back (Gmsh
          # lists some OpenCASCADE seams unsigned), so the loops no longer chain.
-         lambda t: f"line {line_of(t, '1 0 0 0 4 4 0 1 7')}: surface entity 1: bounding curve 2 does not start where the previous one ends",
-         lambda w: f"byte {w.marks[('surface', 1)]}: surface entity 1: bounding curve 2 does not start where the previous one ends")
+         lambda t: f"line {line_of(t, '1 0 0 0 4 4 0 1 7')}: surface entity 1: bounding curve 1 does not start where the previous one ends",
+         lambda w: f"byte {w.marks[('surface', 1)]}: surface entity 1: bounding curve 1 does not start where the previous one ends")
     m = square()
     # Interior node 9 also ends the line elements of curve 1 instead of node 5.
     m.elements[0] = (1, 1, 1, [(1, [1, 9]), (2, [9, 2])])
