@@ -164,20 +164,24 @@ MeshResult mesh(const Model& model, const Options& options) {
         },
         tbb::simple_partitioner());
   };
+  // An arena wider than the machine needs the process-wide limit raised for the
+  // duration of the call (otherwise TBB caps it and prints a warning).
+  std::unique_ptr<tbb::global_control> limit;
+  std::unique_ptr<tbb::task_arena> arena;
   if (options.threads > 0) {
-    // An arena wider than the machine needs the process-wide limit raised for the
-    // duration of the call (otherwise TBB caps it and prints a warning).
-    std::unique_ptr<tbb::global_control> limit;
     if (static_cast<std::size_t>(options.threads) >
         tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) {
       limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     static_cast<std::size_t>(options.threads));
     }
-    tbb::task_arena arena(options.threads);
-    arena.execute(run_all);
-  } else {
-    run_all();
+    arena = std::make_unique<tbb::task_arena>(options.threads);
   }
+  // Meshing and stitching both run on the arena's threads only.
+  auto in_arena = [&arena](const auto& work) {
+    if (arena) arena->execute(work);
+    else work();
+  };
+  in_arena(run_all);
 
   MeshResult result;
   if (cancelled()) throw Cancelled();
@@ -212,9 +216,10 @@ MeshResult mesh(const Model& model, const Options& options) {
   slots.clear();
   const auto t1 = std::chrono::steady_clock::now();
   result.seconds_mesh = std::chrono::duration<double>(t1 - t0).count();
-  result.flipped_patches = detail::orient_patches(model, result);
-  if (options.stitch)
-    result.mesh = detail::build_trimesh(model, result);
+  in_arena([&] {
+    result.flipped_patches = detail::orient_patches(model, result);
+    if (options.stitch) result.mesh = detail::build_trimesh(model, result);
+  });
   result.seconds_stitch =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   return result;

@@ -7,11 +7,15 @@
 #include <sdmesh/openmesh.h>
 
 #include <algorithm>
+#include <atomic>
 #include <iterator>
 #include <memory>
 #include <string>
 #include <unordered_map>
 #include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <sdmesh/error.h>
 
@@ -261,8 +265,14 @@ std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult&
 std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& result) {
   const auto& tris = result.triangles;
   const std::size_t n = model.n_points(), T = tris.size();
+  const std::uint32_t C = static_cast<std::uint32_t>(3 * T);
   constexpr std::uint32_t kNo = ~std::uint32_t{0};
-  // Corners (half-edges of faces) c = 3 f + k run tris[f][k] -> tris[f][k + 1].
+  constexpr std::size_t kGrain = 1 << 14;
+  auto from_of = [&](std::uint32_t c) { return tris[c / 3][c % 3]; };
+  auto to_of = [&](std::uint32_t c) { return tris[c / 3][(c % 3 + 1) % 3]; };
+  // Corners (half-edges of faces) c = 3 f + k run tris[f][k] -> tris[f][k + 1],
+  // grouped by start vertex (CSR), each with its end beside it. Sequential: the
+  // counting sort keeps corner order within a vertex (deterministic).
   struct Corner {
     std::uint32_t c, to;
   };
@@ -272,45 +282,62 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
     for (auto v : t) ++start[v + 1];
   }
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<Corner> out(3 * T);
-  std::vector<std::uint32_t> first_corner(n, kNo);  // the lowest corner leaving v
+  std::vector<Corner> out(C);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t c = 0; c < 3 * T; ++c) {
-      const auto& t = tris[c / 3];
-      if (first_corner[t[c % 3]] == kNo) first_corner[t[c % 3]] = c;
-      out[fill[t[c % 3]]++] = {c, t[(c % 3 + 1) % 3]};
-    }
+    for (std::uint32_t c = 0; c < C; ++c) out[fill[from_of(c)]++] = {c, to_of(c)};
   }
-  // Twins, and no directed edge twice.
-  std::vector<std::uint32_t> twin(3 * T, kNo);
-  for (std::size_t a = 0; a < n; ++a) {
-    for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
-      const std::uint32_t c = out[i].c, b = out[i].to;
-      for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
-        if (out[j].to == b) return nullptr;  // a -> b twice: complex edge
-      if (twin[c] != kNo) continue;
-      for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
-        if (out[j].to == a) {
-          twin[c] = out[j].c;
-          twin[out[j].c] = c;
-          break;
+  // Twins (each corner finds its own: no two tasks write one slot), and no
+  // directed edge twice. Parallel over vertices.
+  std::vector<std::uint32_t> twin(C, kNo);
+  std::atomic<bool> bad{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t a = r.begin(); a != r.end(); ++a) {
+      for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
+        const std::uint32_t b = out[i].to;
+        for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
+          if (out[j].to == b) bad.store(true, std::memory_order_relaxed);  // complex edge
+        for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
+          if (out[j].to == a) {
+            twin[out[i].c] = out[j].c;
+            break;
+          }
         }
       }
     }
-  }
+  });
+  if (bad.load()) return nullptr;
+  std::vector<std::uint32_t> first_corner(n, kNo);  // the lowest corner leaving v
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      std::uint32_t lowest = kNo;
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) lowest = std::min(lowest, out[i].c);
+      first_corner[v] = lowest;
+    }
+  });
   out.clear();
   out.shrink_to_fit();
-  // Edge numbers in corner order: the corner that opens an edge owns half-edge
-  // 2e, its twin (or the boundary) 2e + 1.
-  std::vector<std::uint32_t> halfedge(3 * T, kNo);
+  // Edge numbers in corner order: the corner that opens an edge (no twin, or the
+  // lower of the two) owns half-edge 2e, its twin (or the boundary) 2e + 1.
+  std::vector<std::uint32_t> halfedge(C, kNo);
   std::uint32_t n_edges = 0;
-  for (std::uint32_t c = 0; c < 3 * T; ++c) {
-    if (halfedge[c] != kNo) continue;
+  for (std::uint32_t c = 0; c < C; ++c) {
+    if (twin[c] != kNo && twin[c] < c) continue;
     halfedge[c] = 2 * n_edges;
     if (twin[c] != kNo) halfedge[twin[c]] = 2 * n_edges + 1;
     ++n_edges;
   }
+  // Boundary half-edges: the opposites of corners without a twin, each leaving the
+  // corner's end vertex; at most one may leave a vertex.
+  std::vector<std::uint32_t> boundary_out(n, kNo);
+  for (std::uint32_t c = 0; c < C; ++c) {
+    if (twin[c] != kNo) continue;
+    std::uint32_t& slot = boundary_out[to_of(c)];
+    if (slot != kNo) return nullptr;  // two boundary gaps at this vertex
+    slot = halfedge[c] ^ 1;
+  }
+  for (std::uint32_t c = 0; c < C; ++c)
+    if (twin[c] == kNo && boundary_out[from_of(c)] == kNo) return nullptr;  // boundary breaks off
 
   OpenMesh::FPropHandleT<int> patch_tag;
   OpenMesh::VPropHandleT<bool> curve_point;
@@ -319,73 +346,66 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
   mesh.resize(n, n_edges, T);
   mesh.add_property(curve_point, "curve_point");
   mesh.add_property(patch_tag, "patch_tag");
+  mesh.request_face_normals();
   using VH = TriMesh::VertexHandle;
   using HH = TriMesh::HalfedgeHandle;
   using FH = TriMesh::FaceHandle;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point3& P = model.points[i];
-    const VH vh(static_cast<int>(i));
-    mesh.set_point(vh, TriMesh::Point(P.x, P.y, P.z));
-    mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
-  }
   auto H = [](std::uint32_t h) { return HH(static_cast<int>(h)); };
-  for (std::uint32_t c = 0; c < 3 * T; ++c) {
-    const auto& t = tris[c / 3];
-    const std::uint32_t from = t[c % 3], to = t[(c % 3 + 1) % 3], h = halfedge[c];
-    mesh.set_vertex_handle(H(h), VH(static_cast<int>(to)));
-    if (twin[c] == kNo) mesh.set_vertex_handle(H(h ^ 1), VH(static_cast<int>(from)));
-  }
-  for (std::uint32_t f = 0; f < T; ++f) {
-    const FH fh(static_cast<int>(f));
-    mesh.set_halfedge_handle(fh, H(halfedge[3 * f]));
-    for (int k = 0; k < 3; ++k) {
-      mesh.set_face_handle(H(halfedge[3 * f + k]), fh);
-      mesh.set_next_halfedge_handle(H(halfedge[3 * f + k]), H(halfedge[3 * f + (k + 1) % 3]));
+  // Every write below goes to the element of one corner, face or vertex (a
+  // half-edge is the next of exactly one other), so the loops run in parallel.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Point3& P = model.points[i];
+      const VH vh(static_cast<int>(i));
+      mesh.set_point(vh, TriMesh::Point(P.x, P.y, P.z));
+      mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
     }
-    mesh.property(patch_tag, fh) = model.patches[result.triangle_patch[f]].tag;
-  }
-  // Boundary half-edges: the opposites of corners without a twin, each leaving the
-  // corner's end vertex; at most one may leave a vertex. resize() left their faces
-  // invalid, as a boundary half-edge's must be.
-  std::vector<HH> boundary_out(n);
-  for (std::uint32_t c = 0; c < 3 * T; ++c) {
-    if (twin[c] != kNo) continue;
-    const std::uint32_t v = tris[c / 3][(c % 3 + 1) % 3];
-    if (boundary_out[v].is_valid()) return nullptr;  // two boundary gaps at v
-    boundary_out[v] = H(halfedge[c] ^ 1);
-  }
-  for (std::uint32_t c = 0; c < 3 * T; ++c) {
-    if (twin[c] != kNo) continue;
-    // halfedge[c] ^ 1 runs to(c) -> from(c); the boundary goes on from from(c).
-    mesh.set_next_halfedge_handle(H(halfedge[c] ^ 1), boundary_out[tris[c / 3][c % 3]]);
-  }
-  for (std::size_t v = 0; v < n; ++v) {
-    const std::uint32_t degree = start[v + 1] - start[v];
-    if (degree == 0) continue;  // isolated: no half-edge
-    const VH vh(static_cast<int>(v));
-    const HH h0 = boundary_out[v].is_valid() ? boundary_out[v] : H(halfedge[first_corner[v]]);
-    mesh.set_halfedge_handle(vh, h0);
-    // One fan: turning around v from its half-edge meets every face at v.
-    std::uint32_t seen = 0;
-    HH h = h0;
-    do {
-      if (mesh.face_handle(h).is_valid()) ++seen;
-      h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-    } while (h != h0 && seen <= degree);
-    if (seen != degree) return nullptr;  // two fans at v
-  }
-  // Unit face normals (a zero vector for a degenerate face).
-  mesh.request_face_normals();
-  for (std::uint32_t f = 0; f < T; ++f) {
-    const auto& t = tris[f];
-    const Point3 &a = model.points[t[0]], &b = model.points[t[1]], &c = model.points[t[2]];
-    const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-    const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-    TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
-    const double len = nrm.norm();
-    if (len > 0) nrm /= len;
-    mesh.set_normal(FH(static_cast<int>(f)), nrm);
-  }
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, T, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f != r.end(); ++f) {
+      const FH fh(static_cast<int>(f));
+      const auto& t = tris[f];
+      mesh.set_halfedge_handle(fh, H(halfedge[3 * f]));
+      for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t c = static_cast<std::uint32_t>(3 * f + k), h = halfedge[c];
+        mesh.set_vertex_handle(H(h), VH(static_cast<int>(t[(k + 1) % 3])));
+        mesh.set_face_handle(H(h), fh);
+        mesh.set_next_halfedge_handle(H(h), H(halfedge[3 * f + (k + 1) % 3]));
+        if (twin[c] == kNo) {
+          // The boundary half-edge opposite runs to(c) -> from(c), then on from there.
+          mesh.set_vertex_handle(H(h ^ 1), VH(static_cast<int>(t[k])));
+          mesh.set_next_halfedge_handle(H(h ^ 1), H(boundary_out[t[k]]));
+        }
+      }
+      mesh.property(patch_tag, fh) = model.patches[result.triangle_patch[f]].tag;
+      // Unit face normal (a zero vector for a degenerate face).
+      const Point3 &a = model.points[t[0]], &b = model.points[t[1]], &c = model.points[t[2]];
+      const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+      const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+      TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+      const double len = nrm.norm();
+      if (len > 0) nrm /= len;
+      mesh.set_normal(fh, nrm);
+    }
+  });
+  // Vertex half-edges (a boundary vertex's is its boundary half-edge), and one fan
+  // per vertex: turning around v from its half-edge meets every face at v.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t v = r.begin(); v != r.end(); ++v) {
+      const std::uint32_t degree = start[v + 1] - start[v];
+      if (degree == 0) continue;  // isolated: no half-edge
+      const HH h0 = boundary_out[v] != kNo ? H(boundary_out[v]) : H(halfedge[first_corner[v]]);
+      mesh.set_halfedge_handle(VH(static_cast<int>(v)), h0);
+      std::uint32_t seen = 0;
+      HH h = h0;
+      do {
+        if (mesh.face_handle(h).is_valid()) ++seen;
+        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+      } while (h != h0 && seen <= degree);
+      if (seen != degree) bad.store(true, std::memory_order_relaxed);  // two fans at v
+    }
+  });
+  if (bad.load()) return nullptr;
   return owned;
 }
 
