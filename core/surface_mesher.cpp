@@ -194,7 +194,7 @@ class SurfaceMesher {
       Vec3 centre;
       double r2;
       return plane_circumsphere(pts_[a], pts_[b], pts_[c], centre, r2) &&
-             strictly_inside_sphere(centre, r2, pts_[q]);
+             strictly_inside_sphere(pts_[a], centre, r2, pts_[q]);
     };
     std::size_t flips = 0;
     const std::size_t max_flips = 4 * n_tri;
@@ -675,9 +675,9 @@ class SurfaceMesher {
     Vec3 centre;
     double r2;
     return plane_circumsphere(pts_[u], pts_[v], pts_[c], centre, r2) &&
-           strictly_inside_sphere(centre, r2, pts_[d]) &&
+           strictly_inside_sphere(pts_[u], centre, r2, pts_[d]) &&
            plane_circumsphere(pts_[v], pts_[u], pts_[d], centre, r2) &&
-           strictly_inside_sphere(centre, r2, pts_[c]);
+           strictly_inside_sphere(pts_[v], centre, r2, pts_[c]);
   }
 
   const std::vector<Vec3>* input_;                // the problem's points

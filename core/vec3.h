@@ -24,23 +24,24 @@ inline Vec3 normalized(const Vec3& a) {
   return n > 0 ? (1.0 / n) * a : Vec3{};
 }
 
-/// The sphere through a, b, c whose centre lies in their plane (Definition 4 d):
-/// sets centre and the squared radius; returns false for a degenerate triangle.
-inline bool plane_circumsphere(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& centre,
+/// The sphere through a, b, c centred in their plane, relative to a (exact enough
+/// wherever the model sits: a point 1e6 from the origin loses nothing): its centre
+/// is a + off, its squared radius radius2. False for a degenerate triangle.
+inline bool plane_circumsphere(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& off,
                                double& radius2) {
   const Vec3 ab = b - a, ac = c - a, n = cross(ab, ac);
   const double n2 = dot(n, n);
   if (!(n2 > 0)) return false;
-  const Vec3 off = (1.0 / (2 * n2)) * (dot(ac, ac) * cross(n, ab) + dot(ab, ab) * cross(ac, n));
-  centre = a + off;
+  off = (1.0 / (2 * n2)) * (dot(ac, ac) * cross(n, ab) + dot(ab, ab) * cross(ac, n));
   radius2 = dot(off, off);
   return true;
 }
 
-/// Whether q lies strictly inside the sphere (centre, radius2), with a relative
-/// margin so that co-spherical ties (the normal case on lattices) are not "inside".
-inline bool strictly_inside_sphere(const Vec3& centre, double radius2, const Vec3& q) {
-  const Vec3 d = q - centre;
+/// Whether q lies strictly inside the sphere a + off, radius2 (plane_circumsphere),
+/// with a relative margin so that co-spherical ties (the normal case on lattices)
+/// are not "inside". Differences are taken from a, never from the far origin.
+inline bool strictly_inside_sphere(const Vec3& a, const Vec3& off, double radius2, const Vec3& q) {
+  const Vec3 d = (q - a) - off;
   return dot(d, d) < radius2 * (1 - 1e-12);
 }
 

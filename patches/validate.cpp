@@ -182,7 +182,7 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     normal[t] = normalized(cross(b - a, c - a));
   }
   auto strictly_inside = [&](std::uint32_t t, std::uint32_t v) {
-    return detail::strictly_inside_sphere(centre[t], radius2[t], Q[v]);
+    return detail::strictly_inside_sphere(Q[tris[t][0]], centre[t], radius2[t], Q[v]);
   };
 
   std::size_t n_edges = 0;

@@ -4,4 +4,5 @@ target_sources(sdmesh_tests PRIVATE
   surface_mesher_test.cpp
   mesh_api_test.cpp
   bounded_work_test.cpp
+  degenerate_geometry_test.cpp
 )
