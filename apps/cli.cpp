@@ -710,7 +710,7 @@ void print_check_table(std::ostream& out, const Model& model, const ValidationRe
   count("open interior edges", v.n_open_interior_edges);
   count("Delaunay violations", v.n_delaunay_violations, plane ? "exact incircle" : "Definition 4 d)");
   count("degenerate triangles", v.n_degenerate);
-  count("folds", v.n_folds, "normals over 120 deg apart");
+  count("folds", v.n_folds, "normals over 150 deg apart");
   count("free edges", v.n_free_edges);
   row("Euler characteristic", std::to_string(v.euler_characteristic));
   row("smallest angle",

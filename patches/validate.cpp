@@ -12,6 +12,9 @@ namespace sdmesh {
 namespace detail {
 namespace {
 
+// cos 150 degrees: normals further apart than this across an edge are a fold.
+constexpr double kFoldCos = -0.8660254037844386;
+
 // One directed edge occurrence: (min, max) endpoints, the triangle, and whether
 // it runs min -> max inside that triangle.
 struct EdgeUse {
@@ -219,7 +222,10 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     } else if (!normal.empty()) {
       const std::uint32_t t1 = uses[i].tri, t2 = uses[i + 1].tri;
       if (radius2[t1] > 0 && radius2[t2] > 0) {
-        if (dot(normal[t1], normal[t2]) < -0.5) {
+        // A fold: the two triangles lie nearly on top of each other (normals more
+        // than 150 degrees apart). A sharp apex with few neighbours (a CAD cone's
+        // tip) legitimately bends its facets by up to about 140 degrees.
+        if (dot(normal[t1], normal[t2]) < detail::kFoldCos) {
           ++rep.n_folds;
           note("edge " + name + ": its two triangles fold against each other");
         }

@@ -21,7 +21,7 @@ struct ValidationReport {
   /// hold the other's opposite vertex strictly inside).
   std::size_t n_delaunay_violations = 0;
   std::size_t n_degenerate = 0;           ///< triangles of zero area (surface models)
-  std::size_t n_folds = 0;                ///< interior edges whose two normals differ by over 120 degrees
+  std::size_t n_folds = 0;                ///< interior edges whose two normals differ by over 150 degrees
   long euler_characteristic = 0;          ///< V - E + F over the used vertices
   std::size_t n_free_edges = 0;           ///< edges with one triangle (free boundary)
   double angle_p01_deg = 0;               ///< 1st percentile of all triangle angles

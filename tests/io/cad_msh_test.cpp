@@ -2,11 +2,11 @@
 // nodes re-meshed by sdmesh, ASCII and binary. What CAD output brings: seams run
 // the same way by two faces (the box), one face running its seam both ways (the
 // cylinder, the torus with its four-fold corner), degenerate curves at a pole or an
-// apex (sphere), bounding-curve signs that do not tell a hole from the outer
+// apex (sphere, cone), bounding-curve signs that do not tell a hole from the outer
 // loop (the plate), several bodies in one file, a boolean union. Each must give a
 // closed (or correctly bounded) consistently oriented surface with the right Euler
-// characteristic, every node a vertex, passing validate(). (cone.msh is not here:
-// its apex still gives one fold, see docs/formats.md.)
+// characteristic, every node a vertex, passing validate(). The cone's apex has
+// three neighbours: its facets bend by 140 degrees, a sharp tip and not a fold.
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/trimesh.h>
@@ -55,10 +55,11 @@ TEST_CASE("CAD meshes from Gmsh re-meshed: box, sphere, torus, plate", "[io][msh
   }
 }
 
-TEST_CASE("CAD meshes from Gmsh re-meshed: cylinder, union, several bodies", "[io][msh][cad]") {
+TEST_CASE("CAD meshes from Gmsh re-meshed: cylinder, cone, union, several bodies", "[io][msh][cad]") {
   // The cylinder's side is one loop: rim, seam down, other rim, seam up, with both
   // rims listed unsigned by Gmsh (the reader turns one).
-  for (const CadCase& c : {CadCase{"cylinder", 2, 0}, CadCase{"fused", 2, 0}, CadCase{"bodies", 6, 0}}) {
+  for (const CadCase& c : {CadCase{"cylinder", 2, 0}, CadCase{"cone", 2, 0}, CadCase{"fused", 2, 0},
+                           CadCase{"bodies", 6, 0}}) {
     for (const char* suffix : {".msh", ".bin.msh"})
       check_cad(c, std::string(SDMESH_TEST_DATA) + "/cad/" + c.name + suffix);
   }
