@@ -152,9 +152,14 @@ Row measure(const std::string& label, double target_triangles, int runs, int thr
   row.runs = runs;
   const Model model = generate_sphere_cap(sphere_cap_rho_for_triangles(target_triangles));
   row.points = model.n_points();
+  // Mesh stage: the meshers and the orientation across seams, without building the
+  // OpenMesh mesh (Options::stitch = false); end to end: all of it, stitch included.
   Options opt;
   opt.threads = threads;
   opt.validate = false;
+  opt.stitch = false;
+  Options opt_e2e = opt;
+  opt_e2e.stitch = true;
 
   std::vector<double> t_mesh;
   for (int r = 0; r < runs; ++r) {
@@ -177,9 +182,7 @@ Row measure(const std::string& label, double target_triangles, int runs, int thr
     const auto t0 = Clock::now();
     const Model m = read_model(mpc_path);
     const auto t1 = Clock::now();
-    MeshResult res = mesh(m, opt);
-    const auto t2 = Clock::now();
-    TriMesh tm = stitch(m, res);
+    MeshResult res = mesh(m, opt_e2e);  // stitched: res.mesh, timed in seconds_stitch
     const auto t3 = Clock::now();
     write_mesh(msh_path, m, res);
     const auto t4 = Clock::now();
@@ -187,11 +190,12 @@ Row measure(const std::string& label, double target_triangles, int runs, int thr
       return std::chrono::duration<double>(b - a).count();
     };
     t_read.push_back(d(t0, t1));
-    t_m.push_back(d(t1, t2));
-    t_stitch.push_back(d(t2, t3));
+    t_m.push_back(d(t1, t3) - res.seconds_stitch);
+    t_stitch.push_back(res.seconds_stitch);
     t_write.push_back(d(t3, t4));
     t_e2e.push_back(d(t0, t4));
-    if (tm.n_faces() != res.triangles.size()) throw std::runtime_error("stitch lost faces");
+    if (!res.mesh || res.mesh->n_faces() != res.triangles.size())
+      throw std::runtime_error("stitch lost faces");
   }
   row.e2e_s = median(t_e2e);
   row.read_s = median(t_read);
@@ -292,8 +296,9 @@ int bench_table1(const BenchArgs& a, std::ostream& out) {
   out << "Table 1 of the paper (section 6): the 3-patch sphere cap. Paper: dual core Intel\n"
       << "2 x 2.4 GHz. Ours: this machine, " << a.threads << " thread(s), medians of " << a.runs
       << " runs at the paper's sizes.\n"
-      << "mesh = sdmesh::mesh() (no validation); end to end = read MPC + mesh + stitch +\n"
-      << "write MSH; ratio = paper time / ours (above 1: we are faster). Absolute times\n"
+      << "mesh = sdmesh::mesh() (no validation, no OpenMesh mesh); end to end = read MPC\n"
+      << "+ mesh + stitch into OpenMesh + write MSH; ratio = paper time / ours (above 1:\n"
+      << "we are faster). Absolute times\n"
       << "depend on the machine; only ratios from one run compare.\n\n";
   out.flush();
 

@@ -159,6 +159,7 @@ Outcome run_case(const Case& c) {
   sdmesh::Options opt;
   opt.threads = 1;
   opt.validate = false;
+  opt.stitch = false;  // the triangles, oriented across seams, as CGAL gives its faces
   std::vector<double> t_ours, t_peer;
   std::vector<Triangle> ours, theirs;
   for (int r = 0; r < c.runs; ++r) {

@@ -67,6 +67,7 @@ int child_main(const std::string& name, double n, int threads, int runs) {
     sdmesh::Options opt;
     opt.threads = threads;
     opt.validate = false;
+    opt.stitch = false;  // mesh stage: no OpenMesh mesh
     std::vector<double> t;
     std::size_t n_tri = 0;
     for (int r = 0; r < runs; ++r) {

@@ -49,6 +49,7 @@ void BM_table1_mesh(benchmark::State& state) {
   sdmesh::Options opt;
   opt.threads = 1;
   opt.validate = false;
+  opt.stitch = false;  // mesh stage: no OpenMesh mesh
   std::size_t n_tri = 0;
   for (auto _ : state) {
     auto r = sdmesh::mesh(m, opt);
@@ -77,10 +78,9 @@ void BM_table1_end_to_end(benchmark::State& state) {
   std::size_t n_tri = 0;
   for (auto _ : state) {
     const sdmesh::Model m = sdmesh::read_model(mpc);
-    auto r = sdmesh::mesh(m, opt);
-    sdmesh::TriMesh tm = sdmesh::stitch(m, r);
+    auto r = sdmesh::mesh(m, opt);  // stitched: r.mesh
     sdmesh::write_mesh(msh, m, r);
-    n_tri = tm.n_faces();
+    n_tri = r.mesh->n_faces();
   }
   std::error_code ec;
   fs::remove(mpc, ec);

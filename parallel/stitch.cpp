@@ -19,6 +19,7 @@
 
 #include <sdmesh/error.h>
 
+#include "core/huge_pages.h"
 #include "parallel/stitch.h"
 
 namespace sdmesh {
@@ -282,14 +283,18 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
     for (auto v : t) ++start[v + 1];
   }
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<Corner> out(C);
+  // The big scratch arrays on huge pages: first touches (page faults) are much of
+  // what stitching costs.
+  std::vector<Corner> out;
+  detail::assign_huge(out, C, Corner{0, 0});
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
     for (std::uint32_t c = 0; c < C; ++c) out[fill[from_of(c)]++] = {c, to_of(c)};
   }
   // Twins (each corner finds its own: no two tasks write one slot), and no
   // directed edge twice. Parallel over vertices.
-  std::vector<std::uint32_t> twin(C, kNo);
+  std::vector<std::uint32_t> twin;
+  detail::assign_huge(twin, C, kNo);
   std::atomic<bool> bad{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t a = r.begin(); a != r.end(); ++a) {
@@ -319,7 +324,8 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
   out.shrink_to_fit();
   // Edge numbers in corner order: the corner that opens an edge (no twin, or the
   // lower of the two) owns half-edge 2e, its twin (or the boundary) 2e + 1.
-  std::vector<std::uint32_t> halfedge(C, kNo);
+  std::vector<std::uint32_t> halfedge;
+  detail::assign_huge(halfedge, C, kNo);
   std::uint32_t n_edges = 0;
   for (std::uint32_t c = 0; c < C; ++c) {
     if (twin[c] != kNo && twin[c] < c) continue;
