@@ -73,10 +73,12 @@ class Scratch {
   fs::path at(const std::string& name) const { return work() / name; }
 
   /// Runs `sdmesh ARGS` (already shell-quoted) inside work().
-  Outcome run(const std::string& args) const {
+  /// Runs `sdmesh ARGS` in work(); shell_prefix (e.g. a ulimit) runs first in the same shell.
+  Outcome run(const std::string& args, const std::string& shell_prefix = "") const {
     const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
-    const std::string command = "cd " + quoted(work().string()) + " && " + quoted(SDMESH_CLI_PATH) + " " +
-                                args + " >" + quoted(out.string()) + " 2>" + quoted(err.string());
+    const std::string command = "cd " + quoted(work().string()) + " && " + shell_prefix +
+                                quoted(SDMESH_CLI_PATH) + " " + args + " >" + quoted(out.string()) +
+                                " 2>" + quoted(err.string());
     const int status = std::system(command.c_str());
     Outcome r;
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -242,12 +244,17 @@ TEST_CASE("bad input: unreadable inputs exit 2 and name the file", "[cli][bad]")
     CHECK(contains(r.err, "folder.mpc: cannot read: it is a directory"));
     CHECK(box.files() == std::set<std::string>{"folder.mpc"});
   }
-  SECTION("a file without read permission") {
-    // Root reads any file whatever its mode, so the case says nothing there.
-    if (::geteuid() == 0) {
-      SUCCEED("running as root: mode 000 does not stop reading; skipped");
-      return;
-    }
+  SECTION("a path through a file, which nobody can open (not even root)") {
+    { std::ofstream(box.at("plain")) << kSquareMpc; }
+    const Outcome r = box.run("mesh plain/in.mpc -o out.obj");
+    CAPTURE(r.err);
+    CHECK(r.code == 2);
+    CHECK(contains(r.err, "plain/in.mpc: cannot open: Not a directory"));
+    CHECK(box.files() == std::set<std::string>{"plain"});
+  }
+  // Root reads any file whatever its mode, so this case only runs for other users;
+  // the section above is the unreadable input every user meets.
+  if (::geteuid() != 0) SECTION("a file without read permission") {
     {
       std::ofstream(box.at("locked.mpc")) << kSquareMpc;
     }
@@ -287,10 +294,7 @@ TEST_CASE("bad input: an output folder that does not exist fails with a message,
 
 TEST_CASE("bad input: a full disk (/dev/full) fails with a message, leaves no partial file",
           "[cli][bad]") {
-  if (!fs::exists("/dev/full")) {
-    SUCCEED("no /dev/full here; skipped");
-    return;
-  }
+  REQUIRE(fs::exists("/dev/full"));  // every Linux has it
   const Scratch box;
   { std::ofstream(box.at("in.mpc")) << kSquareMpc; }
   // The output name must end in a mesh extension: a link to /dev/full.
@@ -321,31 +325,34 @@ TEST_CASE("bad input: a full disk (/dev/full) fails with a message, leaves no pa
 
 TEST_CASE("bad input: a full file system fails with a message, leaves no file or temporary",
           "[cli][bad]") {
-  // A 64 KiB tmpfs, when this process may mount one (root in a container usually
-  // may); otherwise /dev/full above is the whole check.
+  // A 64 KiB tmpfs when this process may mount one (root in a container usually
+  // may); otherwise a 32 KiB file-size limit (ulimit -f, SIGXFSZ ignored so that
+  // the write fails with EFBIG) stands in for the full file system.
   const Scratch box;
   const fs::path small = box.at("small");
   fs::create_directories(small);
-  if (::geteuid() != 0 || ::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=64k") != 0) {
-    SUCCEED("cannot mount a tmpfs here; skipped");
-    return;
-  }
+  const bool mounted = ::geteuid() == 0 && ::mount("tmpfs", small.c_str(), "tmpfs", 0, "size=64k") == 0;
   struct Unmount {
     fs::path dir;
-    ~Unmount() { ::umount2(dir.c_str(), MNT_DETACH); }
-  } unmount{small};
-  // About 10^4 points: the MPC text is well over 64 KiB, and so is its mesh.
-  const Outcome g = box.run("generate square-lattice --n 100 -o small/lattice.mpc");
-  CAPTURE(g.err);
-  CHECK(g.code == 1);
-  CHECK(contains(g.err, "small/lattice.mpc: cannot write: No space left on device"));
-  CHECK(box.files(small).empty());
-
+    bool mounted;
+    ~Unmount() {
+      if (mounted) ::umount2(dir.c_str(), MNT_DETACH);
+    }
+  } unmount{small, mounted};
+  const std::string limit = mounted ? "" : "trap '' XFSZ; ulimit -f 64; ";
+  const std::string why = mounted ? "No space left on device" : "File too large";
   const Outcome big = box.run("generate square-lattice --n 100 -o lattice.mpc");
   REQUIRE(big.code == 0);
-  const Outcome r = box.run("mesh lattice.mpc -o small/out.obj");
+  // About 10^4 points: the MPC text is well over 64 KiB, and so is its mesh.
+  const Outcome g = box.run("generate square-lattice --n 100 -o small/lattice.mpc", limit);
+  CAPTURE(g.err);
+  CHECK(g.code == 1);
+  CHECK(contains(g.err, "small/lattice.mpc: cannot write: " + why));
+  CHECK(box.files(small).empty());
+
+  const Outcome r = box.run("mesh lattice.mpc -o small/out.obj", limit);
   CAPTURE(r.err);
   CHECK(r.code == 1);
-  CHECK(contains(r.err, "small/out.obj: cannot write: No space left on device"));
+  CHECK(contains(r.err, "small/out.obj: cannot write: " + why));
   CHECK(box.files(small).empty());
 }
