@@ -356,6 +356,14 @@ class MshParser {
     return tags;
   }
 
+  // An entity tag with its sign dropped (INT_MIN, which has no positive twin, reads
+  // as INT_MAX and so names no entity).
+  static int unsigned_tag(int t) { return t < 0 ? (t == INT_MIN ? INT_MAX : -t) : t; }
+
+  bool is_degenerate(std::uint32_t curve) const {
+    return std::binary_search(degenerate_.begin(), degenerate_.end(), curve);
+  }
+
   void read_entities() {
     const unsigned long long n_points = read_count("a point entity count", 5, 36);
     const unsigned long long n_curves = read_count("a curve entity count", 9, 68);
@@ -384,7 +392,7 @@ class MshParser {
       read_physicals(0);
       c.bounding_points = read_bounding("a bounding point count", "a bounding point tag");
       for (int& p : c.bounding_points) {
-        if (p < 0) p = p == INT_MIN ? INT_MAX : -p;
+        p = unsigned_tag(p);
         if (!points_.count(p)) {
           s_.fail("curve entity " + std::to_string(c.tag) + " is bounded by unknown point entity " +
                   std::to_string(p));
@@ -405,8 +413,7 @@ class MshParser {
       f.patch_tag = read_physicals(f.tag);
       f.bounding_curves = read_bounding("a bounding curve count", "a bounding curve tag");
       for (const int c : f.bounding_curves) {
-        const int a = c < 0 ? (c == INT_MIN ? INT_MAX : -c) : c;
-        if (!curve_index_.count(a)) {
+        if (!curve_index_.count(unsigned_tag(c))) {
           s_.fail("surface entity " + std::to_string(f.tag) + " is bounded by unknown curve entity " +
                   std::to_string(c));
         }
@@ -704,8 +711,8 @@ class MshParser {
       auto start_of_next = [&](std::size_t k) {
         for (; k < f.bounding_curves.size(); ++k) {
           const int t = f.bounding_curves[k];
-          const std::uint32_t c = curve_index_.at(t < 0 ? (t == INT_MIN ? INT_MAX : -t) : t);
-          if (std::binary_search(degenerate_.begin(), degenerate_.end(), c)) continue;
+          const std::uint32_t c = curve_index_.at(unsigned_tag(t));
+          if (is_degenerate(c)) continue;
           const auto& pts = model_.curves[c].points;
           return t < 0 ? pts.back() : pts.front();
         }
@@ -713,11 +720,10 @@ class MshParser {
       };
       for (std::size_t k = 0; k < f.bounding_curves.size(); ++k) {
         const int signed_tag = f.bounding_curves[k];
-        const int a = signed_tag < 0 ? (signed_tag == INT_MIN ? INT_MAX : -signed_tag) : signed_tag;
         CurveRef r;
-        r.curve = curve_index_.at(a);
+        r.curve = curve_index_.at(unsigned_tag(signed_tag));
         r.reversed = signed_tag < 0;
-        if (std::binary_search(degenerate_.begin(), degenerate_.end(), r.curve)) continue;
+        if (is_degenerate(r.curve)) continue;
         // A seam of one surface is run once each way. Gmsh lists the seams of some
         // OpenCASCADE faces unsigned (a torus: "1 2 1 2"): the second use of a curve
         // in the same direction is its way back.
@@ -884,7 +890,7 @@ class MshParser {
     std::vector<Curve> curves;
     std::vector<long> lines;
     for (std::uint32_t c = 0; c < model_.curves.size(); ++c) {
-      if (std::binary_search(degenerate_.begin(), degenerate_.end(), c)) continue;
+      if (is_degenerate(c)) continue;
       new_index[c] = static_cast<std::uint32_t>(curves.size());
       curves.push_back(std::move(model_.curves[c]));
       lines.push_back(model_.source.curve_line[c]);

@@ -1,5 +1,6 @@
 #pragma once
 // Builders of in-memory plane models for tests (fixed seeds only).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -132,6 +133,45 @@ inline Model random_domain(std::uint64_t seed, int n_interior, double snap, doub
     if (!dup) pts.push_back(q);
   }
   return plane_model(loops, pts);
+}
+
+// Patch p with every loop reversed: curves in the opposite order, each backwards
+// (its seams then run the way its neighbours run them).
+inline void reverse_loops(Model& m, std::size_t p) {
+  for (auto& loop : m.patches[p].loops) {
+    std::reverse(loop.curves.begin(), loop.curves.end());
+    for (auto& r : loop.curves) r.reversed = !r.reversed;
+  }
+}
+
+// Two models as one: b's points, curves and patches after a's, its indices shifted.
+inline Model concatenate(const Model& a, const Model& b) {
+  Model m = a;
+  const auto np = static_cast<std::uint32_t>(a.points.size());
+  const auto nc = static_cast<std::uint32_t>(a.curves.size());
+  const auto npatch = static_cast<int>(a.patches.size());
+  for (std::size_t i = 0; i < b.points.size(); ++i) {
+    m.points.push_back(b.points[i]);
+    m.owner.push_back(b.owner[i] < 0 ? -1 : b.owner[i] + npatch);
+  }
+  for (Curve c : b.curves) {
+    for (auto& v : c.points) v += np;
+    m.curves.push_back(c);
+  }
+  for (Patch p : b.patches) {
+    for (auto& loop : p.loops)
+      for (auto& r : loop.curves) r.curve += nc;
+    m.patches.push_back(p);
+  }
+  m.source = SourceMap{};
+  m.source.file = "bodies.mpc";
+  return m;
+}
+
+// m moved by dx along x.
+inline Model shifted(Model m, double dx) {
+  for (auto& q : m.points) q.x += dx;
+  return m;
 }
 
 }  // namespace sdmesh::test

@@ -65,26 +65,9 @@ TEST_CASE("a very thin patch: 1 x 1e-6 with a row of interior points", "[plane][
 
 TEST_CASE("two patches a hair's width apart", "[plane][degenerate]") {
   // Two unit squares, separate bodies, 1e-12 apart along x = 1.
-  Model a = test::plane_model({rectangle(1, 1, 10, 10)}, {{0.5, 0.5}, {0.25, 0.75}}, 1);
-  std::vector<XY> right = rectangle(1, 1, 10, 10);
-  for (auto& p : right) p.x += 1 + 1e-12;
-  const Model b = test::plane_model({right}, {{1.5, 0.5}, {1.75, 0.25}}, 2);
-  // b appended to a.
-  const auto np = static_cast<std::uint32_t>(a.points.size());
-  const auto nc = static_cast<std::uint32_t>(a.curves.size());
-  for (std::size_t i = 0; i < b.points.size(); ++i) {
-    a.points.push_back(b.points[i]);
-    a.owner.push_back(b.owner[i] < 0 ? -1 : b.owner[i] + 1);
-  }
-  for (Curve c : b.curves) {
-    for (auto& v : c.points) v += np;
-    a.curves.push_back(c);
-  }
-  Patch p = b.patches[0];
-  for (auto& loop : p.loops)
-    for (auto& r : loop.curves) r.curve += nc;
-  a.patches.push_back(p);
-  require_valid(a, 2);
+  const Model a = test::plane_model({rectangle(1, 1, 10, 10)}, {{0.5, 0.5}, {0.25, 0.75}}, 1);
+  const Model b = test::plane_model({rectangle(1, 1, 10, 10)}, {{0.5, 0.5}, {0.75, 0.25}}, 2);
+  require_valid(test::concatenate(a, test::shifted(b, 1 + 1e-12)), 2);
 }
 
 TEST_CASE("co-spherical clouds scaled by 1e-6 and 1e6 and translated by 1e6", "[surface][degenerate]") {

@@ -23,7 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "test_models.h"
+
 using namespace sdmesh;
+using test::reverse_loops;
 namespace fs = std::filesystem;
 
 namespace {
@@ -59,13 +62,6 @@ int run(const std::string& command) {
 
 bool have_meshio() { return run("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1") == 0; }
 bool have_gmsh() { return run("gmsh --version >/dev/null 2>&1") == 0; }
-
-void reverse_loops(Model& m, std::size_t p) {
-  for (auto& loop : m.patches[p].loops) {
-    std::reverse(loop.curves.begin(), loop.curves.end());
-    for (auto& r : loop.curves) r.reversed = !r.reversed;
-  }
-}
 
 struct Case {
   const char* name;

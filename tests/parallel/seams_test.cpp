@@ -27,58 +27,16 @@
 #include <vector>
 
 #include "test_models.h"
+#include "trimesh_checks.h"
 
 using namespace sdmesh;
+using test::concatenate;
+using test::euler;
+using test::n_boundary_halfedges;
+using test::reverse_loops;
+using test::shifted;
 
 namespace {
-
-// Patch p with every loop reversed: curves in the opposite order, each backwards.
-void reverse_loops(Model& m, std::size_t p) {
-  for (auto& loop : m.patches[p].loops) {
-    std::reverse(loop.curves.begin(), loop.curves.end());
-    for (auto& r : loop.curves) r.reversed = !r.reversed;
-  }
-}
-
-// Two models side by side as one (the second's indices shifted).
-Model concatenate(const Model& a, const Model& b) {
-  Model m = a;
-  const auto np = static_cast<std::uint32_t>(a.points.size());
-  const auto nc = static_cast<std::uint32_t>(a.curves.size());
-  const auto npatch = static_cast<int>(a.patches.size());
-  for (std::size_t i = 0; i < b.points.size(); ++i) {
-    m.points.push_back(b.points[i]);
-    m.owner.push_back(b.owner[i] < 0 ? -1 : b.owner[i] + npatch);
-  }
-  for (Curve c : b.curves) {
-    for (auto& v : c.points) v += np;
-    m.curves.push_back(c);
-  }
-  for (Patch p : b.patches) {
-    for (auto& loop : p.loops)
-      for (auto& r : loop.curves) r.curve += nc;
-    m.patches.push_back(p);
-  }
-  m.source = SourceMap{};
-  m.source.file = "bodies.mpc";
-  return m;
-}
-
-Model shifted(Model m, double dx) {
-  for (auto& q : m.points) q.x += dx;
-  return m;
-}
-
-std::size_t n_boundary_halfedges(const TriMesh& mesh) {
-  std::size_t n = 0;
-  for (auto h : mesh.halfedges()) n += mesh.is_boundary(h) ? 1 : 0;
-  return n;
-}
-
-long euler(const TriMesh& mesh) {
-  return static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) +
-         static_cast<long>(mesh.n_faces());
-}
 
 // The patches of each connected part of the patch graph (patches sharing a curve).
 std::vector<std::vector<std::uint32_t>> patch_components(const Model& m) {

@@ -15,20 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "trimesh_checks.h"
+
 using namespace sdmesh;
+using test::euler;
+using test::n_boundary_halfedges;
 
 namespace {
-
-std::size_t n_boundary_halfedges(const TriMesh& mesh) {
-  std::size_t n = 0;
-  for (auto h : mesh.halfedges()) n += mesh.is_boundary(h) ? 1 : 0;
-  return n;
-}
-
-long euler(const TriMesh& mesh) {
-  return static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) +
-         static_cast<long>(mesh.n_faces());
-}
 
 // Closed and consistently oriented: every halfedge has a face, and its opposite
 // lies in another face (so every edge has exactly two faces, run both ways).
