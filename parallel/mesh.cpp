@@ -190,13 +190,11 @@ MeshResult mesh(const Model& model, const Options& options) {
     if (!options.keep_going) std::rethrow_exception(slots[p].error);  // first failing patch
     try {
       std::rethrow_exception(slots[p].error);
-    } catch (const MeshError& e) {
-      slots[p].report.error = e.what();
     } catch (const Cancelled&) {
       throw;
     } catch (const InputError&) {
       throw;  // bad input is the caller's to fix, not a patch failure
-    } catch (const std::exception& e) {
+    } catch (const std::exception& e) {  // MeshError and anything else a patch threw
       slots[p].report.error = e.what();
     }
     slots[p].triangles.clear();

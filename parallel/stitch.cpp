@@ -159,12 +159,15 @@ std::vector<char> orient(const Model& model, const MeshResult& result) {
 
 // Why OpenMesh would refuse face (a b c), checked before add_face so that the
 // library's own error stream stays silent; empty when the face fits.
-std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle, 3>& v) {
+// With check_edges false, only the cheap tests (no find_halfedge).
+std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle, 3>& v,
+                    bool check_edges = true) {
   if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) return "a vertex is repeated";
   for (int k = 0; k < 3; ++k) {
     if (!mesh.is_boundary(v[k]))
       return "vertex " + std::to_string(v[k].idx()) +
              " is already surrounded by faces (non-manifold vertex)";
+    if (!check_edges) continue;
     const auto h = mesh.find_halfedge(v[k], v[(k + 1) % 3]);
     if (h.is_valid() && !mesh.is_boundary(h))
       return "edge " + std::to_string(v[k].idx()) + "-" + std::to_string(v[(k + 1) % 3].idx()) +
@@ -227,13 +230,7 @@ std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult&
     // The cheap checks first (Debian's OpenMesh asserts on a repeated vertex); a
     // complex edge OpenMesh detects itself, refusing without changing the mesh, so
     // the reason is worked out afterwards, for the message.
-    std::string why;
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) why = "a vertex is repeated";
-    for (int k = 0; k < 3 && why.empty(); ++k) {
-      if (!mesh.is_boundary(v[k]))
-        why = "vertex " + std::to_string(v[k].idx()) +
-              " is already surrounded by faces (non-manifold vertex)";
-    }
+    std::string why = refusal(mesh, v, /*check_edges=*/false);
     TriMesh::FaceHandle fh;
     if (why.empty()) {
       fh = mesh.add_face(v[0], v[1], v[2]);
