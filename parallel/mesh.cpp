@@ -27,6 +27,7 @@ namespace {
 // order does not depend on which task ends first.
 struct PatchSlot {
   std::vector<std::array<std::uint32_t, 3>> triangles;  // global indices
+  detail::PatchTopology topology;                       // when stitching
   PatchReport report;
   std::exception_ptr error;
 };
@@ -77,6 +78,7 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
                                                " was not reached by the front");
   }
   store(slot, patch.global, local, t0);
+  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global));
 }
 
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
@@ -98,6 +100,7 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
   if (patch.reversed)  // loops clockwise: the patch normal is -z
     for (auto& t : local) std::swap(t[1], t[2]);
   store(slot, patch.global, local, t0);
+  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global));
 }
 
 }  // namespace
@@ -198,25 +201,51 @@ MeshResult mesh(const Model& model, const Options& options) {
       slots[p].report.error = e.what();
     }
     slots[p].triangles.clear();
+    slots[p].topology = {};
     slots[p].report.n_triangles = 0;
   }
-  std::size_t total = 0;
-  for (const auto& s : slots) total += s.triangles.size();
-  result.triangles.reserve(total);
-  result.triangle_patch.reserve(total);
-  for (std::size_t p = 0; p < slots.size(); ++p) {
-    result.triangles.insert(result.triangles.end(), slots[p].triangles.begin(),
-                            slots[p].triangles.end());
-    result.triangle_patch.insert(result.triangle_patch.end(), slots[p].triangles.size(),
-                                 static_cast<std::uint32_t>(p));
-    result.patches.push_back(std::move(slots[p].report));
-  }
-  slots.clear();
   const auto t1 = std::chrono::steady_clock::now();
   result.seconds_mesh = std::chrono::duration<double>(t1 - t0).count();
+  // Orientation from the loops (a patch's triangles run its loops' way), then the
+  // triangles in patch order with the flipped patches reversed, then the OpenMesh
+  // mesh from each patch's half-edges (each patch's task built them).
   in_arena([&] {
-    result.flipped_patches = detail::orient_patches(model, result);
-    if (options.stitch) result.mesh = detail::build_trimesh(model, result);
+    const std::size_t P = slots.size();
+    std::vector<std::size_t> n_tris(P), offset(P + 1, 0);
+    std::vector<char> skip(P);
+    for (std::size_t p = 0; p < P; ++p) {
+      n_tris[p] = slots[p].triangles.size();
+      skip[p] = n_tris[p] == 0;
+      offset[p + 1] = offset[p] + n_tris[p];
+    }
+    const std::vector<char> flip = detail::flips_from_loops(model, n_tris, skip);
+    result.triangles.resize(offset[P]);
+    result.triangle_patch.resize(offset[P]);
+    tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {
+      auto out = result.triangles.begin() + static_cast<std::ptrdiff_t>(offset[p]);
+      if (flip[p]) {
+        for (const auto& t : slots[p].triangles) *out++ = {t[0], t[2], t[1]};
+      } else {
+        std::copy(slots[p].triangles.begin(), slots[p].triangles.end(), out);
+      }
+      std::fill_n(result.triangle_patch.begin() + static_cast<std::ptrdiff_t>(offset[p]), n_tris[p],
+                  static_cast<std::uint32_t>(p));
+      slots[p].triangles = {};
+      slots[p].topology.face_offset = static_cast<std::uint32_t>(offset[p]);
+    });
+    for (std::uint32_t p = 0; p < P; ++p)
+      if (flip[p]) result.flipped_patches.push_back(p);
+    std::vector<detail::PatchTopology> topology;
+    topology.reserve(P);
+    for (auto& s : slots) {
+      result.patches.push_back(std::move(s.report));
+      topology.push_back(std::move(s.topology));
+    }
+    slots.clear();
+    if (!options.stitch) return;
+    result.mesh = detail::assemble(model, result, topology, flip);
+    topology.clear();
+    if (!result.mesh) result.mesh = detail::build_by_add_face(model, result);  // names the face
   });
   result.seconds_stitch =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

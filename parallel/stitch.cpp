@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -53,36 +54,29 @@ void check_result(const Model& model, const MeshResult& result) {
   }
 }
 
-// Every seam use. A seam is a loop segment of two patches, so only edges between
-// two curve points (owner -1) can be one: those alone are hashed, and each later
-// use of such an edge by another patch is tied to its first use. O(T) time,
-// hashing O(boundary edges).
-std::vector<Seam> find_seams(const Model& model, const MeshResult& result) {
+
+// Seam uses (p, a -> b) collected from loops or triangles; each later use of an edge
+// by another patch is tied to its first use. O(uses) expected.
+class SeamFinder {
+ public:
+  explicit SeamFinder(std::size_t n_uses) { first_.reserve(2 * n_uses); }
+  void use(std::uint32_t patch, std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+    const std::uint64_t key = (std::uint64_t{lo} << 32) | hi;
+    const auto [it, inserted] = first_.try_emplace(key, FirstUse{patch, a < b});
+    if (inserted || it->second.patch == patch) return;
+    seams_.push_back({it->second.patch, patch, lo, hi, it->second.forward == (a < b)});
+  }
+  std::vector<Seam>& seams() { return seams_; }
+
+ private:
   struct FirstUse {
     std::uint32_t patch;
     bool forward;  // runs lo -> hi
   };
-  std::unordered_map<std::uint64_t, FirstUse> first;
-  std::size_t n_curve_points = 0;
-  for (int o : model.owner) n_curve_points += o == -1 ? 1 : 0;
-  first.reserve(2 * n_curve_points);
-  auto on_curve = [&](std::uint32_t v) { return v < model.owner.size() && model.owner[v] == -1; };
-  std::vector<Seam> seams;
-  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-    const auto& tri = result.triangles[t];
-    const std::uint32_t patch = result.triangle_patch[t];
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      if (!on_curve(a) || !on_curve(b)) continue;
-      const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
-      const std::uint64_t key = (std::uint64_t{lo} << 32) | hi;
-      const auto [it, inserted] = first.try_emplace(key, FirstUse{patch, a < b});
-      if (inserted || it->second.patch == patch) continue;
-      seams.push_back({it->second.patch, patch, lo, hi, it->second.forward == (a < b)});
-    }
-  }
-  return seams;
-}
+  std::unordered_map<std::uint64_t, FirstUse> first_;
+  std::vector<Seam> seams_;
+};
 
 // Both directions of every seam as adjacency in CSR form, sorted by (patch,
 // neighbour, discovery order) with two stable counting sorts: O(S + P).
@@ -114,14 +108,12 @@ Adjacency build_adjacency(const std::vector<Seam>& seams, std::size_t n_patches)
   return adj;
 }
 
-// Chooses the flipped patches: BFS over the patch graph (patches and neighbours in
-// index order), two colours per component, the colour with fewer triangles flipped.
-std::vector<char> orient(const Model& model, const MeshResult& result) {
+// Two colours per connected part of the patch graph (BFS, patches and neighbours
+// in index order), the colour with fewer triangles flipped.
+std::vector<char> colour_patches(const Model& model, const std::vector<Seam>& seams,
+                                 const std::vector<std::size_t>& n_tris) {
   const std::size_t n_patches = model.patches.size();
-  const Adjacency adj = build_adjacency(find_seams(model, result), n_patches);
-  std::vector<std::size_t> n_tris(n_patches, 0);
-  for (auto p : result.triangle_patch) ++n_tris[p];
-
+  const Adjacency adj = build_adjacency(seams, n_patches);
   std::vector<signed char> colour(n_patches, -1);
   std::vector<char> flip(n_patches, 0);
   std::vector<std::uint32_t> component;
@@ -177,12 +169,74 @@ std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle,
   return {};
 }
 
+
+constexpr std::uint32_t kNo = ~std::uint32_t{0};
+constexpr std::size_t kGrain = 1 << 14;
+
+// OpenMesh's arrays sized once, on memory advised for huge pages before its first
+// touch (resize writes every element; page faults are much of what it costs): the
+// storage is reserved, one element of each made so that its address can be taken,
+// then the rest.
+void allocate_on_huge_pages(TriMesh& mesh, std::size_t n_vertices, std::size_t n_edges,
+                            std::size_t n_faces, OpenMesh::FPropHandleT<int> patch_tag) {
+  mesh.reserve(n_vertices, n_edges, n_faces);
+  if (n_vertices > 0 && n_edges > 0 && n_faces > 0) {
+    mesh.resize(1, 1, 1);
+    auto advise = [](const auto& first, std::size_t count) {
+      detail::advise_huge_pages(&first, count * sizeof(first));
+    };
+    advise(mesh.vertex(TriMesh::VertexHandle(0)), n_vertices);
+    advise(mesh.edge(TriMesh::EdgeHandle(0)), n_edges);
+    advise(mesh.face(TriMesh::FaceHandle(0)), n_faces);
+    advise(mesh.property(mesh.points_pph()).data_vector()[0], n_vertices);
+    advise(mesh.property(mesh.face_normals_pph()).data_vector()[0], n_faces);
+    advise(mesh.property(patch_tag).data_vector()[0], n_faces);
+  }
+  mesh.resize(n_vertices, n_edges, n_faces);
+}
+
 }  // namespace
 
 namespace detail {
 
+std::vector<char> flips_from_loops(const Model& model, const std::vector<std::size_t>& n_triangles,
+                                   const std::vector<char>& skip) {
+  std::vector<std::vector<std::vector<std::uint32_t>>> loops(model.patches.size());
+  std::size_t n_uses = 0;
+  for (std::size_t p = 0; p < model.patches.size(); ++p) {
+    if (skip[p]) continue;
+    loops[p] = patch_loops(model, p);
+    for (const auto& loop : loops[p]) n_uses += loop.size();
+  }
+  SeamFinder finder(n_uses);
+  for (std::uint32_t p = 0; p < loops.size(); ++p)
+    for (const auto& loop : loops[p])
+      for (std::size_t i = 0; i < loop.size(); ++i)
+        finder.use(p, loop[i], loop[(i + 1) % loop.size()]);
+  return colour_patches(model, finder.seams(), n_triangles);
+}
+
+// A seam is a loop segment of two patches, so only edges between two curve points
+// (owner -1) can be one: only those are hashed.
+std::vector<char> flips_from_triangles(const Model& model, const MeshResult& result) {
+  std::size_t n_curve_points = 0;
+  for (int o : model.owner) n_curve_points += o == -1 ? 1 : 0;
+  auto on_curve = [&](std::uint32_t v) { return v < model.owner.size() && model.owner[v] == -1; };
+  SeamFinder finder(n_curve_points);
+  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
+    const auto& tri = result.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
+      if (on_curve(a) && on_curve(b)) finder.use(result.triangle_patch[t], a, b);
+    }
+  }
+  std::vector<std::size_t> n_tris(model.patches.size(), 0);
+  for (auto p : result.triangle_patch) ++n_tris[p];
+  return colour_patches(model, finder.seams(), n_tris);
+}
+
 std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result) {
-  const std::vector<char> flip = orient(model, result);
+  const std::vector<char> flip = flips_from_triangles(model, result);
   for (std::size_t t = 0; t < result.triangles.size(); ++t) {
     if (flip[result.triangle_patch[t]]) std::swap(result.triangles[t][1], result.triangles[t][2]);
   }
@@ -191,6 +245,325 @@ std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result
     if (flip[p]) flipped.push_back(p);
   }
   return flipped;
+}
+
+PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
+                             std::vector<std::uint32_t> global) {
+  PatchTopology topo;
+  topo.global = std::move(global);
+  const std::size_t V = topo.global.size(), F = local.size();
+  const std::uint32_t S = static_cast<std::uint32_t>(3 * F);
+  auto fail = [&topo] {
+    topo.ok = false;
+    return std::move(topo);
+  };
+  if (3 * F >= PatchTopology::kBoundary) return fail();
+  // Slots grouped by start vertex (CSR, slot order kept), each with its end.
+  struct Out {
+    std::uint32_t slot, to;
+  };
+  std::vector<std::uint32_t> start(V + 1, 0);
+  for (const auto& t : local) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return fail();
+    for (auto v : t) {
+      if (v >= V) return fail();
+      ++start[v + 1];
+    }
+  }
+  for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
+  std::vector<Out> out(S);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::uint32_t s = 0; s < S; ++s) {
+      const auto& t = local[s / 3];
+      out[fill[t[s % 3]]++] = {s, t[(s % 3 + 1) % 3]};
+    }
+  }
+  topo.first_slot.resize(V);
+  topo.degree.resize(V);
+  for (std::size_t v = 0; v < V; ++v) {
+    topo.degree[v] = start[v + 1] - start[v];
+    topo.first_slot[v] = topo.degree[v] ? out[start[v]].slot : PatchTopology::kNone;
+  }
+  // Twins: a -> b pairs with the one b -> a; an edge run twice one way is no manifold.
+  std::vector<std::uint32_t> twin(S, kNo);
+  for (std::uint32_t a = 0; a < V; ++a) {
+    for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
+      const std::uint32_t b = out[i].to;
+      for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
+        if (out[j].to == b) return fail();
+      for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
+        if (out[j].to == a) {
+          twin[out[i].slot] = out[j].slot;
+          break;
+        }
+      }
+    }
+  }
+  out.clear();
+  out.shrink_to_fit();
+  // Edges in slot order: the lower slot of a pair is side 0.
+  topo.slot.resize(S);
+  for (std::uint32_t s = 0; s < S; ++s) {
+    if (twin[s] == kNo) {
+      topo.slot[s] = PatchTopology::kBoundary | static_cast<std::uint32_t>(topo.boundary.size());
+      topo.boundary.push_back(s);
+    } else if (twin[s] > s) {
+      topo.slot[s] = 2 * topo.n_edges;
+      topo.slot[twin[s]] = 2 * topo.n_edges + 1;
+      ++topo.n_edges;
+    }
+  }
+  // Fans: turning around v (the slot into v in the same face, then its twin) either
+  // meets every face at v and comes back (closed), or reaches the patch boundary
+  // (open: settled by the assembly, which sees every patch). Two closed fans at one
+  // vertex are no manifold.
+  for (std::uint32_t v = 0; v < V; ++v) {
+    const std::uint32_t s0 = topo.first_slot[v];
+    if (s0 == PatchTopology::kNone) continue;
+    std::uint32_t s = s0, seen = 0;
+    bool open = false;
+    do {
+      ++seen;
+      const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
+      if (twin[in] == kNo) {
+        open = true;
+        break;
+      }
+      s = twin[in];
+    } while (s != s0 && seen <= topo.degree[v]);
+    if (open) topo.open.push_back(v);
+    else if (seen != topo.degree[v]) return fail();
+  }
+  return topo;
+}
+
+std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
+                                  const std::vector<PatchTopology>& topology,
+                                  const std::vector<char>& flip) {
+  const std::size_t n = model.n_points(), T = result.triangles.size(), P = topology.size();
+  constexpr std::uint64_t kMaxHandle = std::numeric_limits<int>::max();
+  std::uint64_t faces = 0, inner_edges = 0, boundary_slots = 0;
+  std::vector<std::uint32_t> edge_offset(P);
+  for (std::size_t p = 0; p < P; ++p) {
+    const PatchTopology& t = topology[p];
+    if (!t.ok) return nullptr;
+    edge_offset[p] = static_cast<std::uint32_t>(inner_edges);
+    faces += t.n_faces();
+    inner_edges += t.n_edges;
+    boundary_slots += t.boundary.size();
+    if (2 * (inner_edges + boundary_slots) > kMaxHandle) return nullptr;
+  }
+  if (faces != T || n > kMaxHandle) return nullptr;
+  auto face_of = [](const PatchTopology& t, std::size_t lf) {
+    return t.face_ids.empty() ? t.face_offset + static_cast<std::uint32_t>(lf) : t.face_ids[lf];
+  };
+  // The final corner of slot s = 3 lf + k: a flipped face (t0 t2 t1) runs slot k as
+  // its corner 2 - k, backwards.
+  auto corner_of = [](std::uint32_t s, bool flipped) {
+    return flipped ? 2 - s % 3 : s % 3;
+  };
+
+  // Boundary slots paired across patches by their end points, numbered in patch and
+  // slot order after every patch's own edges: the first use is side 0, the second
+  // (which must run the other way) side 1; an edge used once is a free edge whose
+  // side 1 is a boundary half-edge.
+  struct BoundaryEdge {
+    std::uint32_t from, to, uses;  // the first use's direction
+  };
+  std::vector<BoundaryEdge> bedges;
+  std::vector<std::vector<std::uint32_t>> bhalfedge(P);  // per patch, per boundary slot
+  {
+    std::unordered_map<std::uint64_t, std::uint32_t> index;
+    index.reserve(boundary_slots);
+    for (std::size_t p = 0; p < P; ++p) {
+      const PatchTopology& t = topology[p];
+      bhalfedge[p].resize(t.boundary.size());
+      for (std::size_t i = 0; i < t.boundary.size(); ++i) {
+        const std::uint32_t s = t.boundary[i], c = corner_of(s, flip[p]);
+        const auto& tri = result.triangles[face_of(t, s / 3)];
+        const std::uint32_t a = tri[c], b = tri[(c + 1) % 3];
+        const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+        const auto [it, inserted] = index.try_emplace(key, static_cast<std::uint32_t>(bedges.size()));
+        if (inserted) {
+          bedges.push_back({a, b, 1});
+          bhalfedge[p][i] = static_cast<std::uint32_t>(2 * (inner_edges + it->second));
+          continue;
+        }
+        BoundaryEdge& e = bedges[it->second];
+        if (e.uses != 1 || e.from != b) return nullptr;  // a third use, or one way twice
+        e.uses = 2;
+        bhalfedge[p][i] = static_cast<std::uint32_t>(2 * (inner_edges + it->second) + 1);
+      }
+    }
+  }
+  const std::uint64_t n_edges = inner_edges + bedges.size();
+  // Boundary half-edges (side 1 of free edges) run to -> from of their face's
+  // corner; at most one may leave a vertex, and one must leave where one arrives.
+  std::vector<std::uint32_t> boundary_out(n, kNo);
+  for (std::size_t j = 0; j < bedges.size(); ++j) {
+    if (bedges[j].uses != 1) continue;
+    std::uint32_t& slot = boundary_out[bedges[j].to];
+    if (slot != kNo) return nullptr;  // two boundary gaps at this vertex
+    slot = static_cast<std::uint32_t>(2 * (inner_edges + j) + 1);
+  }
+  for (const auto& e : bedges)
+    if (e.uses == 1 && boundary_out[e.from] == kNo) return nullptr;  // boundary breaks off
+
+  // Each vertex's first patch (it gives the vertex its half-edge), its faces over
+  // all patches, and the vertices to check across patches: those in two or more
+  // patches or whose fan a patch left open. O(sum of patch vertices).
+  std::vector<std::uint32_t> holder(n, kNo), degree(n, 0), across;
+  std::vector<char> in_across(n, 0);
+  auto check_across = [&](std::uint32_t g) {
+    if (!in_across[g]) in_across[g] = 1, across.push_back(g);
+  };
+  for (std::uint32_t p = 0; p < P; ++p) {
+    const PatchTopology& t = topology[p];
+    for (std::size_t lv = 0; lv < t.global.size(); ++lv) {
+      const std::uint32_t g = t.global[lv];
+      if (g >= n) return nullptr;
+      if (t.degree[lv] == 0) continue;
+      degree[g] += t.degree[lv];
+      if (holder[g] == kNo) holder[g] = p;
+      else check_across(g);
+    }
+    for (std::uint32_t lv : t.open) check_across(t.global[lv]);
+  }
+
+  OpenMesh::FPropHandleT<int> patch_tag;
+  OpenMesh::VPropHandleT<bool> curve_point;
+  auto owned = std::make_shared<TriMesh>();
+  TriMesh& mesh = *owned;
+  mesh.add_property(curve_point, "curve_point");
+  mesh.add_property(patch_tag, "patch_tag");
+  mesh.request_face_normals();
+  allocate_on_huge_pages(mesh, n, n_edges, T, patch_tag);
+  using VH = TriMesh::VertexHandle;
+  using HH = TriMesh::HalfedgeHandle;
+  using FH = TriMesh::FaceHandle;
+  auto H = [](std::uint64_t h) { return HH(static_cast<int>(h)); };
+  // The half-edge of slot s of patch p.
+  auto halfedge = [&](std::size_t p, std::uint32_t s) -> std::uint32_t {
+    const std::uint32_t code = topology[p].slot[s];
+    if (code & PatchTopology::kBoundary) return bhalfedge[p][code & ~PatchTopology::kBoundary];
+    return 2 * edge_offset[p] + code;
+  };
+
+  // Every write below goes to the element of one face, corner or vertex (a
+  // half-edge is the next of exactly one other), so the loops run in parallel.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Point3& P3 = model.points[i];
+      mesh.set_point(VH(static_cast<int>(i)), TriMesh::Point(P3.x, P3.y, P3.z));
+    }
+  });
+  // std::vector<bool> packs 64 flags a word: whole words per task.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, (n + 63) / 64, kGrain / 64),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t i = 64 * r.begin(); i < std::min(n, 64 * r.end()); ++i)
+                        mesh.property(curve_point, VH(static_cast<int>(i))) =
+                            i < model.owner.size() && model.owner[i] == -1;
+                    });
+  tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {
+    const PatchTopology& t = topology[p];
+    const bool flipped = flip[p];
+    const int tag = model.patches[p].tag;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.n_faces(), kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t lf = r.begin(); lf != r.end(); ++lf) {
+        const std::uint32_t f = face_of(t, lf);
+        const FH fh(static_cast<int>(f));
+        const auto& tri = result.triangles[f];
+        std::uint32_t h[3];
+        for (std::uint32_t c = 0; c < 3; ++c)
+          h[c] = halfedge(p, static_cast<std::uint32_t>(3 * lf) + (flipped ? 2 - c : c));
+        mesh.set_halfedge_handle(fh, H(h[0]));
+        for (std::uint32_t c = 0; c < 3; ++c) {
+          mesh.set_vertex_handle(H(h[c]), VH(static_cast<int>(tri[(c + 1) % 3])));
+          mesh.set_face_handle(H(h[c]), fh);
+          mesh.set_next_halfedge_handle(H(h[c]), H(h[(c + 1) % 3]));
+        }
+        mesh.property(patch_tag, fh) = tag;
+        // Unit face normal (a zero vector for a degenerate face).
+        const Point3 &a = model.points[tri[0]], &b = model.points[tri[1]], &c = model.points[tri[2]];
+        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+        const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+        TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
+        const double len = nrm.norm();
+        if (len > 0) nrm /= len;
+        mesh.set_normal(fh, nrm);
+      }
+    });
+    // Vertex half-edges from each vertex's first patch: the corner leaving v (a
+    // flipped face leaves t[k] by its slot k + 2).
+    for (std::size_t lv = 0; lv < t.global.size(); ++lv) {
+      const std::uint32_t g = t.global[lv], s = t.first_slot[lv];
+      if (s == PatchTopology::kNone || holder[g] != p) continue;
+      const std::uint32_t slot = flipped ? 3 * (s / 3) + (s % 3 + 2) % 3 : s;
+      mesh.set_halfedge_handle(VH(static_cast<int>(g)), H(halfedge(p, slot)));
+    }
+  });
+  // Free edges' boundary half-edges: no face, running to -> from, then on from there.
+  for (std::size_t j = 0; j < bedges.size(); ++j) {
+    if (bedges[j].uses != 1) continue;
+    const auto hb = H(2 * (inner_edges + j) + 1);
+    mesh.set_vertex_handle(hb, VH(static_cast<int>(bedges[j].from)));
+    mesh.set_next_halfedge_handle(hb, H(boundary_out[bedges[j].from]));
+  }
+  // Vertices shared by patches or open in one: a boundary vertex's half-edge is its
+  // boundary half-edge, and turning around it from there meets every face at it.
+  std::atomic<bool> bad{false};
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, across.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const std::uint32_t v = across[i];
+      const VH vh(static_cast<int>(v));
+      if (boundary_out[v] != kNo) mesh.set_halfedge_handle(vh, H(boundary_out[v]));
+      const HH h0 = mesh.halfedge_handle(vh);
+      std::uint32_t seen = 0;
+      HH h = h0;
+      do {
+        if (mesh.face_handle(h).is_valid()) ++seen;
+        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+      } while (h != h0 && seen <= degree[v]);
+      if (seen != degree[v]) bad.store(true, std::memory_order_relaxed);  // two fans at v
+    }
+  });
+  if (bad.load()) return nullptr;
+  return owned;
+}
+
+std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& result) {
+  const std::size_t P = model.patches.size(), T = result.triangles.size();
+  if (result.triangle_patch.size() != T) return nullptr;
+  // Faces grouped by patch (in result order), each patch's vertices numbered locally.
+  std::vector<std::vector<std::uint32_t>> faces(P);
+  for (std::uint32_t f = 0; f < T; ++f) {
+    if (result.triangle_patch[f] >= P) return nullptr;
+    faces[result.triangle_patch[f]].push_back(f);
+  }
+  std::vector<PatchTopology> topology(P);
+  tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {
+    std::vector<std::uint32_t> global;
+    global.reserve(3 * faces[p].size());
+    for (auto f : faces[p])
+      for (auto v : result.triangles[f]) global.push_back(v);
+    std::sort(global.begin(), global.end());
+    global.erase(std::unique(global.begin(), global.end()), global.end());
+    std::vector<std::array<std::uint32_t, 3>> local(faces[p].size());
+    for (std::size_t lf = 0; lf < faces[p].size(); ++lf)
+      for (int k = 0; k < 3; ++k)
+        local[lf][k] = static_cast<std::uint32_t>(
+            std::lower_bound(global.begin(), global.end(), result.triangles[faces[p][lf]][k]) -
+            global.begin());
+    topology[p] = patch_topology(local, std::move(global));
+    topology[p].face_ids = std::move(faces[p]);
+  });
+  return assemble(model, result, topology, std::vector<char>(P, 0));
+}
+
+std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result) {
+  if (auto mesh = build_in_bulk(model, result)) return mesh;
+  return build_by_add_face(model, result);
 }
 
 namespace {
@@ -250,171 +623,6 @@ std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult&
   mesh.request_face_normals();
   mesh.update_face_normals();
   return owned;
-}
-
-// The half-edge structure written directly (OpenMesh's low-level ArrayKernel
-// calls), in O(T * degree): corners grouped by their start vertex (with their end
-// vertex beside them, so a vertex's corners are one contiguous scan) find their
-// twins; edges are numbered in face order (deterministic); the arrays are sized
-// once; boundary half-edges are chained through the one boundary half-edge leaving
-// each boundary vertex. Returns null when the faces are not an oriented 2-manifold
-// (a repeated vertex, a directed edge used twice, a vertex with two boundary gaps or
-// two fans): the caller then asks add_face, which names the face it refuses.
-std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& result) {
-  const auto& tris = result.triangles;
-  const std::size_t n = model.n_points(), T = tris.size();
-  const std::uint32_t C = static_cast<std::uint32_t>(3 * T);
-  constexpr std::uint32_t kNo = ~std::uint32_t{0};
-  constexpr std::size_t kGrain = 1 << 14;
-  auto from_of = [&](std::uint32_t c) { return tris[c / 3][c % 3]; };
-  auto to_of = [&](std::uint32_t c) { return tris[c / 3][(c % 3 + 1) % 3]; };
-  // Corners (half-edges of faces) c = 3 f + k run tris[f][k] -> tris[f][k + 1],
-  // grouped by start vertex (CSR), each with its end beside it. Sequential: the
-  // counting sort keeps corner order within a vertex (deterministic).
-  struct Corner {
-    std::uint32_t c, to;
-  };
-  std::vector<std::uint32_t> start(n + 1, 0);
-  for (const auto& t : tris) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return nullptr;
-    for (auto v : t) ++start[v + 1];
-  }
-  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  // The big scratch arrays on huge pages: first touches (page faults) are much of
-  // what stitching costs.
-  std::vector<Corner> out;
-  detail::assign_huge(out, C, Corner{0, 0});
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t c = 0; c < C; ++c) out[fill[from_of(c)]++] = {c, to_of(c)};
-  }
-  // Twins (each corner finds its own: no two tasks write one slot), and no
-  // directed edge twice. Parallel over vertices.
-  std::vector<std::uint32_t> twin;
-  detail::assign_huge(twin, C, kNo);
-  std::atomic<bool> bad{false};
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t a = r.begin(); a != r.end(); ++a) {
-      for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
-        const std::uint32_t b = out[i].to;
-        for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
-          if (out[j].to == b) bad.store(true, std::memory_order_relaxed);  // complex edge
-        for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
-          if (out[j].to == a) {
-            twin[out[i].c] = out[j].c;
-            break;
-          }
-        }
-      }
-    }
-  });
-  if (bad.load()) return nullptr;
-  std::vector<std::uint32_t> first_corner(n, kNo);  // the lowest corner leaving v
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      std::uint32_t lowest = kNo;
-      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) lowest = std::min(lowest, out[i].c);
-      first_corner[v] = lowest;
-    }
-  });
-  out.clear();
-  out.shrink_to_fit();
-  // Edge numbers in corner order: the corner that opens an edge (no twin, or the
-  // lower of the two) owns half-edge 2e, its twin (or the boundary) 2e + 1.
-  std::vector<std::uint32_t> halfedge;
-  detail::assign_huge(halfedge, C, kNo);
-  std::uint32_t n_edges = 0;
-  for (std::uint32_t c = 0; c < C; ++c) {
-    if (twin[c] != kNo && twin[c] < c) continue;
-    halfedge[c] = 2 * n_edges;
-    if (twin[c] != kNo) halfedge[twin[c]] = 2 * n_edges + 1;
-    ++n_edges;
-  }
-  // Boundary half-edges: the opposites of corners without a twin, each leaving the
-  // corner's end vertex; at most one may leave a vertex.
-  std::vector<std::uint32_t> boundary_out(n, kNo);
-  for (std::uint32_t c = 0; c < C; ++c) {
-    if (twin[c] != kNo) continue;
-    std::uint32_t& slot = boundary_out[to_of(c)];
-    if (slot != kNo) return nullptr;  // two boundary gaps at this vertex
-    slot = halfedge[c] ^ 1;
-  }
-  for (std::uint32_t c = 0; c < C; ++c)
-    if (twin[c] == kNo && boundary_out[from_of(c)] == kNo) return nullptr;  // boundary breaks off
-
-  OpenMesh::FPropHandleT<int> patch_tag;
-  OpenMesh::VPropHandleT<bool> curve_point;
-  auto owned = std::make_shared<TriMesh>();
-  TriMesh& mesh = *owned;
-  mesh.resize(n, n_edges, T);
-  mesh.add_property(curve_point, "curve_point");
-  mesh.add_property(patch_tag, "patch_tag");
-  mesh.request_face_normals();
-  using VH = TriMesh::VertexHandle;
-  using HH = TriMesh::HalfedgeHandle;
-  using FH = TriMesh::FaceHandle;
-  auto H = [](std::uint32_t h) { return HH(static_cast<int>(h)); };
-  // Every write below goes to the element of one corner, face or vertex (a
-  // half-edge is the next of exactly one other), so the loops run in parallel.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Point3& P = model.points[i];
-      const VH vh(static_cast<int>(i));
-      mesh.set_point(vh, TriMesh::Point(P.x, P.y, P.z));
-      mesh.property(curve_point, vh) = i < model.owner.size() && model.owner[i] == -1;
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, T, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t f = r.begin(); f != r.end(); ++f) {
-      const FH fh(static_cast<int>(f));
-      const auto& t = tris[f];
-      mesh.set_halfedge_handle(fh, H(halfedge[3 * f]));
-      for (std::uint32_t k = 0; k < 3; ++k) {
-        const std::uint32_t c = static_cast<std::uint32_t>(3 * f + k), h = halfedge[c];
-        mesh.set_vertex_handle(H(h), VH(static_cast<int>(t[(k + 1) % 3])));
-        mesh.set_face_handle(H(h), fh);
-        mesh.set_next_halfedge_handle(H(h), H(halfedge[3 * f + (k + 1) % 3]));
-        if (twin[c] == kNo) {
-          // The boundary half-edge opposite runs to(c) -> from(c), then on from there.
-          mesh.set_vertex_handle(H(h ^ 1), VH(static_cast<int>(t[k])));
-          mesh.set_next_halfedge_handle(H(h ^ 1), H(boundary_out[t[k]]));
-        }
-      }
-      mesh.property(patch_tag, fh) = model.patches[result.triangle_patch[f]].tag;
-      // Unit face normal (a zero vector for a degenerate face).
-      const Point3 &a = model.points[t[0]], &b = model.points[t[1]], &c = model.points[t[2]];
-      const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-      const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-      TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
-      const double len = nrm.norm();
-      if (len > 0) nrm /= len;
-      mesh.set_normal(fh, nrm);
-    }
-  });
-  // Vertex half-edges (a boundary vertex's is its boundary half-edge), and one fan
-  // per vertex: turning around v from its half-edge meets every face at v.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t v = r.begin(); v != r.end(); ++v) {
-      const std::uint32_t degree = start[v + 1] - start[v];
-      if (degree == 0) continue;  // isolated: no half-edge
-      const HH h0 = boundary_out[v] != kNo ? H(boundary_out[v]) : H(halfedge[first_corner[v]]);
-      mesh.set_halfedge_handle(VH(static_cast<int>(v)), h0);
-      std::uint32_t seen = 0;
-      HH h = h0;
-      do {
-        if (mesh.face_handle(h).is_valid()) ++seen;
-        h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-      } while (h != h0 && seen <= degree);
-      if (seen != degree) bad.store(true, std::memory_order_relaxed);  // two fans at v
-    }
-  });
-  if (bad.load()) return nullptr;
-  return owned;
-}
-
-std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result) {
-  if (auto mesh = build_in_bulk(model, result)) return mesh;
-  return build_by_add_face(model, result);
 }
 
 }  // namespace detail

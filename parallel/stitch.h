@@ -1,5 +1,10 @@
 #pragma once
-/// The two halves of stitch(), for mesh() to call on its own result.
+/// Orientation across seams and the OpenMesh half-edge mesh of a result, in two
+/// halves: each patch's own half-edges (PatchTopology, built by the patch's task
+/// right after meshing, so that this work runs in parallel with the other patches),
+/// then one assembly that numbers the seams, sizes OpenMesh's arrays once and
+/// writes every patch's part in parallel.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -9,18 +14,74 @@
 
 namespace sdmesh::detail {
 
-/// Reverses the triangles of the patches that must flip so that every seam is run
-/// once each way; returns those patches, ascending. Throws InputError for a
-/// Moebius-like patch graph. O(T + P) expected.
+/// One patch's faces as half-edges of their own: slots s = 3 f + k (face f's edge
+/// t[k] -> t[k+1] as the patch's triangles run, before any flip) are paired with
+/// their twins inside the patch; the pairs are the patch's edges, numbered in slot
+/// order; slots without a twin are the patch's boundary (seams and free edges),
+/// paired across patches by the assembly.
+struct PatchTopology {
+  static constexpr std::uint32_t kBoundary = std::uint32_t{1} << 31;
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  /// Local vertex -> model point (distinct).
+  std::vector<std::uint32_t> global;
+  /// Per slot: 2 e + side for the patch's edge e, or kBoundary | i for boundary[i].
+  std::vector<std::uint32_t> slot;
+  /// The slots without a twin, ascending.
+  std::vector<std::uint32_t> boundary;
+  /// Per local vertex: the lowest slot leaving it (kNone: in no face), and its faces.
+  std::vector<std::uint32_t> first_slot, degree;
+  /// Local vertices whose faces do not close around them inside the patch.
+  std::vector<std::uint32_t> open;
+  std::uint32_t n_edges = 0;  ///< edges with both sides in the patch
+  /// Where the faces are in the result: face_ids[lf] when given, else offset + lf.
+  std::uint32_t face_offset = 0;
+  std::vector<std::uint32_t> face_ids;
+  /// False when the faces are no oriented manifold inside the patch (a repeated
+  /// vertex, an edge used twice one way or more than twice, two fans at a vertex).
+  bool ok = true;
+
+  std::size_t n_faces() const { return slot.size() / 3; }
+};
+
+/// The topology of faces `local` over local vertices 0 .. global.size() - 1.
+/// O(F * degree) time, O(F + V) memory.
+PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
+                             std::vector<std::uint32_t> global);
+
+/// Which patches to flip so that every seam is run once each way: BFS over the
+/// patch graph (patches and neighbours in index order), two colours per connected
+/// part, the colour with fewer triangles flipped (a tie flips the part's lowest
+/// patch's colour's opposite: the lowest patch stays). Seams are taken from the
+/// loops as each patch runs them (a patch's triangles run its loops' way by
+/// construction), skipping patches with `skip[p]` set (failed, no triangles).
+/// Throws InputError for a Moebius-like patch graph. O(loop edges + P) expected.
+std::vector<char> flips_from_loops(const Model& model, const std::vector<std::size_t>& n_triangles,
+                                   const std::vector<char>& skip);
+
+/// The same for a result whose triangles are given (stitch()): seams from the
+/// triangles' edges between two curve points. O(T + P) expected.
+std::vector<char> flips_from_triangles(const Model& model, const MeshResult& result);
+
+/// Reverses the triangles of the patches that must flip (flips_from_triangles);
+/// returns those patches, ascending.
 std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result);
+
+/// The half-edge mesh from each patch's topology: `result` holds the final
+/// triangles (patch p's already reversed when flip[p]), topology[p] was built from
+/// patch p's triangles as they were before the flip. Null when the faces are no
+/// oriented 2-manifold (the caller then asks add_face, which names the face).
+std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
+                                  const std::vector<PatchTopology>& topology,
+                                  const std::vector<char>& flip);
 
 /// The half-edge mesh of result (already oriented): vertex i = point i, face f =
 /// triangle f. Throws MeshError naming the patch and face OpenMesh would refuse.
 std::shared_ptr<TriMesh> build_trimesh(const Model& model, const MeshResult& result);
 
 /// The two ways build_trimesh() takes: the half-edge structure written directly
-/// (null when the faces are no oriented 2-manifold), and face by face through
-/// OpenMesh's add_face (throws MeshError naming the face it refuses).
+/// (patch_topology per patch, then assemble; null when the faces are no oriented
+/// 2-manifold), and face by face through OpenMesh's add_face (throws MeshError
+/// naming the face it refuses).
 std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& result);
 std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult& result);
 

@@ -14,8 +14,12 @@
 #include <vector>
 
 #include "parallel/stitch.h"
+#include "test_models.h"
 
 using namespace sdmesh;
+using sdmesh::test::concatenate;
+using sdmesh::test::reverse_loops;
+using sdmesh::test::shifted;
 
 namespace {
 
@@ -70,8 +74,7 @@ std::size_t boundary_loops(const TriMesh& m) {
   return loops;
 }
 
-void compare(const Model& model, const MeshResult& r) {
-  const auto bulk = detail::build_in_bulk(model, r);
+void compare(const Model& model, const MeshResult& r, std::shared_ptr<TriMesh> bulk) {
   REQUIRE(bulk);
   const auto ref = detail::build_by_add_face(model, r);
   REQUIRE(bulk->n_vertices() == ref->n_vertices());
@@ -95,6 +98,39 @@ void compare(const Model& model, const MeshResult& r) {
   }
 }
 
+// What mesh() does: each patch's topology from its triangles as the mesher made them
+// (the flipped patches' triangles reversed back), then assemble() with the flips.
+std::shared_ptr<TriMesh> assemble_unflipped(const Model& model, const MeshResult& r) {
+  const std::size_t P = model.patches.size();
+  std::vector<char> flip(P, 0);
+  for (auto p : r.flipped_patches) flip[p] = 1;
+  std::vector<detail::PatchTopology> topology(P);
+  std::size_t f = 0;
+  for (std::uint32_t p = 0; p < P; ++p) {
+    std::vector<std::array<std::uint32_t, 3>> tris;
+    const std::size_t first = f;
+    for (; f < r.triangles.size() && r.triangle_patch[f] == p; ++f) {
+      auto t = r.triangles[f];
+      if (flip[p]) std::swap(t[1], t[2]);
+      tris.push_back(t);
+    }
+    std::vector<std::uint32_t> global;
+    for (const auto& t : tris) global.insert(global.end(), t.begin(), t.end());
+    std::sort(global.begin(), global.end());
+    global.erase(std::unique(global.begin(), global.end()), global.end());
+    for (auto& t : tris)
+      for (auto& v : t)
+        v = static_cast<std::uint32_t>(std::lower_bound(global.begin(), global.end(), v) - global.begin());
+    topology[p] = detail::patch_topology(tris, std::move(global));
+    topology[p].face_offset = static_cast<std::uint32_t>(first);
+    REQUIRE(topology[p].ok);
+  }
+  REQUIRE(f == r.triangles.size());
+  auto mesh = detail::assemble(model, r, topology, flip);
+  REQUIRE(mesh);
+  return mesh;
+}
+
 }  // namespace
 
 TEST_CASE("bulk half-edge construction equals add_face", "[stitch][trimesh]") {
@@ -103,7 +139,37 @@ TEST_CASE("bulk half-edge construction equals add_face", "[stitch][trimesh]") {
     Options o;
     o.stitch = false;
     const MeshResult r = mesh(m, o);
-    compare(m, r);
+    compare(m, r, detail::build_in_bulk(m, r));
+  }
+}
+
+// mesh()'s own assembly: each patch's half-edges built by its task before the
+// orientation is known, then flipped on the fly. Loops reversed on purpose (so that
+// patches flip), two bodies, an open surface, at 1 and 2 threads.
+TEST_CASE("mesh() assembles the same half-edge mesh as add_face, flipped patches included",
+          "[stitch][trimesh][parallel]") {
+  Model torus = generate_torus(0.3);
+  reverse_loops(torus, 0);
+  reverse_loops(torus, 3);
+  Model cylinder = generate_cylinder_sphere(0.15);
+  reverse_loops(cylinder, 1);
+  Model cap = generate_sphere_cap(0.1);
+  reverse_loops(cap, 2);
+  const Model two_bodies = concatenate(torus, shifted(generate_cylinder_cuboid(0.25), 10));
+  const Model plane = generate_plane_holes(0.05, 2);
+  for (const Model* m : std::vector<const Model*>{&torus, &cylinder, &cap, &two_bodies, &plane}) {
+    for (int threads : {1, 2}) {
+      Options o;
+      o.threads = threads;
+      const MeshResult r = mesh(*m, o);
+      if (m != &plane) CHECK_FALSE(r.flipped_patches.empty());
+      compare(*m, r, r.mesh);
+      // Bulk construction from the final triangles gives the same mesh too.
+      compare(*m, r, detail::build_in_bulk(*m, r));
+      // And assemble() itself, from topologies of the triangles before the flip, must
+      // not step aside to add_face (which would hide a wrong flip).
+      compare(*m, r, assemble_unflipped(*m, r));
+    }
   }
 }
 
