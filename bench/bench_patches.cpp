@@ -1,6 +1,9 @@
 // Patches in parallel (issue 4's targets): mesh() end to end of the meshing stage
 // (all patches, orientation and the stitched OpenMesh mesh) at 1 and 2 threads.
-//  - BM_balanced: the torus, 8 equal patches, about 10^6 points.
+//  - BM_balanced/T/S: the torus, 8 equal patches, about 10^6 points, T threads,
+//    S = 1 with the stitched OpenMesh mesh, 0 without (Options::stitch): what
+//    stitching costs is the time of /T/1 less that of /T/0, measured in one run
+//    (seconds_stitch alone misses the half-edges each patch's task builds).
 //  - BM_dominant: one flat patch holding half (or 80%) of the points, placed LAST
 //    in patch order, beside the 8 torus patches: largest-first scheduling starts
 //    it at once, so 2 threads take max(T_big, T/2).
@@ -53,6 +56,7 @@ void run(benchmark::State& state, const sdmesh::Model& model) {
   sdmesh::Options options;
   options.threads = static_cast<int>(state.range(0));
   options.validate = false;
+  options.stitch = state.range(1) != 0;
   std::size_t n_tri = 0;
   double stitch = 0, total = 0;
   for (auto _ : state) {
@@ -91,7 +95,14 @@ void BM_dominant_80(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_balanced)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_dominant_half)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK(BM_dominant_80)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_balanced)
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+BENCHMARK(BM_dominant_half)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_dominant_80)->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_MAIN();

@@ -14,6 +14,7 @@
 
 #include <sdmesh/error.h>
 
+#include "core/huge_pages.h"
 #include "core/plane_mesher.h"
 #include "parallel/stitch.h"
 #include "patches/plane_domain.h"
@@ -78,7 +79,7 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
                                                " was not reached by the front");
   }
   store(slot, patch.global, local, t0);
-  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global));
+  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global), model.points);
 }
 
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
@@ -100,7 +101,7 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
   if (patch.reversed)  // loops clockwise: the patch normal is -z
     for (auto& t : local) std::swap(t[1], t[2]);
   store(slot, patch.global, local, t0);
-  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global));
+  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global), model.points);
 }
 
 }  // namespace
@@ -219,8 +220,8 @@ MeshResult mesh(const Model& model, const Options& options) {
       offset[p + 1] = offset[p] + n_tris[p];
     }
     const std::vector<char> flip = detail::flips_from_loops(model, n_tris, skip);
-    result.triangles.resize(offset[P]);
-    result.triangle_patch.resize(offset[P]);
+    detail::assign_huge(result.triangles, offset[P], {});
+    detail::assign_huge(result.triangle_patch, offset[P], std::uint32_t{0});
     tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {
       auto out = result.triangles.begin() + static_cast<std::ptrdiff_t>(offset[p]);
       if (flip[p]) {

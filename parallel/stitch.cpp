@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -170,6 +171,20 @@ std::string refusal(const TriMesh& mesh, const std::array<TriMesh::VertexHandle,
 }
 
 
+// The unit normal of triangle t (local indices into global), a zero vector for a
+// degenerate one. Exact negation for the reversed triangle: the flip is free.
+std::array<double, 3> unit_normal(const std::vector<Point3>& points, const std::vector<std::uint32_t>& global,
+                                  const std::array<std::uint32_t, 3>& t) {
+  const Point3 &a = points[global[t[0]]], &b = points[global[t[1]]], &c = points[global[t[2]]];
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
+  std::array<double, 3> n = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len > 0)
+    for (auto& x : n) x /= len;
+  return n;
+}
+
 constexpr std::uint32_t kNo = ~std::uint32_t{0};
 constexpr std::size_t kGrain = 1 << 14;
 
@@ -248,7 +263,7 @@ std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result
 }
 
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
-                             std::vector<std::uint32_t> global) {
+                             std::vector<std::uint32_t> global, const std::vector<Point3>& points) {
   PatchTopology topo;
   topo.global = std::move(global);
   const std::size_t V = topo.global.size(), F = local.size();
@@ -271,6 +286,10 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     }
   }
   for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
+  for (std::size_t v = 0; v < V; ++v)
+    if (topo.global[v] >= points.size()) return fail();
+  topo.normal.resize(F);
+  for (std::size_t f = 0; f < F; ++f) topo.normal[f] = unit_normal(points, topo.global, local[f]);
   std::vector<Out> out(S);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
@@ -452,10 +471,11 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
 
   // Every write below goes to the element of one face, corner or vertex (a
   // half-edge is the next of exactly one other), so the loops run in parallel.
+  auto& points = mesh.property(mesh.points_pph()).data_vector();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Point3& P3 = model.points[i];
-      mesh.set_point(VH(static_cast<int>(i)), TriMesh::Point(P3.x, P3.y, P3.z));
+      points[i] = TriMesh::Point(P3.x, P3.y, P3.z);
     }
   });
   // std::vector<bool> packs 64 flags a word: whole words per task.
@@ -465,6 +485,8 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
                         mesh.property(curve_point, VH(static_cast<int>(i))) =
                             i < model.owner.size() && model.owner[i] == -1;
                     });
+  auto& tags = mesh.property(patch_tag).data_vector();
+  auto& normals = mesh.property(mesh.face_normals_pph()).data_vector();
   tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {
     const PatchTopology& t = topology[p];
     const bool flipped = flip[p];
@@ -483,15 +505,10 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
           mesh.set_face_handle(H(h[c]), fh);
           mesh.set_next_halfedge_handle(H(h[c]), H(h[(c + 1) % 3]));
         }
-        mesh.property(patch_tag, fh) = tag;
-        // Unit face normal (a zero vector for a degenerate face).
-        const Point3 &a = model.points[tri[0]], &b = model.points[tri[1]], &c = model.points[tri[2]];
-        const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
-        const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
-        TriMesh::Normal nrm(uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx);
-        const double len = nrm.norm();
-        if (len > 0) nrm /= len;
-        mesh.set_normal(fh, nrm);
+        tags[f] = tag;
+        const auto& nrm = t.normal[lf];
+        const double sign = flipped ? -1.0 : 1.0;  // the reversed face's normal, exactly
+        normals[f] = TriMesh::Normal(sign * nrm[0], sign * nrm[1], sign * nrm[2]);
       }
     });
     // Vertex half-edges from each vertex's first patch: the corner leaving v (a
@@ -555,7 +572,7 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
         local[lf][k] = static_cast<std::uint32_t>(
             std::lower_bound(global.begin(), global.end(), result.triangles[faces[p][lf]][k]) -
             global.begin());
-    topology[p] = patch_topology(local, std::move(global));
+    topology[p] = patch_topology(local, std::move(global), model.points);
     topology[p].face_ids = std::move(faces[p]);
   });
   return assemble(model, result, topology, std::vector<char>(P, 0));

@@ -33,6 +33,8 @@ struct PatchTopology {
   /// Local vertices whose faces do not close around them inside the patch.
   std::vector<std::uint32_t> open;
   std::uint32_t n_edges = 0;  ///< edges with both sides in the patch
+  /// Per face: its unit normal as the patch's triangles run (zero when degenerate).
+  std::vector<std::array<double, 3>> normal;
   /// Where the faces are in the result: face_ids[lf] when given, else offset + lf.
   std::uint32_t face_offset = 0;
   std::vector<std::uint32_t> face_ids;
@@ -43,10 +45,10 @@ struct PatchTopology {
   std::size_t n_faces() const { return slot.size() / 3; }
 };
 
-/// The topology of faces `local` over local vertices 0 .. global.size() - 1.
-/// O(F * degree) time, O(F + V) memory.
+/// The topology of faces `local` over local vertices 0 .. global.size() - 1 (model
+/// points `points[global[v]]`, for the normals). O(F * degree) time, O(F + V) memory.
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
-                             std::vector<std::uint32_t> global);
+                             std::vector<std::uint32_t> global, const std::vector<Point3>& points);
 
 /// Which patches to flip so that every seam is run once each way: BFS over the
 /// patch graph (patches and neighbours in index order), two colours per connected

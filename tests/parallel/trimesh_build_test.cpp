@@ -121,7 +121,7 @@ std::shared_ptr<TriMesh> assemble_unflipped(const Model& model, const MeshResult
     for (auto& t : tris)
       for (auto& v : t)
         v = static_cast<std::uint32_t>(std::lower_bound(global.begin(), global.end(), v) - global.begin());
-    topology[p] = detail::patch_topology(tris, std::move(global));
+    topology[p] = detail::patch_topology(tris, std::move(global), model.points);
     topology[p].face_offset = static_cast<std::uint32_t>(first);
     REQUIRE(topology[p].ok);
   }
