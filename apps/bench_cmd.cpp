@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <new>
 #include <ostream>
 #include <sstream>
@@ -27,6 +28,8 @@
 #include <sdmesh/model.h>
 #include <sdmesh/openmesh.h>
 #include <sdmesh/validate.h>
+
+#include <tbb/global_control.h>
 
 namespace sdmesh::cli {
 
@@ -178,6 +181,11 @@ Row measure(const std::string& label, double target_triangles, int runs, int thr
   const std::string msh_path = (dir / (stem + ".msh")).string();
   write_mpc(mpc_path, model);
   std::vector<double> t_e2e, t_read, t_m, t_stitch, t_write;
+  // End to end on `threads` threads, reading and writing included (as the CLI does).
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(threads));
   for (int r = 0; r < runs; ++r) {
     const auto t0 = Clock::now();
     const Model m = read_model(mpc_path);

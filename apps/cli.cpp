@@ -14,6 +14,7 @@
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <new>
 #include <ostream>
@@ -33,6 +34,8 @@
 #include <sdmesh/model.h>
 #include <sdmesh/validate.h>
 #include <sdmesh/version.h>
+
+#include <tbb/global_control.h>
 
 #include "apps/progress_bar.h"
 
@@ -571,6 +574,12 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (!report.empty()) check_output_folder(report);
   if (!debug_front.empty()) check_output_folder(debug_front);
 
+  // --threads N bounds the whole command (reading and validation run in parallel
+  // too), not only mesh().
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(threads));
   Timings t;
   const Clock::time_point start = Clock::now();
   ProgressBar bar(::isatty(2) != 0);

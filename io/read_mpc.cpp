@@ -1,9 +1,16 @@
 // Reader for MPC 1 text (docs/formats.md): syntax, counts and index ranges.
 // The combinatorial rules (loops chain and close, curve use) are check_model's.
 #include <algorithm>
+#include <atomic>
+#include <charconv>
 #include <climits>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
@@ -85,6 +92,86 @@ std::size_t read_inner_count(TextScanner& s, const char* what, const char* noun,
   return static_cast<std::size_t>(n);
 }
 
+// The points section as writers lay it out: the header's line ends after the count,
+// then n lines of exactly `x y z o` (blanks between, no comment, no blank line).
+// Those lines are parsed in parallel, chunk by chunk, each number the way the token
+// reader parses it (the same from_chars, so the same doubles). Returns false, and
+// leaves the model as it was, when the text is laid out otherwise or a record is not
+// plain and in range: the token reader then reads the section, and names any
+// problem at its line. O(n) time, two passes over the section's bytes.
+bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t n, Model& model) {
+  const char* const data = text.data();
+  const std::size_t size = text.size();
+  std::size_t pos = s.position();
+  while (pos < size && (data[pos] == ' ' || data[pos] == '\t' || data[pos] == '\r')) ++pos;
+  if (pos >= size || data[pos] != '\n') return false;
+  ++pos;
+  const long first_line = s.position_line() + 1;
+  // Line starts of every chunk's first record, and the end of the section.
+  constexpr std::size_t kChunk = 1 << 14;
+  std::vector<std::size_t> chunk_start;
+  chunk_start.reserve(n / kChunk + 2);
+  std::size_t at = pos;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i % kChunk == 0) chunk_start.push_back(at);
+    const void* nl = std::memchr(data + at, '\n', size - at);
+    if (!nl) return false;
+    at = static_cast<std::size_t>(static_cast<const char*>(nl) - data) + 1;
+  }
+  chunk_start.push_back(at);
+  const std::size_t end = at;
+
+  model.points.resize(n);
+  model.owner.resize(n);
+  model.source.point_line.resize(n);
+  std::atomic<bool> plain{true};
+  auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_start.size() - 1, 1),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t c = r.begin(); c != r.end() && plain.load(std::memory_order_relaxed); ++c) {
+      const char* q = data + chunk_start[c];
+      const std::size_t first = c * kChunk, last = std::min(n, first + kChunk);
+      for (std::size_t i = first; i < last; ++i) {
+        // The next token: [b, e) up to a blank or the line's end.
+        auto token = [&](const char*& b, const char*& e) {
+          while (blank(*q)) ++q;
+          b = q;
+          while (!blank(*q) && *q != '\n' && *q != '\r') ++q;
+          e = q;
+          return e > b;
+        };
+        const char *b, *e;
+        double xyz[3];
+        for (double& v : xyz) {
+          if (!token(b, e)) return plain.store(false);
+          if (*b == '+' && e - b >= 2 && (b[1] == '.' || (b[1] >= '0' && b[1] <= '9'))) ++b;
+          const auto res = std::from_chars(b, e, v, std::chars_format::general);
+          if (res.ptr != e || res.ec != std::errc() || !std::isfinite(v)) return plain.store(false);
+        }
+        long long o = 0;
+        if (!token(b, e)) return plain.store(false);
+        if (*b == '+' && e - b >= 2 && b[1] >= '0' && b[1] <= '9') ++b;
+        const auto res = std::from_chars(b, e, o, 10);
+        if (res.ptr != e || res.ec != std::errc() || o < -1 || o > INT_MAX) return plain.store(false);
+        while (blank(*q) || *q == '\r') ++q;
+        if (*q != '\n') return plain.store(false);  // a fifth token, a comment, a stray '\r'
+        ++q;
+        model.points[i] = {xyz[0], xyz[1], xyz[2]};
+        model.owner[i] = static_cast<int>(o);
+        model.source.point_line[i] = first_line + static_cast<long>(i);
+      }
+    }
+  });
+  if (!plain.load()) {
+    model.points.clear();
+    model.owner.clear();
+    model.source.point_line.clear();
+    return false;
+  }
+  s.seek(end, first_line + static_cast<long>(n));
+  return true;
+}
+
 }  // namespace
 
 Model read_mpc_string(const std::string& text, const std::string& name) {
@@ -107,11 +194,12 @@ Model read_mpc_string(const std::string& text, const std::string& name) {
   // points N, then N records `x y z o`.
   const std::size_t n_points =
       read_section_header(s, "points", nullptr, 0, std::size_t{UINT32_MAX} - 1);
-  const std::size_t n_reserve = reservable(s, n_points, 4);
+  const bool read_plain = read_points_in_parallel(s, text, n_points, model);
+  const std::size_t n_reserve = read_plain ? 0 : reservable(s, n_points, 4);
   model.points.reserve(n_reserve);
   model.owner.reserve(n_reserve);
   model.source.point_line.reserve(n_reserve);
-  for (std::size_t i = 0; i < n_points; ++i) {
+  for (std::size_t i = 0; i < (read_plain ? 0 : n_points); ++i) {
     s.set_records_read(i);
     check_record_start(s, "points", i, n_points);
     Point3 q;

@@ -44,6 +44,17 @@ class TextScanner {
   /// Leaves the current section (end-of-file messages name the token instead).
   void clear_section() { section_ = nullptr; }
 
+  /// Where the scanner stands: the next unread character and its line. For a
+  /// reader that parses a run of plain lines itself, then continues with seek().
+  std::size_t position() const { return pos_; }
+  long position_line() const { return line_; }
+  /// Continues at character pos, on line `line`, as if it had been scanned to there.
+  void seek(std::size_t pos, long line) {
+    pos_ = pos;
+    line_ = line;
+    skipped_ = false;
+  }
+
   /// The file name given at construction.
   const std::string& file() const { return file_; }
   /// Throws InputError(file, line, problem).

@@ -412,3 +412,57 @@ TEST_CASE("write_mpc round-trips a model", "[io][mpc]") {
   ::unlink(path.c_str());
   ::rmdir(dir.c_str());
 }
+
+// The points section of a written file (one record per line) is parsed in parallel
+// chunks; anything else (here: a comment on the header line, or on one record) is
+// read token by token. Both must give the same model, to the bit, with the same
+// lines; a bad record deep in a long section is reported at its line either way.
+TEST_CASE("read_mpc reads a long points section in parallel exactly as token by token",
+          "[io][mpc]") {
+  const std::size_t n = 50000;  // several chunks of 16384 lines
+  std::string records;
+  std::uint64_t state = 12345;
+  auto next = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0;
+  };
+  char buf[128];
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = (next() - 0.5) * 1e3, y = (next() - 0.5) * 1e-3, z = next() * 1e17;
+    const char* forms[] = {"%.17g %.17g %.17g %d\n", "%+.6e\t%.17g  %.3f %d\r\n", "%.17g %.17g %.17g\t%d \n"};
+    std::snprintf(buf, sizeof buf, forms[i % 3], x, y, z, i % 5 == 0 ? -1 : 0);
+    records += buf;
+  }
+  const std::string tail = "curves 1\n2 0 1\npatches 1\n1 1 1 1\n";
+  const std::string head = "mpc 1\npoints " + std::to_string(n);
+  const Model plain = read_mpc_string(head + "\n" + records + tail, "plain.mpc");
+  const Model tokens = read_mpc_string(head + " # header comment\n" + records + tail, "tokens.mpc");
+  std::string commented = records;
+  commented.insert(commented.find('\n', records.size() / 2), " # a comment on a record");
+  const Model mixed = read_mpc_string(head + "\n" + commented + tail, "mixed.mpc");
+  REQUIRE(plain.points.size() == n);
+  for (const Model* m : {&tokens, &mixed}) {
+    REQUIRE(m->points.size() == n);
+    CHECK(m->owner == plain.owner);
+    CHECK(m->source.point_line == plain.source.point_line);
+    CHECK(std::memcmp(m->points.data(), plain.points.data(), n * sizeof(Point3)) == 0);
+  }
+  CHECK(plain.source.point_line[n - 1] == static_cast<long>(n + 2));
+  REQUIRE(plain.curves.size() == 1);
+  CHECK(plain.source.curve_line[0] == static_cast<long>(n + 4));
+
+  // A NaN on record 30000 (line 30003), and a record with a fifth token.
+  std::string bad = records;
+  std::size_t at = 0;
+  for (int k = 0; k < 30000; ++k) at = bad.find('\n', at) + 1;
+  bad.insert(at, "nan ");
+  try {
+    read_mpc_string(head + "\n" + bad + tail, "bad.mpc");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("bad.mpc: line 30003") != std::string::npos);
+  }
+  std::string five = records;
+  five.insert(five.find('\n', at) , " 7");
+  CHECK_THROWS_AS(read_mpc_string(head + "\n" + five + tail, "five.mpc"), InputError);
+}
