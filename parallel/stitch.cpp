@@ -288,8 +288,18 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
   for (std::size_t v = 0; v < V; ++v)
     if (topo.global[v] >= points.size()) return fail();
+  // A patch much larger than the others is alone on the critical path once they
+  // are done: its per-vertex and per-face passes run in parallel (nested in the
+  // patch's task; serial below kGrain, as most patches are). Each writes only its
+  // own elements, so the result does not depend on the split.
+  auto for_range = [](std::size_t n, const auto& body) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+  };
   topo.normal.resize(F);
-  for (std::size_t f = 0; f < F; ++f) topo.normal[f] = unit_normal(points, topo.global, local[f]);
+  for_range(F, [&](std::size_t b, std::size_t e) {
+    for (std::size_t f = b; f < e; ++f) topo.normal[f] = unit_normal(points, topo.global, local[f]);
+  });
   std::vector<Out> out(S);
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
@@ -306,19 +316,23 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   }
   // Twins: a -> b pairs with the one b -> a; an edge run twice one way is no manifold.
   std::vector<std::uint32_t> twin(S, kNo);
-  for (std::uint32_t a = 0; a < V; ++a) {
-    for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
-      const std::uint32_t b = out[i].to;
-      for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
-        if (out[j].to == b) return fail();
-      for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
-        if (out[j].to == a) {
-          twin[out[i].slot] = out[j].slot;
-          break;
+  std::atomic<bool> bad{false};
+  for_range(V, [&](std::size_t first, std::size_t last) {
+    for (std::size_t a = first; a < last; ++a) {
+      for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
+        const std::uint32_t b = out[i].to;
+        for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
+          if (out[j].to == b) bad.store(true, std::memory_order_relaxed);
+        for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
+          if (out[j].to == a) {
+            twin[out[i].slot] = out[j].slot;
+            break;
+          }
         }
       }
     }
-  }
+  });
+  if (bad.load()) return fail();
   out.clear();
   out.shrink_to_fit();
   // Edges in slot order: the lower slot of a pair is side 0.
@@ -337,22 +351,28 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   // meets every face at v and comes back (closed), or reaches the patch boundary
   // (open: settled by the assembly, which sees every patch). Two closed fans at one
   // vertex are no manifold.
+  enum : char { kClosed, kOpen, kTwoFans };
+  std::vector<char> fan(V, kClosed);
+  for_range(V, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v) {
+      const std::uint32_t s0 = topo.first_slot[v];
+      if (s0 == PatchTopology::kNone) continue;
+      std::uint32_t s = s0, seen = 0;
+      do {
+        ++seen;
+        const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
+        if (twin[in] == kNo) {
+          fan[v] = kOpen;
+          break;
+        }
+        s = twin[in];
+      } while (s != s0 && seen <= topo.degree[v]);
+      if (fan[v] == kClosed && seen != topo.degree[v]) fan[v] = kTwoFans;
+    }
+  });
   for (std::uint32_t v = 0; v < V; ++v) {
-    const std::uint32_t s0 = topo.first_slot[v];
-    if (s0 == PatchTopology::kNone) continue;
-    std::uint32_t s = s0, seen = 0;
-    bool open = false;
-    do {
-      ++seen;
-      const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
-      if (twin[in] == kNo) {
-        open = true;
-        break;
-      }
-      s = twin[in];
-    } while (s != s0 && seen <= topo.degree[v]);
-    if (open) topo.open.push_back(v);
-    else if (seen != topo.degree[v]) return fail();
+    if (fan[v] == kTwoFans) return fail();
+    if (fan[v] == kOpen) topo.open.push_back(v);
   }
   return topo;
 }
