@@ -551,6 +551,7 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
   // boundary half-edge, and turning around it from there meets every face at it.
   std::atomic<bool> bad{false};
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, across.size(), 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::vector<int> around;
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const std::uint32_t v = across[i];
       const VH vh(static_cast<int>(v));
@@ -558,11 +559,18 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
       const HH h0 = mesh.halfedge_handle(vh);
       std::uint32_t seen = 0;
       HH h = h0;
+      around.clear();
       do {
         if (mesh.face_handle(h).is_valid()) ++seen;
+        around.push_back(mesh.to_vertex_handle(h).idx());
         h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
       } while (h != h0 && seen <= degree[v]);
       if (seen != degree[v]) bad.store(true, std::memory_order_relaxed);  // two fans at v
+      // Two edges to one neighbour: an edge of one patch that another patch also
+      // runs (a chord of one along the other's seam).
+      std::sort(around.begin(), around.end());
+      if (std::adjacent_find(around.begin(), around.end()) != around.end())
+        bad.store(true, std::memory_order_relaxed);
     }
   });
   if (bad.load()) return nullptr;

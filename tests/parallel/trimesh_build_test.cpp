@@ -190,6 +190,15 @@ TEST_CASE("bulk construction steps aside for faces that are no manifold", "[stit
   CHECK_FALSE(detail::build_in_bulk(m, result_of({{0, 1, 1}})));
   CHECK_FALSE(detail::build_in_bulk(m, result_of({{0, 1, 2}, {0, 3, 4}})));
   CHECK_THROWS_AS(detail::build_trimesh(m, result_of({{0, 1, 2}, {0, 1, 3}})), MeshError);
+  // Across patches: patch 1 runs 2 -> 0 along patch 0's chord 0-2 (the edge would
+  // be there twice), and patch 1 closes a second fan at vertex 0.
+  m.patches.resize(2);
+  MeshResult chord = result_of({{0, 1, 2}, {0, 2, 3}, {0, 4, 2}});
+  chord.triangle_patch = {0, 0, 1};
+  CHECK_FALSE(detail::build_in_bulk(m, chord));
+  MeshResult second_fan = result_of({{0, 1, 2}, {0, 3, 4}});
+  second_fan.triangle_patch = {0, 1};
+  CHECK_FALSE(detail::build_in_bulk(m, second_fan));
   // An isolated vertex is fine (and stays isolated).
   const auto ok = detail::build_in_bulk(m, result_of({{0, 1, 2}, {0, 2, 3}}));
   REQUIRE(ok);
