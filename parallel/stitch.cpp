@@ -18,6 +18,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <sdmesh/error.h>
 
@@ -451,24 +452,32 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
 
   // Each vertex's first patch (it gives the vertex its half-edge), its faces over
   // all patches, and the vertices to check across patches: those in two or more
-  // patches or whose fan a patch left open. O(sum of patch vertices).
+  // patches or whose fan a patch left open. O(sum of patch vertices), on one thread
+  // while another sizes OpenMesh's arrays.
   std::vector<std::uint32_t> holder(n, kNo), degree(n, 0), across;
   std::vector<char> in_across(n, 0);
-  auto check_across = [&](std::uint32_t g) {
-    if (!in_across[g]) in_across[g] = 1, across.push_back(g);
-  };
-  for (std::uint32_t p = 0; p < P; ++p) {
-    const PatchTopology& t = topology[p];
-    for (std::size_t lv = 0; lv < t.global.size(); ++lv) {
-      const std::uint32_t g = t.global[lv];
-      if (g >= n) return nullptr;
-      if (t.degree[lv] == 0) continue;
-      degree[g] += t.degree[lv];
-      if (holder[g] == kNo) holder[g] = p;
-      else check_across(g);
+  bool in_range = true;
+  auto settle_vertices = [&] {
+    auto check_across = [&](std::uint32_t g) {
+      if (!in_across[g]) in_across[g] = 1, across.push_back(g);
+    };
+    for (std::uint32_t p = 0; p < P && in_range; ++p) {
+      const PatchTopology& t = topology[p];
+      for (std::size_t lv = 0; lv < t.global.size(); ++lv) {
+        const std::uint32_t g = t.global[lv];
+        if (g >= n) {
+          in_range = false;
+          break;
+        }
+        if (t.degree[lv] == 0) continue;
+        degree[g] += t.degree[lv];
+        if (holder[g] == kNo) holder[g] = p;
+        else check_across(g);
+      }
+      for (std::uint32_t lv : t.open)
+        if (in_range) check_across(t.global[lv]);
     }
-    for (std::uint32_t lv : t.open) check_across(t.global[lv]);
-  }
+  };
 
   OpenMesh::FPropHandleT<int> patch_tag;
   OpenMesh::VPropHandleT<bool> curve_point;
@@ -477,7 +486,8 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
   mesh.add_property(curve_point, "curve_point");
   mesh.add_property(patch_tag, "patch_tag");
   mesh.request_face_normals();
-  allocate_on_huge_pages(mesh, n, n_edges, T, patch_tag);
+  tbb::parallel_invoke(settle_vertices, [&] { allocate_on_huge_pages(mesh, n, n_edges, T, patch_tag); });
+  if (!in_range) return nullptr;
   using VH = TriMesh::VertexHandle;
   using HH = TriMesh::HalfedgeHandle;
   using FH = TriMesh::FaceHandle;
