@@ -16,13 +16,15 @@
 //         domain and listing the domain's faces as index triples.
 // Converting points to CGAL's types is outside the timing.
 //
-// Usage: bench_peers [--runs N] [--max-points N] [--json FILE]
+// Usage: bench_peers [--runs N] [--max-points N] [--only TEXT] [--json FILE]
+//   --only TEXT: only the cases whose name contains TEXT (e.g. "plane-holes").
 #include <CGAL/Advancing_front_surface_reconstruction.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -208,6 +210,7 @@ int main(int argc, char** argv) {
   int runs_override = 0;
   double max_points = 1e6;
   std::string json_path = "bench_peers.json";
+  std::vector<std::string> only;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -215,10 +218,12 @@ int main(int argc, char** argv) {
       runs_override = std::atoi(argv[++i]);
     } else if (a == "--max-points" && has_value) {
       max_points = std::atof(argv[++i]);
+    } else if (a == "--only" && has_value) {
+      only.emplace_back(argv[++i]);
     } else if (a == "--json" && has_value) {
       json_path = argv[++i];
     } else {
-      std::cerr << "usage: bench_peers [--runs N] [--max-points N] [--json FILE]\n";
+      std::cerr << "usage: bench_peers [--runs N] [--max-points N] [--only TEXT]... [--json FILE]\n";
       return 2;
     }
   }
@@ -226,6 +231,9 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   const auto add = [&](std::string name, double points, bool plane, int runs, auto make) {
     if (points > max_points) return;
+    if (!only.empty() && std::none_of(only.begin(), only.end(),
+                                      [&](const std::string& t) { return name.find(t) != std::string::npos; }))
+      return;
     cases.push_back(Case{std::move(name), make(), plane, runs_override > 0 ? runs_override : runs});
   };
   for (const auto& [n, runs] : {std::pair{1e4, 7}, std::pair{1e5, 3}, std::pair{1e6, 1}})
