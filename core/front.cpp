@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/huge_pages.h"
+
 namespace sdmesh::detail {
 
 Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
-    : points_(points), map_(n_hint), incident_(points.size(), 0) {
+    : points_(points) {
+  assign_huge(state_, points.size(), PointState{});
+  segments_.reserve(n_hint);
+  next_out_.reserve(n_hint);
+  stamp_.reserve(n_hint);
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   if (!points.empty()) {
     x0 = x1 = points[0].x;
@@ -32,7 +38,7 @@ Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
   ny_ = std::max(1, static_cast<int>(std::ceil(h / cell)));
   inv_cell_ = 1.0 / cell;
   origin_ = {x0, y0};
-  cells_.resize(static_cast<std::size_t>(nx_) * ny_);
+  assign_huge(head_, static_cast<std::size_t>(nx_) * ny_, kNoNode);
 }
 
 template <class F>
@@ -70,6 +76,16 @@ void Front::for_each_cell(const Segment& s, F&& f) const {
 }
 
 void Front::insert(std::uint32_t a, std::uint32_t b, bool delaunay) {
+  // a -> b already there (only where the preconditions fail): the old slot leaves
+  // the chain but stays in the grid and is never freed, as when a map kept slots.
+  {
+    std::uint32_t* link = &state_[a].out;
+    while (*link != kNone && segments_[*link].b != b) link = &next_out_[*link];
+    if (*link != kNone) {
+      *link = next_out_[*link];
+      --size_;
+    }
+  }
   std::uint32_t slot;
   if (!free_.empty()) {
     slot = free_.back();
@@ -78,28 +94,45 @@ void Front::insert(std::uint32_t a, std::uint32_t b, bool delaunay) {
   } else {
     slot = static_cast<std::uint32_t>(segments_.size());
     segments_.push_back({a, b});
+    next_out_.push_back(kNone);
     stamp_.push_back(0);
   }
   const std::uint64_t key = edge_key(a, b);
-  map_.insert(key, slot);
-  ++incident_[a];
-  ++incident_[b];
+  next_out_[slot] = state_[a].out;
+  state_[a].out = slot;
+  ++size_;
+  state_[a].incident += state_[a].incident == 0 ? 2 : 1;
+  state_[b].incident += state_[b].incident == 0 ? 2 : 1;
   (delaunay ? stack_d_ : stack_nd_).push_back(key);
-  for_each_cell(segments_[slot], [&](std::size_t c) { cells_[c].push_back(slot); });
+  for_each_cell(segments_[slot], [&](std::size_t c) {
+    std::uint32_t k = free_node_;
+    if (k != kNoNode) {
+      free_node_ = nodes_[k].next;
+    } else {
+      k = static_cast<std::uint32_t>(nodes_.size());
+      nodes_.push_back({});
+    }
+    nodes_[k] = {slot, head_[c]};
+    head_[c] = k;
+  });
 }
 
 bool Front::erase(std::uint32_t a, std::uint32_t b) {
-  const std::uint64_t key = edge_key(a, b);
-  const std::uint32_t slot = map_.find(key);
-  if (slot == EdgeMap::kNone) return false;
-  map_.erase(key);
-  --incident_[a];
-  --incident_[b];
+  std::uint32_t* link = &state_[a].out;
+  while (*link != kNone && segments_[*link].b != b) link = &next_out_[*link];
+  const std::uint32_t slot = *link;
+  if (slot == kNone) return false;
+  *link = next_out_[slot];
+  --size_;
+  --state_[a].incident;
+  --state_[b].incident;
   for_each_cell(segments_[slot], [&](std::size_t c) {
-    auto& list = cells_[c];
-    auto it = std::find(list.begin(), list.end(), slot);
-    *it = list.back();
-    list.pop_back();
+    std::uint32_t* link = &head_[c];
+    while (nodes_[*link].slot != slot) link = &nodes_[*link].next;
+    const std::uint32_t k = *link;
+    *link = nodes_[k].next;
+    nodes_[k].next = free_node_;
+    free_node_ = k;
   });
   free_.push_back(slot);
   return true;
@@ -110,8 +143,9 @@ bool Front::next(Segment& s) {
     while (!stack->empty()) {
       const std::uint64_t key = stack->back();
       stack->pop_back();
-      if (map_.find(key) != EdgeMap::kNone) {
-        s = {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
+      const Segment candidate{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
+      if (contains(candidate.a, candidate.b)) {
+        s = candidate;
         return true;
       }
     }

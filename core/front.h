@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/edge_map.h"
+#include "core/edge_map.h"  // edge_key
 #include "core/predicates.h"
 
 namespace sdmesh::detail {
@@ -27,25 +27,25 @@ class Front {
   /// Removes a -> b if present; returns whether it was.
   bool erase(std::uint32_t a, std::uint32_t b);
   /// Whether a -> b is on the front.
-  bool contains(std::uint32_t a, std::uint32_t b) const {
-    return map_.find(edge_key(a, b)) != EdgeMap::kNone;
-  }
+  bool contains(std::uint32_t a, std::uint32_t b) const { return find(a, b) != kNone; }
   /// Algorithm 2 (a): the last segment of S_ND, else the last of S_D.
   /// Returns false when the front is empty.
   bool next(Segment& s);
   /// Number of front segments.
-  std::size_t size() const { return map_.size(); }
+  std::size_t size() const { return size_; }
   /// Every segment on the front (for error reports). O(segments ever stored).
   std::vector<Segment> segments() const {
     std::vector<Segment> out;
     for (std::uint32_t slot = 0; slot < segments_.size(); ++slot) {
       const Segment& s = segments_[slot];
-      if (map_.find(edge_key(s.a, s.b)) == slot) out.push_back(s);
+      if (find(s.a, s.b) == slot) out.push_back(s);
     }
     return out;
   }
   /// Number of front segments incident to point v (0 for unused or finished points).
-  std::uint32_t n_incident(std::uint32_t v) const { return incident_[v]; }
+  std::uint32_t n_incident(std::uint32_t v) const { return state_[v].incident > 0 ? state_[v].incident - 1 : 0; }
+  /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
+  bool available(std::uint32_t v) const { return state_[v].incident != 1; }
 
   /// Calls f(Segment) once for every front segment registered in a grid cell that
   /// meets the box [lo, hi] (a superset of the segments meeting the box).
@@ -70,19 +70,43 @@ class Front {
   template <class F>
   void for_each_cell(const Segment& s, F&& f) const;
 
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  // The slot of a -> b, or kNone: a's chain of outgoing segments (one or two long
+  // but where the front touches itself), no hashing, and the memory is a's own.
+  std::uint32_t find(std::uint32_t a, std::uint32_t b) const {
+    std::uint32_t slot = state_[a].out;
+    while (slot != kNone && segments_[slot].b != b) slot = next_out_[slot];
+    return slot;
+  }
+
+  // Per point: the first front segment leaving it, and 0 when it never was on the
+  // front, else 1 + its number of front segments.
+  struct PointState {
+    std::uint32_t out = kNone, incident = 0;
+  };
   const std::vector<Vec2>& points_;
-  EdgeMap map_;                        // segment -> slot in segments_
+  std::vector<PointState> state_;
   std::vector<Segment> segments_;      // slots; free ones listed in free_
+  std::vector<std::uint32_t> next_out_;  // per slot: the next segment leaving its start
   std::vector<std::uint32_t> free_;
   std::vector<std::uint32_t> stamp_;   // per slot, for de-duplicating grid queries
   std::uint32_t query_stamp_ = 0;
+  std::size_t size_ = 0;
   std::vector<std::uint64_t> stack_nd_, stack_d_;  // lazy stacks of keys
-  std::vector<std::uint32_t> incident_;
-  // The grid: cells of size cell_ over [origin_, origin_ + n_ * cell_].
+  // The grid: cells of size cell_ over [origin_, origin_ + n_ * cell_]. A cell's
+  // segments are a singly linked list of nodes (head_: first node or kNoNode),
+  // the nodes of erased segments reused (free_node_): no allocation per cell, and
+  // the few nodes in use stay in cache.
+  struct Node {
+    std::uint32_t slot, next;
+  };
+  static constexpr std::uint32_t kNoNode = ~std::uint32_t{0};
   Vec2 origin_;
   double inv_cell_ = 1;
   int nx_ = 1, ny_ = 1;
-  std::vector<std::vector<std::uint32_t>> cells_;
+  std::vector<std::uint32_t> head_;
+  std::vector<Node> nodes_;
+  std::uint32_t free_node_ = kNoNode;
 };
 
 template <class F>
@@ -95,7 +119,8 @@ void Front::for_each_near(const Vec2& lo, const Vec2& hi, F&& f) {
   }
   for (int cy = cy0; cy <= cy1; ++cy) {
     for (int cx = cx0; cx <= cx1; ++cx) {
-      for (std::uint32_t slot : cells_[static_cast<std::size_t>(cy) * nx_ + cx]) {
+      for (std::uint32_t k = head_[static_cast<std::size_t>(cy) * nx_ + cx]; k != kNoNode; k = nodes_[k].next) {
+        const std::uint32_t slot = nodes_[k].slot;
         if (stamp_[slot] == query_stamp_) continue;
         stamp_[slot] = query_stamp_;
         f(segments_[slot]);

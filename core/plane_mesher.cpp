@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/front.h"
+#include "core/huge_pages.h"
+#include "core/plane_grid.h"
 #include "core/spatial_index.h"
 
 namespace sdmesh::detail {
@@ -26,15 +29,19 @@ constexpr int kMaxRadiusGrowths = 60;
 class PlaneMesher {
  public:
   PlaneMesher(const PlaneProblem& problem, PlaneStats& stats, const std::atomic<bool>* cancel)
-      : pts_(problem.points),
-        index_(pts_),
-        original_(index_.reorder_to_tree(pts_)),
+      : pts_(order_points(problem.points, grid_, original_)),
         front_(pts_, 64 + 4 * static_cast<std::size_t>(std::sqrt(pts_.size()))),
-        ever_on_front_(pts_.size(), 0),
         stats_(stats),
         cancel_(cancel) {
-    // Work in the k-d tree's leaf order (queries then read neighbouring memory);
+    // Work in the grid's cell order, or the k-d tree's leaf order where the points
+    // are too clumped for the grid (queries then read neighbouring memory);
     // original_ maps back, and ties are broken by the original index.
+    if (!grid_.usable()) {
+      index_ = std::make_unique<PointIndex2>(pts_);
+      original_ = index_->reorder_to_tree(pts_);
+    } else {
+      grid_.attach(pts_);
+    }
     std::vector<std::uint32_t> renamed(pts_.size());
     for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
     double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -56,13 +63,34 @@ class PlaneMesher {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = renamed[loop[i]], b = renamed[loop[(i + 1) % loop.size()]];
         front_.insert(a, b, /*delaunay=*/false);  // (4): S_ND^0 = S
-        ever_on_front_[a] = ever_on_front_[b] = 1;
       }
     }
   }
 
+  // The points in the grid's cell order (original: new -> given), or as given when
+  // the grid is not usable (the constructor then orders them by the k-d tree).
+  static std::vector<Vec2> order_points(const std::vector<Vec2>& given, PlaneGrid& grid,
+                                        std::vector<std::uint32_t>& original) {
+    original = grid.build(given);
+    if (!grid.usable()) return given;
+    std::vector<Vec2> pts;
+    assign_huge(pts, given.size(), Vec2{});
+    for (std::size_t i = 0; i < pts.size(); ++i) pts[i] = given[original[i]];
+    return pts;
+  }
+
+  // Definition 3's query: every point closer than radius to c (a superset where
+  // rounding decides; the same set from either source).
+  void radius_query(const Vec2& c, double radius, std::vector<std::uint32_t>& out) const {
+    if (index_)
+      index_->radius_query(c, radius, out);
+    else
+      grid_.radius_query(c, radius, out);
+  }
+
   std::vector<std::array<std::uint32_t, 3>> run() {
     triangles_.reserve(2 * pts_.size());
+    advise_huge_pages(triangles_.data(), triangles_.capacity() * sizeof(triangles_[0]));
     // Bound: every front step makes one triangle or throws (step()), and a
     // triangulation of n points has fewer than 2n triangles: at most 2n + 3 steps.
     const std::size_t max_triangles = 2 * pts_.size() + 2;
@@ -89,7 +117,7 @@ class PlaneMesher {
   }
 
   // A point may be a candidate while it is unused or still on the front (Sigma^i).
-  bool is_available(std::uint32_t v) const { return !ever_on_front_[v] || front_.n_incident(v) > 0; }
+  bool is_available(std::uint32_t v) const { return front_.available(v); }
 
   // Whether the part left of AB of the circle through A, B, P (P strictly left of
   // AB) lies inside D_r, the disk through A and B whose center is v_r to the left
@@ -187,7 +215,7 @@ class PlaneMesher {
                               : Vec2{0.5 * (A.x + B.x) + nx * v_r, 0.5 * (A.y + B.y) + ny * v_r};
       const double radius = complete ? diameter_ : r;
       seen_.clear();
-      index_.radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
+      radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
       // seen_: every available point left of AB (Definition 3); cand_: those not yet refused.
       std::size_t k = 0;
       for (std::uint32_t q : seen_) {
@@ -225,16 +253,15 @@ class PlaneMesher {
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p, bool delaunay) {
     triangles_.push_back({a, b, p});
     front_.erase(a, b);
-    ever_on_front_[p] = 1;
     if (!front_.erase(p, a)) front_.insert(a, p, delaunay);
     if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
   }
 
-  std::vector<Vec2> pts_;  // the patch's points in k-d tree order
-  PointIndex2 index_;
-  std::vector<std::uint32_t> original_;  // tree order -> the problem's index
+  PlaneGrid grid_;                        // the candidate source, unless index_ is set
+  std::unique_ptr<PointIndex2> index_;    // the k-d tree, for points too clumped for the grid
+  std::vector<std::uint32_t> original_;   // our order -> the problem's index
+  std::vector<Vec2> pts_;                 // the patch's points in grid (or tree) order
   Front front_;
-  std::vector<std::uint8_t> ever_on_front_;
   PlaneStats& stats_;
   const std::atomic<bool>* cancel_;
   double diameter_ = 0, tiny_ = 0;

@@ -6,6 +6,8 @@
 
 #include <sdmesh/error.h>
 
+#include "core/plane_grid.h"
+
 namespace sdmesh::detail {
 namespace {
 
@@ -95,8 +97,27 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
   const auto& P = prob.points;
   const std::uint32_t n = static_cast<std::uint32_t>(P.size());
 
-  // Distinct points: sort by coordinates, compare neighbours.
+  // Distinct points. Equal points fall in one grid cell, so comparing the points
+  // of each cell finds every pair in O(n) while the grid is usable; only where that
+  // finds one, or the points are too clumped for the grid, sort by coordinates and
+  // compare neighbours (which names the pair).
+  bool sort_check = true;
   {
+    PlaneGrid grid;
+    const std::vector<std::uint32_t> order = grid.build(P);
+    if (grid.usable()) {
+      sort_check = false;
+      for (std::size_t c = 0; c < grid.n_cells() && !sort_check; ++c) {
+        const std::uint32_t end = grid.cell_begin(c + 1);
+        for (std::uint32_t i = grid.cell_begin(c); i + 1 < end && !sort_check; ++i) {
+          const Vec2& u = P[order[i]];
+          for (std::uint32_t j = i + 1; j < end; ++j)
+            if (u.x == P[order[j]].x && u.y == P[order[j]].y) sort_check = true;
+        }
+      }
+    }
+  }
+  if (sort_check) {
     std::vector<std::uint32_t> order(n);
     for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
