@@ -539,6 +539,7 @@ std::string mesh_report_json(const std::string& input, const std::string& output
         .value("points", r.n_points)
         .value("triangles", r.n_triangles)
         .value("seconds", r.seconds)
+        .value("seconds_stitch", r.seconds_stitch)
         .value("min_angle_deg", r.min_angle_deg)
         .value("delaunay_violations", r.n_delaunay_violations)
         .end_object();

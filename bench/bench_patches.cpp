@@ -1,18 +1,21 @@
 // Patches in parallel (issue 4's targets): mesh() end to end of the meshing stage
 // (all patches, orientation and the stitched OpenMesh mesh) at 1 and 2 threads.
 //  - BM_balanced/T/S: the torus, 8 equal patches, about 10^6 points, T threads,
-//    S = 1 with the stitched OpenMesh mesh, 0 without (Options::stitch): what
-//    stitching costs is the time of /T/1 less that of /T/0, measured in one run
-//    (seconds_stitch alone misses the half-edges each patch's task builds).
+//    S = 1 with the stitched OpenMesh mesh, 0 without (Options::stitch): the
+//    time of /T/1 less that of /T/0 is what stitching costs, as far as this noisy
+//    machine lets two runs compare; stitch_share measures it inside one run.
 //  - BM_dominant: one flat patch holding half (or 80%) of the points, placed LAST
 //    in patch order, beside the 8 torus patches: largest-first scheduling starts
 //    it at once, so 2 threads take max(T_big, T/2).
-// Counters: tri_per_s, stitch_share (stitching's part of the time), peak RSS per
-// million triangles. Quote the medians, and ratios measured in one run.
+// Counters: tri_per_s, stitch_share (stitching's part of the time: the assembly's
+// seconds_stitch plus the patches' own PatchReport::seconds_stitch spread over the
+// threads, all measured inside the run), peak RSS per million triangles. Quote the
+// medians, and ratios measured in one run.
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -63,7 +66,10 @@ void run(benchmark::State& state, const sdmesh::Model& model) {
     const auto t0 = std::chrono::steady_clock::now();
     sdmesh::MeshResult r = sdmesh::mesh(model, options);
     total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    stitch += r.seconds_stitch;
+    // The assembly, plus the patches' own half-edges spread over the threads.
+    double in_patches = 0;
+    for (const auto& p : r.patches) in_patches += p.seconds_stitch;
+    stitch += r.seconds_stitch + in_patches / std::min<double>(options.threads, r.patches.size());
     n_tri = r.triangles.size();
     benchmark::DoNotOptimize(r.mesh.get());
   }

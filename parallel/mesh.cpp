@@ -59,6 +59,15 @@ void store(PatchSlot& slot, const std::vector<std::uint32_t>& global,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
+void prepare_stitch(const Model& model, PatchSlot& slot, const std::vector<std::array<std::uint32_t, 3>>& local,
+                    std::vector<std::uint32_t> global) {
+  const auto t0 = std::chrono::steady_clock::now();
+  slot.topology = detail::patch_topology(local, std::move(global), model.points);
+  slot.report.seconds_stitch =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 // Algorithm 3 on one patch of a surface model.
 void mesh_surface_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -79,7 +88,7 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
                                                " was not reached by the front");
   }
   store(slot, patch.global, local, t0);
-  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global), model.points);
+  if (options.stitch) prepare_stitch(model, slot, local, std::move(patch.global));
 }
 
 void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
@@ -101,7 +110,7 @@ void mesh_patch(const Model& model, std::size_t p, const Options& options, Patch
   if (patch.reversed)  // loops clockwise: the patch normal is -z
     for (auto& t : local) std::swap(t[1], t[2]);
   store(slot, patch.global, local, t0);
-  if (options.stitch) slot.topology = detail::patch_topology(local, std::move(patch.global), model.points);
+  if (options.stitch) prepare_stitch(model, slot, local, std::move(patch.global));
 }
 
 }  // namespace

@@ -45,6 +45,10 @@ struct PatchReport {
   std::size_t n_points = 0;       ///< points of the patch (loop + interior)
   std::size_t n_triangles = 0;
   double seconds = 0;             ///< wall time meshing this patch
+  /// Wall time this patch's task then spent on its part of the OpenMesh mesh (its
+  /// half-edges and face normals; 0 without Options::stitch). Stitching costs this,
+  /// summed over the patches and spread over the threads, plus seconds_stitch.
+  double seconds_stitch = 0;
   double min_angle_deg = 0;       ///< smallest triangle angle, degrees
   std::size_t n_delaunay_violations = 0;  ///< interior edges failing the (exact) Delaunay test
   std::string error;              ///< empty on success
