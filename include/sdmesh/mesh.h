@@ -69,8 +69,12 @@ struct MeshResult {
   /// = triangles[f], properties as sdmesh/trimesh.h says (include it to use the
   /// mesh). Null when not asked for.
   std::shared_ptr<TriMesh> mesh;
-  double seconds_mesh = 0;    ///< wall time of meshing all patches
-  double seconds_stitch = 0;  ///< wall time of orienting and building `mesh`
+  /// Wall time of meshing all patches (each patch's task also builds its own
+  /// half-edges for `mesh`: PatchReport::seconds_stitch, inside this time).
+  double seconds_mesh = 0;
+  /// Wall time after that: orienting across seams, assembling the triangles and
+  /// `mesh` from the patches' half-edges.
+  double seconds_stitch = 0;
 };
 
 /// Meshes every patch of the model (check_model() is called first). Safe to call
