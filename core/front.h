@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/edge_map.h"  // edge_key
+#include "core/grid_cell.h"
 #include "core/predicates.h"
 
 namespace sdmesh::detail {
@@ -54,14 +55,8 @@ class Front {
 
  private:
   // Grid column / row of a coordinate, clamped to the grid.
-  int column(double x) const {
-    const double t = (x - origin_.x) * inv_cell_;
-    return t < 0 ? 0 : (t < nx_ ? static_cast<int>(t) : nx_ - 1);
-  }
-  int row(double y) const {
-    const double t = (y - origin_.y) * inv_cell_;
-    return t < 0 ? 0 : (t < ny_ ? static_cast<int>(t) : ny_ - 1);
-  }
+  int column(double x) const { return clamped_cell((x - origin_.x) * inv_cell_, nx_); }
+  int row(double y) const { return clamped_cell((y - origin_.y) * inv_cell_, ny_); }
   void cell_range(double x0, double y0, double x1, double y1, int& cx0, int& cy0, int& cx1,
                   int& cy1) const {
     cx0 = column(x0), cx1 = column(x1), cy0 = row(y0), cy1 = row(y1);

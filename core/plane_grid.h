@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/grid_cell.h"
 #include "core/huge_pages.h"
 #include "core/predicates.h"
 
@@ -128,14 +129,8 @@ class PlaneGrid {
 
  private:
   static constexpr double kMaxSide = 1 << 16;
-  int column(double x) const {
-    const double t = (x - origin_.x) * inv_cell_;
-    return t < 0 ? 0 : (t < nx_ ? static_cast<int>(t) : nx_ - 1);
-  }
-  int row(double y) const {
-    const double t = (y - origin_.y) * inv_cell_;
-    return t < 0 ? 0 : (t < ny_ ? static_cast<int>(t) : ny_ - 1);
-  }
+  int column(double x) const { return clamped_cell((x - origin_.x) * inv_cell_, nx_); }
+  int row(double y) const { return clamped_cell((y - origin_.y) * inv_cell_, ny_); }
 
   Vec2 origin_;
   double cell_ = 1, inv_cell_ = 0;
