@@ -2,9 +2,7 @@
 // The combinatorial rules (loops chain and close, curve use) are check_model's.
 #include <algorithm>
 #include <atomic>
-#include <charconv>
 #include <climits>
-#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <string>
@@ -95,7 +93,7 @@ std::size_t read_inner_count(TextScanner& s, const char* what, const char* noun,
 // The points section as writers lay it out: the header's line ends after the count,
 // then n lines of exactly `x y z o` (blanks between, no comment, no blank line).
 // Those lines are parsed in parallel, chunk by chunk, each number the way the token
-// reader parses it (the same from_chars, so the same doubles). Returns false, and
+// reader parses it (TextScanner::parse_double, so the same doubles). Returns false, and
 // leaves the model as it was, when the text is laid out otherwise or a record is not
 // plain and in range: the token reader then reads the section, and names any
 // problem at its line. O(n) time, two passes over the section's bytes.
@@ -140,19 +138,17 @@ bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t 
           e = q;
           return e > b;
         };
+        using Error = TextScanner::NumberError;
         const char *b, *e;
+        auto text_of = [&] { return std::string_view(b, static_cast<std::size_t>(e - b)); };
         double xyz[3];
-        for (double& v : xyz) {
-          if (!token(b, e)) return plain.store(false);
-          if (*b == '+' && e - b >= 2 && (b[1] == '.' || (b[1] >= '0' && b[1] <= '9'))) ++b;
-          const auto res = std::from_chars(b, e, v, std::chars_format::general);
-          if (res.ptr != e || res.ec != std::errc() || !std::isfinite(v)) return plain.store(false);
-        }
+        for (double& v : xyz)
+          if (!token(b, e) || TextScanner::parse_double(text_of(), v) != Error::kNone)
+            return plain.store(false);
         long long o = 0;
-        if (!token(b, e)) return plain.store(false);
-        if (*b == '+' && e - b >= 2 && b[1] >= '0' && b[1] <= '9') ++b;
-        const auto res = std::from_chars(b, e, o, 10);
-        if (res.ptr != e || res.ec != std::errc() || o < -1 || o > INT_MAX) return plain.store(false);
+        if (!token(b, e) || TextScanner::parse_integer(text_of(), o) != Error::kNone || o < -1 ||
+            o > INT_MAX)
+          return plain.store(false);
         while (blank(*q) || *q == '\r') ++q;
         if (*q != '\n') return plain.store(false);  // a fifth token, a comment, a stray '\r'
         ++q;

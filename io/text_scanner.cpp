@@ -90,33 +90,47 @@ std::string_view TextScanner::next(const char* what) {
   return text_.substr(start, pos_ - start);
 }
 
-double TextScanner::read_double(const char* what) {
-  const std::string_view token = next(what);
+TextScanner::NumberError TextScanner::parse_double(std::string_view token, double& value) {
   const char* e = token.data() + token.size();
   const char* b = skip_plus(token.data(), e);
-  double value = 0;
+  value = 0;
   const auto r = std::from_chars(b, e, value, std::chars_format::general);
-  if (r.ptr != e || r.ec == std::errc::invalid_argument) {
-    fail("expected " + std::string(what) + ", found " + quote(token));
+  if (r.ptr != e || r.ec == std::errc::invalid_argument) return NumberError::kInvalid;
+  if (r.ec == std::errc::result_out_of_range) return NumberError::kOutOfRange;
+  if (!std::isfinite(value)) return NumberError::kNotFinite;
+  return NumberError::kNone;
+}
+
+TextScanner::NumberError TextScanner::parse_integer(std::string_view token, long long& value) {
+  const char* e = token.data() + token.size();
+  const char* b = skip_plus(token.data(), e);
+  value = 0;
+  const auto r = std::from_chars(b, e, value, 10);
+  if (r.ptr != e || r.ec == std::errc::invalid_argument) return NumberError::kInvalid;
+  if (r.ec == std::errc::result_out_of_range) return NumberError::kOutOfRange;
+  return NumberError::kNone;
+}
+
+double TextScanner::read_double(const char* what) {
+  const std::string_view token = next(what);
+  double value = 0;
+  switch (parse_double(token, value)) {
+    case NumberError::kNone: break;
+    case NumberError::kInvalid: fail("expected " + std::string(what) + ", found " + quote(token));
+    case NumberError::kOutOfRange: fail(noun_of(what) + " is out of range: " + quote(token));
+    case NumberError::kNotFinite: fail(noun_of(what) + " is not finite: " + quote(token));
   }
-  if (r.ec == std::errc::result_out_of_range) {
-    fail(noun_of(what) + " is out of range: " + quote(token));
-  }
-  if (!std::isfinite(value)) fail(noun_of(what) + " is not finite: " + quote(token));
   return value;
 }
 
 long long TextScanner::read_integer(const char* what) {
   const std::string_view token = next(what);
-  const char* e = token.data() + token.size();
-  const char* b = skip_plus(token.data(), e);
   long long value = 0;
-  const auto r = std::from_chars(b, e, value, 10);
-  if (r.ptr != e || r.ec == std::errc::invalid_argument) {
-    fail("expected " + std::string(what) + ", found " + quote(token));
-  }
-  if (r.ec == std::errc::result_out_of_range) {
-    fail(noun_of(what) + " is out of range: " + quote(token));
+  switch (parse_integer(token, value)) {
+    case NumberError::kNone: break;
+    case NumberError::kInvalid: fail("expected " + std::string(what) + ", found " + quote(token));
+    case NumberError::kOutOfRange:
+    case NumberError::kNotFinite: fail(noun_of(what) + " is out of range: " + quote(token));
   }
   return value;
 }

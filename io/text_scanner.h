@@ -26,6 +26,13 @@ class TextScanner {
   /// The line of the token consumed last (1 before any).
   long line() const { return token_line_; }
 
+  /// Why a token is not a number of the kind asked for (kNone: it is one).
+  enum class NumberError { kNone, kInvalid, kOutOfRange, kNotFinite };
+  /// Parses the whole token as read_double / read_integer do (one leading '+'
+  /// allowed), for readers that split lines themselves.
+  static NumberError parse_double(std::string_view token, double& value);
+  static NumberError parse_integer(std::string_view token, long long& value);
+
   /// Parses the next token as a finite double (rejects "1.5x", "nan", "inf", 1e999).
   double read_double(const char* what);
   /// Parses the next token as a decimal integer with an optional sign (rejects "1.5", overflow).
