@@ -399,7 +399,8 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
     return t.face_ids.empty() ? t.face_offset + static_cast<std::uint32_t>(lf) : t.face_ids[lf];
   };
   // The final corner of slot s = 3 lf + k: a flipped face (t0 t2 t1) runs slot k as
-  // its corner 2 - k, backwards.
+  // its corner 2 - k, backwards. The map is its own inverse: corner c is slot
+  // corner_of(c).
   auto corner_of = [](std::uint32_t s, bool flipped) {
     return flipped ? 2 - s % 3 : s % 3;
   };
@@ -528,7 +529,7 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
         const auto& tri = result.triangles[f];
         std::uint32_t h[3];
         for (std::uint32_t c = 0; c < 3; ++c)
-          h[c] = halfedge(p, static_cast<std::uint32_t>(3 * lf) + (flipped ? 2 - c : c));
+          h[c] = halfedge(p, static_cast<std::uint32_t>(3 * lf) + corner_of(c, flipped));
         mesh.set_halfedge_handle(fh, H(h[0]));
         for (std::uint32_t c = 0; c < 3; ++c) {
           mesh.set_vertex_handle(H(h[c]), VH(static_cast<int>(tri[(c + 1) % 3])));
