@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/edge_map.h"
+#include "core/front_recovery.h"
 #include "core/huge_pages.h"
 #include "core/point_grid.h"
 #include "core/spatial_index.h"
@@ -17,7 +18,13 @@ namespace {
 constexpr double kQueryInflation = 1e-6;  // as in the plane mesher
 constexpr double kInitialRadius = 0.8;    // R at the first try, in units of |AB|
 constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before deferring
-constexpr double kMaxReach = 64.0;        // ... and, after passes without progress, this many
+// After passes without progress the reach grows 4x a pass; from this many |AB| on, a
+// stalled front is first filled by the recovery (core/front_recovery.h), and only
+// where that fails does R go on growing, up to the patch's size (the paper's rule).
+constexpr double kRecoveryReach = 64.0;
+// cos 150 degrees: neighbours whose normals are further apart fold (as validate()
+// counts folds).
+constexpr double kFoldCos = -0.8660254037844386;
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
@@ -92,6 +99,7 @@ class SurfaceMesher {
       for (auto& v : loop) v = renamed_[v];
     for (const auto& loop : loops)
       for (std::uint32_t v : loop) on_loop_[v] = 1;
+    loops_ = loops;
     has_interior_ = std::find(on_loop_.begin(), on_loop_.end(), 0) != on_loop_.end();
     for (const auto& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -107,6 +115,33 @@ class SurfaceMesher {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
+  }
+
+  // The whole patch in the projection onto its best-fit plane (Algorithm 2 there,
+  // every point used, the loops kept), then the repair pass: for a patch on which
+  // the front failed (docs/algorithm3.md, Recovery). Empty why on success.
+  std::vector<std::array<std::uint32_t, 3>> run_projected(std::string& why) {
+    StalledFront whole;
+    for (const auto& loop : loops_)
+      for (std::size_t i = 0; i < loop.size(); ++i) whole.segments.push_back({loop[i], loop[(i + 1) % loop.size()]});
+    whole.normals.assign(whole.segments.size(), Vec3{});
+    for (std::uint32_t v = 0; v < pts_.size(); ++v)
+      if (!on_loop_[v]) whole.unreached.push_back(v);
+    FrontFill fill = fill_stalled_front(pts_, whole, /*whole_patch=*/true);
+    if (!fill.failure.empty()) {
+      why = fill.failure;
+      return {};
+    }
+    stats_.n_recovered_regions += fill.n_regions;
+    stats_.n_recovered_points += fill.n_points;
+    triangles_ = std::move(fill.triangles);
+    for (const auto& t : triangles_)
+      for (int k = 0; k < 3; ++k)
+        suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
+    stats_.n_flips = repair_by_flips();
+    for (auto& t : triangles_)
+      for (auto& v : t) v = original_[v];
+    return std::move(triangles_);
   }
 
   std::vector<std::array<std::uint32_t, 3>> run() {
@@ -125,10 +160,12 @@ class SurfaceMesher {
         if ((stats_.n_steps & 255) == 255 && cancel_ && cancel_->load(std::memory_order_relaxed))
           throw CancelledError();
         if (++stats_.n_steps > max_steps) {
+          std::string why;
+          if (recover(why)) break;
           const FrontSegment& s = segments_[find_segment(key)];
           throw FrontError(original_[s.a], original_[s.b],
                            "work bound reached (" + std::to_string(max_steps) +
-                               " front steps): the points do not look like a surface here",
+                               " front steps): the points do not look like a surface here; recovery: " + why,
                            front_left());
         }
         const std::uint32_t slot = find_segment(key);
@@ -150,12 +187,20 @@ class SurfaceMesher {
       // A pass without a new triangle widens the reach; past the whole patch, the
       // front cannot close.
       if (triangles_.size() == made_at_last_pass) {
-        if (reach >= kMaxReach || reach * min_deferred_length() > 4 * diameter_) {
-          const FrontSegment& s = segments_[find_segment(deferred_.front())];
-          throw FrontError(original_[s.a], original_[s.b],
-                           "no point forms an acceptable triangle with this segment", front_left());
+        const bool can_grow = reach * min_deferred_length() <= 4 * diameter_;
+        if (reach >= kRecoveryReach || !can_grow) {
+          std::string why;
+          if (recover(why)) break;
+          if (!can_grow) {
+            const FrontSegment& s = segments_[find_segment(deferred_.front())];
+            throw FrontError(original_[s.a], original_[s.b],
+                             "no point forms an acceptable triangle with this segment, and the "
+                             "recovery could not fill what is left: " + why,
+                             front_left());
+          }
         }
-        reach = std::min(kMaxReach, reach * 4);
+        reach *= 4;
+        ++stats_.n_reach_growths;
       }
       made_at_last_pass = triangles_.size();
       stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
@@ -168,6 +213,38 @@ class SurfaceMesher {
   }
 
  private:
+  // What we add where the front stalls (docs/algorithm3.md, Recovery): what is left
+  // of the front and the points it never reached are filled region by region by
+  // Algorithm 2 in a best-fit plane (core/front_recovery.h). All or nothing: on
+  // success the front is done (its triangles join the mesh, their edges go to the
+  // repair pass), else why says why and nothing changed.
+  bool recover(std::string& why) {
+    StalledFront front;
+    for (std::uint32_t v = 0; v < pts_.size(); ++v) {
+      if (!ever_on_front_[v]) front.unreached.push_back(v);
+      for (std::uint32_t slot = first_[v]; slot != kNone; slot = link(slot, v)) {
+        const FrontSegment& s = segments_[slot];
+        if (s.a == v) {
+          front.segments.push_back({s.a, s.b});
+          front.normals.push_back(s.normal);
+        }
+      }
+    }
+    FrontFill fill = fill_stalled_front(pts_, front);
+    if (!fill.failure.empty()) {
+      why = fill.failure;
+      return false;
+    }
+    stats_.n_recovered_regions += fill.n_regions;
+    stats_.n_recovered_points += fill.n_points;
+    for (const auto& t : fill.triangles) {
+      triangles_.push_back(t);
+      for (int k = 0; k < 3; ++k)
+        suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
+    }
+    return true;
+  }
+
   // What we add after the front closes: where the balls of Theorem 6 (centred in
   // the plane of the triangle behind) and those of Definition 4 d) (centred in each
   // triangle's own plane) disagree, which happens where the cloud is not smooth,
@@ -274,30 +351,61 @@ class SurfaceMesher {
   // nearest interior point, so that Q lies left of AB. Near a reflex part of a loop
   // the nearest interior point can lie right of the line AB, so the normals of one
   // loop are then made to agree along the loop (consecutive ones point the same
-  // way), and the loop as a whole keeps the sign most of its segments chose.
+  // way), and the loop as a whole keeps the sign most of its segments chose. Only
+  // "sure" normals take part (Q's foot on AB, Q within a few |AB|); a segment
+  // without such a Q (a reflex corner, noise: Q far off, n1 pointing anywhere,
+  // which would turn the rest of the chain) takes the mean of the nearest sure
+  // normals before and after it along the loop.
   std::vector<Vec3> loop_normals(const std::vector<std::uint32_t>& loop) {
     const std::size_t n = loop.size();
     std::vector<Vec3> normal(n);
     Vec3 newell;
     for (std::size_t i = 0; i < n; ++i) newell = newell + cross(pts_[loop[i]], pts_[loop[(i + 1) % n]]);
     std::vector<double> weight(n);
+    std::vector<char> sure(n, 0);
     for (std::size_t i = 0; i < n; ++i)
-      normal[i] = boundary_normal(loop[i], loop[(i + 1) % n], newell, weight[i]);
-    std::vector<int> sign(n, 1);
-    for (std::size_t i = 1; i < n; ++i)
-      sign[i] = dot(normal[i], normal[i - 1]) * sign[i - 1] >= 0 ? 1 : -1;
+      normal[i] = boundary_normal(loop[i], loop[(i + 1) % n], newell, weight[i], sure[i]);
+    std::vector<std::size_t> chain;
+    for (std::size_t i = 0; i < n; ++i)
+      if (sure[i]) chain.push_back(i);
+    const bool all = chain.empty();
+    if (all) {
+      chain.resize(n);
+      for (std::size_t i = 0; i < n; ++i) chain[i] = i;
+    }
+    const std::size_t k = chain.size();
+    std::vector<int> sign(k, 1);
+    for (std::size_t j = 1; j < k; ++j)
+      sign[j] = dot(normal[chain[j]], normal[chain[j - 1]]) * sign[j - 1] >= 0 ? 1 : -1;
     // Each segment votes for its own sign, the closer its point Q the stronger.
     double votes = 0;
-    for (std::size_t i = 0; i < n; ++i) votes += sign[i] * weight[i];
+    for (std::size_t j = 0; j < k; ++j) votes += sign[j] * weight[chain[j]];
     const int flip = votes >= 0 ? 1 : -1;
-    for (std::size_t i = 0; i < n; ++i) normal[i] = static_cast<double>(sign[i] * flip) * normal[i];
+    for (std::size_t j = 0; j < k; ++j) normal[chain[j]] = static_cast<double>(sign[j] * flip) * normal[chain[j]];
+    if (all) return normal;
+    // The others: the mean of the sure normals before and after (cyclic).
+    std::vector<std::size_t> before(n), after(n);
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t from = chain[j], to = chain[(j + 1) % k];
+      for (std::size_t i = (from + 1) % n;; i = (i + 1) % n) {
+        before[i] = from;
+        after[i] = to;
+        if (i == to) break;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (sure[i]) continue;
+      const Vec3 mean = normalized(normal[before[i]] + normal[after[i]]);
+      normal[i] = norm(mean) > 0 ? mean : normal[before[i]];
+    }
     return normal;
   }
 
   // n1 = AB x AQ for the nearest interior point Q; a patch without interior points
   // uses the loop's own turn (Newell's normal), which is right for an outer loop.
-  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell, double& weight) {
+  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell, double& weight, char& sure) {
     weight = 1;
+    sure = 0;
     const Vec3 &A = pts_[a], &B = pts_[b];
     const Vec3 u = B - A;
     std::vector<std::uint32_t> near;
@@ -310,17 +418,22 @@ class SurfaceMesher {
         const bool last = k >= 1024 || near.size() >= pts_.size();
         double best = std::numeric_limits<double>::infinity();
         Vec3 best_n;
+        bool best_on = false;
         for (std::uint32_t q : near) {
           if (q == a || q == b || on_loop_[q]) continue;
           const Vec3 d = pts_[q] - A;
           const double t = dot(d, u) / dot(u, u);
-          if (!last && !(t > 0 && t < 1)) continue;
+          const bool on = t > 0 && t < 1;
+          if (!last && !on) continue;
           const Vec3 n = cross(u, d);
           const double dist = norm(d - std::clamp(t, 0.0, 1.0) * u);
-          if (norm(n) > 1e-9 * dot(u, u) && dist < best) best = dist, best_n = n;
+          if (norm(n) > 1e-9 * dot(u, u) && dist < best) best = dist, best_n = n, best_on = on;
         }
         if (best < std::numeric_limits<double>::infinity()) {
           weight = 1 / best;
+          // Sure: the foot on AB, and Q no further from AB than a few |AB| (farther,
+          // it may lie across a narrow part of the patch).
+          sure = best_on && best < 4 * norm(u);
           return normalized(best_n);
         }
         if (last) break;
@@ -412,12 +525,22 @@ class SurfaceMesher {
 
   // Calls f(cell key) for every grid cube that the box of segment pq (or of the
   // box lo..hi) meets; the same cubes on insert and erase.
+  std::uint64_t cell_index(double v, double o) const {
+    const double t = (v - o) / grid_cell_;
+    return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
+  }
+
+  // How many cubes for_each_cell(lo, hi) visits (as a double: it may not fit).
+  double n_cells(const Vec3& lo, const Vec3& hi) const {
+    auto span = [&](double l, double h, double o) {
+      return static_cast<double>(cell_index(std::max(l, h), o) - cell_index(std::min(l, h), o) + 1);
+    };
+    return span(lo.x, hi.x, grid_origin_.x) * span(lo.y, hi.y, grid_origin_.y) * span(lo.z, hi.z, grid_origin_.z);
+  }
+
   template <class F>
   void for_each_cell(const Vec3& lo, const Vec3& hi, F&& f) const {
-    auto index = [&](double v, double o) {
-      const double t = (v - o) / grid_cell_;
-      return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
-    };
+    auto index = [&](double v, double o) { return cell_index(v, o); };
     const std::uint64_t x0 = index(std::min(lo.x, hi.x), grid_origin_.x), x1 = index(std::max(lo.x, hi.x), grid_origin_.x);
     const std::uint64_t y0 = index(std::min(lo.y, hi.y), grid_origin_.y), y1 = index(std::max(lo.y, hi.y), grid_origin_.y);
     const std::uint64_t z0 = index(std::min(lo.z, hi.z), grid_origin_.z), z1 = index(std::max(lo.z, hi.z), grid_origin_.z);
@@ -578,8 +701,13 @@ class SurfaceMesher {
     if (!(n_len > 0) || dot(n, behind_normal) <= 0) return false;
     // Edges: P->A closes a front segment P->A or is new (never used, not on the front
     // the other way); likewise B->P.
-    if (!front_contains(p, a) && (front_contains(a, p) || is_closed(a, p))) return false;
-    if (!front_contains(b, p) && (front_contains(p, b) || is_closed(b, p))) return false;
+    const std::uint32_t pa = find_segment(p, a), bp = find_segment(b, p);
+    if (pa == kNone && (front_contains(a, p) || is_closed(a, p))) return false;
+    if (bp == kNone && (front_contains(p, b) || is_closed(b, p))) return false;
+    // Nor a fold (the certificate's: normals over 150 degrees apart) across an edge
+    // it closes: the triangle behind P->A (or B->P) and the new one.
+    if (pa != kNone && dot(normalized(n), normalized(segments_[pa].normal)) < kFoldCos) return false;
+    if (bp != kNone && dot(normalized(n), normalized(segments_[bp].normal)) < kFoldCos) return false;
 
     const Vec3 nz = (1.0 / n_len) * n;
     const Vec3 ex = normalized(B - A);
@@ -612,20 +740,28 @@ class SurfaceMesher {
       query_stamp_ = 1;
     }
     bool crossing = false;
+    auto test = [&](std::uint32_t slot) {
+      if (stamp_[slot] == query_stamp_) return;
+      stamp_[slot] = query_stamp_;
+      const FrontSegment& e = segments_[slot];
+      if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return;
+      const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
+      if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) crossing = true;
+    };
+    // A triangle whose box meets more cubes than there are segment slots (a big
+    // ball, late in a stalled patch) tests every segment on the front instead.
+    if (n_cells(lo, hi) > 4 * segments_.size() + 64) {
+      for (std::uint32_t slot = 0; slot < segments_.size() && !crossing; ++slot)
+        if (find_segment(segments_[slot].a, segments_[slot].b) == slot) test(slot);
+      return !crossing;
+    }
     for_each_cell(lo, hi, [&](std::uint64_t cell) {
       if (crossing) return;
       const std::uint32_t id = cell_ids_.find(cell);
       if (id == EdgeMap::kNone) return;
       for (std::uint32_t slot : cells_[id]) {
-        if (stamp_[slot] == query_stamp_) continue;
-        stamp_[slot] = query_stamp_;
-        const FrontSegment& e = segments_[slot];
-        if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) continue;
-        const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
-        if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) {
-          crossing = true;
-          return;
-        }
+        test(slot);
+        if (crossing) return;
       }
     });
     return !crossing;
@@ -687,6 +823,7 @@ class SurfaceMesher {
   std::vector<std::uint32_t> original_;  // our order -> the problem's index
   std::vector<std::uint32_t> renamed_;   // the problem's index -> ours
   std::vector<std::uint8_t> on_loop_, ever_on_front_;
+  std::vector<std::vector<std::uint32_t>> loops_;  // the patch's loops, in our order
   std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap constraints_;                    // loop segments (never flipped)
   std::unique_ptr<std::uint32_t[]> closed_nbr_;  // per point, kInline ends of its closed edges
@@ -722,12 +859,158 @@ class SurfaceMesher {
 
 }  // namespace
 
+namespace {
+
+// Whether the patch's triangles are what a closed front must give: every point a
+// vertex, each directed edge once, each edge run both ways or a loop segment run its
+// loop's way, every loop segment used, and one fan of triangles around each point.
+// O(T). An empty string when so, else what is wrong.
+std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  const std::size_t n = problem.points.size();
+  EdgeMap directed(3 * tris.size() + 16), loop(16);
+  std::size_t n_loop = 0;
+  for (const auto& l : problem.loops) n_loop += l.size();
+  loop = EdgeMap(2 * n_loop + 16);
+  for (const auto& l : problem.loops)
+    for (std::size_t i = 0; i < l.size(); ++i) loop.insert(edge_key(l[i], l[(i + 1) % l.size()]), 1);
+  std::vector<std::uint32_t> n_at(n + 1, 0);
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t key = edge_key(tris[t][k], tris[t][(k + 1) % 3]);
+      if (directed.find(key) != EdgeMap::kNone) return "an edge used twice the same way";
+      directed.insert(key, 3 * t + k);
+      ++n_at[tris[t][k]];
+    }
+  }
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (n_at[v] == 0) return "point " + std::to_string(v) + " was not reached by the front";
+  for (const auto& l : problem.loops)
+    for (std::size_t i = 0; i < l.size(); ++i)
+      if (directed.find(edge_key(l[i], l[(i + 1) % l.size()])) == EdgeMap::kNone) return "a loop segment left open";
+  for (const auto& t : tris)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = t[k], b = t[(k + 1) % 3];
+      if (directed.find(edge_key(b, a)) == EdgeMap::kNone && loop.find(edge_key(a, b)) == EdgeMap::kNone)
+        return "an open edge inside the patch";
+    }
+  // One fan per point: walk around each point from one of its triangles, across
+  // the edges run both ways, both ways round; the walk must meet all of them.
+  std::vector<std::uint32_t> start(n + 1, 0);
+  for (std::uint32_t v = 0; v < n; ++v) start[v + 1] = start[v] + n_at[v];
+  std::vector<std::uint32_t> corner(start[n]), fill(start.begin(), start.end() - 1);
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (std::uint32_t k = 0; k < 3; ++k) corner[fill[tris[t][k]]++] = 3 * t + k;
+  for (std::uint32_t v = 0; v < n; ++v) {
+    const std::uint32_t first = corner[start[v]];
+    std::uint32_t seen = 1;
+    // Forward: across the edge v -> c of triangle (v, b, c) into the triangle with c -> v.
+    for (std::uint32_t h = first;;) {
+      const auto& t = tris[h / 3];
+      const std::uint32_t c = t[(h % 3 + 2) % 3];
+      const std::uint32_t across = directed.find(edge_key(v, c));
+      if (across == EdgeMap::kNone) break;  // c -> v is a loop segment: the fan's end
+      h = across;  // corner of v in that triangle (v -> c starts at v)
+      if (h == first) break;
+      ++seen;
+    }
+    if (seen != n_at[v]) {
+      // An open fan: also walk backwards from the first triangle.
+      for (std::uint32_t h = first;;) {
+        const auto& t = tris[h / 3];
+        const std::uint32_t b = t[(h % 3 + 1) % 3];
+        const std::uint32_t across = directed.find(edge_key(b, v));
+        if (across == EdgeMap::kNone) break;
+        h = 3 * (across / 3) + (across % 3 + 1) % 3;  // b -> v ends at v: v's corner is next
+        if (h == first) break;
+        ++seen;
+      }
+    }
+    if (seen != n_at[v]) return "point " + std::to_string(v) + " has more than one fan of triangles";
+  }
+  return {};
+}
+
+// The interior edges (not loop segments) whose two triangles break Definition 4 d)
+// (each one's sphere, centred in its plane, holds the other's far corner). O(T).
+std::size_t count_d_violations(const SurfaceProblem& problem,
+                               const std::vector<std::array<std::uint32_t, 3>>& tris) {
+  EdgeMap directed(3 * tris.size() + 16);
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (std::uint32_t k = 0; k < 3; ++k) directed.insert(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k);
+  std::size_t n_loop = 0;
+  for (const auto& l : problem.loops) n_loop += l.size();
+  EdgeMap loop(2 * n_loop + 16);
+  for (const auto& l : problem.loops)
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
+      loop.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+    }
+  const auto& P = problem.points;
+  auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+    Vec3 centre;
+    double r2;
+    return plane_circumsphere(P[a], P[b], P[c], centre, r2) && strictly_inside_sphere(P[a], centre, r2, P[q]);
+  };
+  std::size_t bad = 0;
+  for (std::uint32_t t = 0; t < tris.size(); ++t)
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t u = tris[t][k], v = tris[t][(k + 1) % 3], c = tris[t][(k + 2) % 3];
+      if (u > v || loop.find(edge_key(u, v)) != EdgeMap::kNone) continue;  // each edge once
+      const std::uint32_t h = directed.find(edge_key(v, u));
+      if (h == EdgeMap::kNone) continue;
+      const std::uint32_t d = tris[h / 3][(h % 3 + 2) % 3];
+      if (holds(u, v, c, d) && holds(v, u, d, c)) ++bad;
+    }
+  return bad;
+}
+
+}  // namespace
+
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats,
                                                        const std::atomic<bool>* cancel) {
   SurfaceStats local;
-  SurfaceMesher mesher(problem, stats ? *stats : local, cancel);
-  return mesher.run();
+  SurfaceStats& out = stats ? *stats : local;
+  std::string failure;
+  FrontError first(0, 0, "");
+  try {
+    SurfaceMesher mesher(problem, out, cancel);
+    std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run();
+    // A front that closed over a point it never reached, or closed into more than
+    // one fan at a point, failed like a stalled one.
+    std::string wrong = unsound(problem, triangles);
+    // Where the recovery filled a region, its triangles must also pass Definition 4
+    // d) after the repair pass (a cloud far from any surface may not).
+    if (wrong.empty() && out.n_recovered_regions > 0) {
+      const std::size_t bad = count_d_violations(problem, triangles);
+      if (bad > 0) wrong = "breaks Definition 4 d) at " + std::to_string(bad) + " edges after the recovery";
+    }
+    if (wrong.empty()) return triangles;
+    const std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
+    first = FrontError(v, problem.loops.empty() ? v : problem.loops[0][1], "the closed front " + wrong);
+  } catch (const FrontError& e) {
+    first = e;
+  }
+  // The front failed: the whole patch by projection, where it lies flat enough.
+  SurfaceStats again;
+  again.n_steps = out.n_steps;
+  SurfaceMesher mesher(problem, again, cancel);
+  std::string why;
+  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why);
+  if (why.empty()) {
+    why = unsound(problem, triangles);
+    const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
+    if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
+  }
+  if (!why.empty())
+    throw FrontError(first.a, first.b,
+                     std::string(first.what()) + "; nor does the patch project one-to-one onto a plane (" +
+                         why + ")",
+                     first.front);
+  again.n_deferred += out.n_deferred;
+  again.n_reach_growths += out.n_reach_growths;
+  out = again;
+  return triangles;
 }
 
 }  // namespace sdmesh::detail

@@ -26,6 +26,9 @@ struct SurfaceStats {
   std::size_t n_radius_growths = 0;  ///< times R was doubled
   std::size_t n_deferred = 0;        ///< segments put aside to retry later
   std::size_t n_flips = 0;           ///< edges flipped to repair Definition 4 d)
+  std::size_t n_reach_growths = 0;   ///< passes over the deferred segments that widened the reach
+  std::size_t n_recovered_regions = 0;  ///< regions of a stalled front filled by the recovery
+  std::size_t n_recovered_points = 0;   ///< points of those regions
 };
 
 /// Meshes the patch; returns triangles in local indices, counter-clockwise seen from

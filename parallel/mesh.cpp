@@ -73,8 +73,9 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
   const auto t0 = std::chrono::steady_clock::now();
   detail::SurfacePatch patch = detail::make_surface_patch(model, p);
   std::vector<std::array<std::uint32_t, 3>> local;
+  detail::SurfaceStats stats;
   try {
-    local = detail::mesh_surface(patch.problem, nullptr, options.cancel);
+    local = detail::mesh_surface(patch.problem, &stats, options.cancel);
   } catch (const detail::FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, A.z);
@@ -87,6 +88,11 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
       throw MeshError(static_cast<int>(p), "point " + std::to_string(patch.global[i]) +
                                                " was not reached by the front");
   }
+  slot.report.n_repair_flips = stats.n_flips;
+  slot.report.n_deferred = stats.n_deferred;
+  slot.report.n_reach_growths = stats.n_reach_growths;
+  slot.report.n_recovered_regions = stats.n_recovered_regions;
+  slot.report.n_recovered_points = stats.n_recovered_points;
   store(slot, patch.global, local, t0);
   if (options.stitch) prepare_stitch(model, slot, local, std::move(patch.global));
 }

@@ -51,6 +51,13 @@ struct PatchReport {
   double seconds_stitch = 0;
   double min_angle_deg = 0;       ///< smallest triangle angle, degrees
   std::size_t n_delaunay_violations = 0;  ///< interior edges failing the (exact) Delaunay test
+  // How far the surface mesher (Algorithm 3) departed from the plain algorithm
+  // (docs/algorithm3.md); all 0 for plane patches and on clean clouds.
+  std::size_t n_repair_flips = 0;       ///< edges flipped after meshing to mend Definition 4 d)
+  std::size_t n_deferred = 0;           ///< times a front segment was put aside to retry later
+  std::size_t n_reach_growths = 0;      ///< times a stalled front widened the search reach
+  std::size_t n_recovered_regions = 0;  ///< regions of a stalled front filled by the recovery
+  std::size_t n_recovered_points = 0;   ///< points in those regions
   std::string error;              ///< empty on success
 };
 

@@ -56,6 +56,8 @@ TEST_CASE("Theorem 5: on a plane in general position Algorithm 3 gives Algorithm
     const MeshResult r2 = mesh(plane);
     const Model moved = rigid_motion(plane, 0.3 + 0.1 * seed, -0.7 + 0.05 * seed, 1.1, {3, -2, 5});
     const MeshResult r3 = mesh(moved);
+    CAPTURE(r3.patches[0].n_recovered_regions, r3.patches[0].n_repair_flips, r3.patches[0].n_deferred,
+            r3.patches[0].n_reach_growths);
     require_surface_ok(moved, r3, 1 - static_cast<long>(plane.patches[0].loops.size() - 1));
     REQUIRE(canonical(r2) == canonical(r3));
   }

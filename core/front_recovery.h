@@ -1,0 +1,43 @@
+#pragma once
+/// What the surface mesher does where Algorithm 3's front stalls (docs/algorithm3.md,
+/// "Recovery"): the unmeshed regions bounded by what is left of the front are
+/// projected onto a best-fit plane each and, where the projection is one-to-one,
+/// meshed by Algorithm 2 there (exact predicates, every point used, the front's
+/// segments kept as constraints).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec3.h"
+
+namespace sdmesh::detail {
+
+/// A stalled front: directed segments (the unmeshed side on their left seen from
+/// the surface normal), each with that normal, and the points no segment reached.
+struct StalledFront {
+  std::vector<std::array<std::uint32_t, 2>> segments;
+  std::vector<Vec3> normals;  ///< per segment
+  std::vector<std::uint32_t> unreached;
+};
+
+/// The fill of a stalled front.
+struct FrontFill {
+  /// Counter-clockwise seen from the surface normal; every segment of the front is
+  /// an edge of exactly one of them, run the segment's way.
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::size_t n_regions = 0;  ///< regions filled
+  std::size_t n_points = 0;   ///< points of those regions (front and unreached)
+  std::string failure;        ///< empty on success: why a region could not be filled
+};
+
+/// Fills every region of the stalled front, or none: on failure `failure` says
+/// which region and why, and `triangles` is empty. O(m log m) for m = front
+/// segments + unreached points (the segment-crossing test uses a grid).
+/// With whole_patch, the segments are a patch's loops and the points its interior
+/// points: one region, the plane turned by the loops' vector area (the normals are
+/// not used).
+FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront& front,
+                             bool whole_patch = false);
+
+}  // namespace sdmesh::detail
