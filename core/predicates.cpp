@@ -21,6 +21,7 @@
 #include "core/predicates.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -107,6 +108,13 @@ constexpr double kDet2ErrBound = (4.0 + 256.0 * kEps) * kEps;
 constexpr double kIncircleErrBound = (11.0 + 1024.0 * kEps) * kEps;
 constexpr double kUnderflowGuard = 0x1p-1022;
 constexpr double kIncircleLiftGuard = 0x1p-700;  // >= 16 eta, see above
+// orient3d: det = adz*(bdx*cdy - cdx*bdy) + bdz*(...) + cdz*(...), evaluated left
+// to right. A degree-3 monomial carries at most 8 rounding factors (three
+// differences, the product, the minor, the product with the z difference, two
+// final sums), so k = (8 + 1024 eps) eps as for incircle's argument. An eta lost
+// in a minor's product is multiplied by a z difference, hence the extra absolute
+// term c (|adz| + |bdz| + |cdz|) with c = 2^-700 >= 16 eta, as above.
+constexpr double kOrient3dErrBound = (8.0 + 1024.0 * kEps) * kEps;
 
 // ---------------------------------------------------------------------------
 // Stage 3 boundary: the exponent range where expansions are exact.
@@ -140,6 +148,12 @@ constexpr double kDet2MinAbs = 0x1p-400;
 constexpr double kDet2MaxAbs = 0x1p+400;
 constexpr double kIncircleMinAbs = 0x1p-180;
 constexpr double kIncircleMaxAbs = 0x1p+180;
+//  * Degree 3 (orient3d) multiplies degree-2 minors by degree-1 differences:
+//    needs -3(L+52) >= -970, L <= 271; components stay below ~2^(3M+6), which
+//    needs M <= 339, and splits act on degree-2 values < 2^(2M+5).
+//    We use [2^-250, 2^250].
+constexpr double kOrient3dMinAbs = 0x1p-250;
+constexpr double kOrient3dMaxAbs = 0x1p+250;
 
 /// True when v is zero or its magnitude lies in [lo, hi].
 inline bool in_range(double v, double lo, double hi) {
@@ -151,6 +165,14 @@ inline bool in_range(double v, double lo, double hi) {
 inline bool all_in_range(std::initializer_list<const Vec2*> points, double lo, double hi) {
   for (const Vec2* p : points) {
     if (!in_range(p->x, lo, hi) || !in_range(p->y, lo, hi)) return false;
+  }
+  return true;
+}
+
+/// True when every coordinate of the points is zero or inside [lo, hi].
+inline bool all_in_range(std::initializer_list<const Vec3*> points, double lo, double hi) {
+  for (const Vec3* p : points) {
+    if (!in_range(p->x, lo, hi) || !in_range(p->y, lo, hi) || !in_range(p->z, lo, hi)) return false;
   }
   return true;
 }
@@ -471,8 +493,57 @@ int incircle_general(const Diff& adx_d, const Diff& ady_d, const Diff& bdx_d, co
   return expansion_sign(expansion_sum(nab, sum_ab, nc, term_a, total), total);
 }
 
+/// orient3d sign when all nine differences are exact doubles: minors have at
+/// most 4 components, each term 8, the total 24.
+int orient3d_quick(double adx, double ady, double adz, double bdx, double bdy, double bdz,
+                   double cdx, double cdy, double cdz) {
+  double minor[4], t1[8], t2[8], t3[8], t12[16], total[24];
+  int nm = minor_quick(bdx, cdy, cdx, bdy, minor);
+  const int n1 = scale_expansion(nm, minor, adz, t1);
+  nm = minor_quick(cdx, ady, adx, cdy, minor);
+  const int n2 = scale_expansion(nm, minor, bdz, t2);
+  nm = minor_quick(adx, bdy, bdx, ady, minor);
+  const int n3 = scale_expansion(nm, minor, cdz, t3);
+  const int n12 = expansion_sum(n1, t1, n2, t2, t12);
+  return expansion_sign(expansion_sum(n12, t12, n3, t3, total), total);
+}
+
+/// orient3d sign with two-component differences: minors 16 (compressed), terms
+/// 2*16*2 = 64, the total 192.
+int orient3d_general(const Diff& adx_d, const Diff& ady_d, const Diff& adz_d, const Diff& bdx_d,
+                     const Diff& bdy_d, const Diff& bdz_d, const Diff& cdx_d, const Diff& cdy_d,
+                     const Diff& cdz_d) {
+  const DiffExpansion adx = to_expansion(adx_d), ady = to_expansion(ady_d), adz = to_expansion(adz_d);
+  const DiffExpansion bdx = to_expansion(bdx_d), bdy = to_expansion(bdy_d), bdz = to_expansion(bdz_d);
+  const DiffExpansion cdx = to_expansion(cdx_d), cdy = to_expansion(cdy_d), cdz = to_expansion(cdz_d);
+  double minor[16], scaled[32], scratch[64], t1[64], t2[64], t3[64], t12[128], total[192];
+  int nm = minor_general(bdx, cdy, cdx, bdy, minor);
+  const int n1 = expansion_product(nm, minor, adz.n, adz.c, t1, scaled, scratch);
+  nm = minor_general(cdx, ady, adx, cdy, minor);
+  const int n2 = expansion_product(nm, minor, bdz.n, bdz.c, t2, scaled, scratch);
+  nm = minor_general(adx, bdy, bdx, ady, minor);
+  const int n3 = expansion_product(nm, minor, cdz.n, cdz.c, t3, scaled, scratch);
+  const int n12 = expansion_sum(n1, t1, n2, t2, t12);
+  return expansion_sign(expansion_sum(n12, t12, n3, t3, total), total);
+}
+
 // ---------------------------------------------------------------------------
 // Slow paths (stages 2 and 3), kept out of line so the filters stay small.
+
+/// orient3d stages 2 and 3; the quick case needs all nine differences exact.
+[[gnu::noinline]] int orient3d_slow(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  if (!all_in_range({&a, &b, &c, &d}, kOrient3dMinAbs, kOrient3dMaxAbs)) {
+    return reference::orient3d(a, b, c, d);
+  }
+  const Diff adx = exact_diff(a.x, d.x), ady = exact_diff(a.y, d.y), adz = exact_diff(a.z, d.z);
+  const Diff bdx = exact_diff(b.x, d.x), bdy = exact_diff(b.y, d.y), bdz = exact_diff(b.z, d.z);
+  const Diff cdx = exact_diff(c.x, d.x), cdy = exact_diff(c.y, d.y), cdz = exact_diff(c.z, d.z);
+  if (adx.lo == 0.0 && ady.lo == 0.0 && adz.lo == 0.0 && bdx.lo == 0.0 && bdy.lo == 0.0 &&
+      bdz.lo == 0.0 && cdx.lo == 0.0 && cdy.lo == 0.0 && cdz.lo == 0.0) {
+    return orient3d_quick(adx.hi, ady.hi, adz.hi, bdx.hi, bdy.hi, bdz.hi, cdx.hi, cdy.hi, cdz.hi);
+  }
+  return orient3d_general(adx, ady, adz, bdx, bdy, bdz, cdx, cdy, cdz);
+}
 
 /// cross_sign stages 2 and 3.
 [[gnu::noinline]] int cross_sign_slow(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
@@ -575,9 +646,34 @@ int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   return s != 0 ? s : incircle_slow(a, b, c, d);
 }
 
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const double adx = a.x - d.x, ady = a.y - d.y, adz = a.z - d.z;
+  const double bdx = b.x - d.x, bdy = b.y - d.y, bdz = b.z - d.z;
+  const double cdx = c.x - d.x, cdy = c.y - d.y, cdz = c.z - d.z;
+
+  const double bdxcdy = bdx * cdy, cdxbdy = cdx * bdy;
+  const double cdxady = cdx * ady, adxcdy = adx * cdy;
+  const double adxbdy = adx * bdy, bdxady = bdx * ady;
+
+  // Evaluation order matters for the bound above: left to right.
+  const double det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+  const double az = std::fabs(adz), bz = std::fabs(bdz), cz = std::fabs(cdz);
+  const double perm = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * az +
+                      (std::fabs(cdxady) + std::fabs(adxcdy)) * bz +
+                      (std::fabs(adxbdy) + std::fabs(bdxady)) * cz;
+  const double bound =
+      kOrient3dErrBound * perm + (kIncircleLiftGuard * (az + bz + cz) + kUnderflowGuard);
+  const int s = static_cast<int>(det > bound) - static_cast<int>(-det > bound);
+  return s != 0 ? s : orient3d_slow(a, b, c, d);
+}
+
 namespace exact {
 
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) { return orient2d_slow(a, b, c); }
+
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return orient3d_slow(a, b, c, d);
+}
 
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   return incircle_slow(a, b, c, d);
@@ -796,6 +892,21 @@ int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
 
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
   return reference::cross_sign(a, b, a, c);
+}
+
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const int emin = min_exponent({a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z, d.x, d.y, d.z});
+  const auto big = [emin](const Vec3& p) {
+    return std::array<BigInt, 3>{to_big(p.x, emin), to_big(p.y, emin), to_big(p.z, emin)};
+  };
+  const auto A = big(a), B = big(b), C = big(c), D = big(d);
+  const BigInt adx = sub(A[0], D[0]), ady = sub(A[1], D[1]), adz = sub(A[2], D[2]);
+  const BigInt bdx = sub(B[0], D[0]), bdy = sub(B[1], D[1]), bdz = sub(B[2], D[2]);
+  const BigInt cdx = sub(C[0], D[0]), cdy = sub(C[1], D[1]), cdz = sub(C[2], D[2]);
+  const BigInt det = add(add(mul(adz, sub(mul(bdx, cdy), mul(cdx, bdy))),
+                             mul(bdz, sub(mul(cdx, ady), mul(adx, cdy)))),
+                         mul(cdz, sub(mul(adx, bdy), mul(bdx, ady))));
+  return det.sign;
 }
 
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {

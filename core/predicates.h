@@ -2,6 +2,8 @@
 /// Exact geometric predicates on doubles (robustness: a fast floating-point
 /// filter, then exact expansion arithmetic, then big-integer arithmetic when
 /// exponents are too far apart for expansions). Exact for every finite input.
+#include "core/vec3.h"
+
 namespace sdmesh::detail {
 
 /// A point of the plane.
@@ -16,6 +18,10 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 /// through a, b, c (given counter-clockwise), -1 strictly outside, 0 on it.
 /// For clockwise a, b, c the sign is reversed.
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+
+/// Sign of det[a-d, b-d, c-d]: +1 when d lies below the plane through a, b, c
+/// (the side their normal (b-a) x (c-a) points away from), -1 above, 0 coplanar.
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// Sign of the cross product (b-a) x (d-c), exact.
 int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
@@ -32,6 +38,8 @@ int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 /// dot_sign without the floating-point filter (exact stages only), for tests and benchmarks.
 int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+/// orient3d without the floating-point filter (exact stages only), for tests and benchmarks.
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 }  // namespace exact
 
 namespace reference {
@@ -41,6 +49,7 @@ int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
 int incircle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 int cross_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
 int dot_sign(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 }  // namespace reference
 
 }  // namespace sdmesh::detail

@@ -7,6 +7,7 @@
 #include "core/predicates.h"
 #include "core/vec3.h"
 #include "patches/quality.h"
+#include "patches/self_intersection.h"
 
 namespace sdmesh {
 namespace detail {
@@ -14,6 +15,58 @@ namespace {
 
 // cos 150 degrees: normals further apart than this across an edge are a fold.
 constexpr double kFoldCos = -0.8660254037844386;
+// cos 120 degrees: normals further apart than this make a sharp edge (reported).
+constexpr double kSharpCos = -0.5;
+
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+/// Counts the edge-connected fans among triangles that share a corner v: two
+/// are joined when they share an edge (v, w) and joins(w) allows it. Keeps its
+/// scratch space between calls.
+class FanCounter {
+ public:
+  template <class Joins>
+  std::size_t count(std::uint32_t v, const std::uint32_t* around, std::size_t n, const Triangles& tris,
+                    Joins&& joins) {
+    parent_.resize(n);
+    for (std::uint32_t i = 0; i < n; ++i) parent_[i] = i;
+    spokes_.clear();
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t w : tris[around[i]])
+        if (w != v) spokes_.push_back({w, i});
+    std::sort(spokes_.begin(), spokes_.end());
+    std::size_t fans = n;
+    for (std::size_t k = 0; k + 1 < spokes_.size(); ++k) {
+      if (spokes_[k].first != spokes_[k + 1].first || !joins(spokes_[k].first)) continue;
+      const std::uint32_t a = find(spokes_[k].second), b = find(spokes_[k + 1].second);
+      if (a != b) {
+        parent_[a] = b;
+        --fans;
+      }
+    }
+    return fans;
+  }
+
+ private:
+  std::uint32_t find(std::uint32_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  std::vector<std::uint32_t> parent_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> spokes_;  // (other corner, triangle)
+};
+
+/// How often one patch's loops run over one segment (1, or 2 for a seam within the patch).
+struct PatchSegment {
+  std::uint64_t key;  // lo << 32 | hi
+  std::uint32_t patch;
+  std::uint32_t uses;
+  bool operator<(const PatchSegment& o) const { return key != o.key ? key < o.key : patch < o.patch; }
+};
+
+inline std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  return (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+}
 
 // One directed edge occurrence: (min, max) endpoints, the triangle, and whether
 // it runs min -> max inside that triangle.
@@ -135,19 +188,42 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
 
   // Loop segments (directed as the patch's triangles must run them) and, in the
   // plane, each patch's signed loop area: its sign is the patch normal's (+z or -z).
+  // Loop areas are taken relative to the patch's first loop point, so that a
+  // domain far from the origin loses no digits to cancellation.
   std::vector<std::pair<std::uint64_t, bool>> boundary;  // key(lo,hi), forward
+  std::vector<detail::PatchSegment> segments;             // per patch, with multiplicity
   std::vector<long double> loop_area(model.patches.size(), 0);
   for (std::size_t p = 0; p < model.patches.size(); ++p) {
-    for (const auto& loop : patch_loops(model, p)) {
+    const auto loops = patch_loops(model, p);
+    const Vec2 ref = loops.empty() || loops[0].empty() ? Vec2{} : P[loops[0][0]];
+    for (const auto& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
-        boundary.push_back({(std::uint64_t{std::min(a, b)} << 32) | std::max(a, b),
-                            (a < b) != (flip[p] != 0)});
-        loop_area[p] += (static_cast<long double>(P[a].x) * P[b].y -
-                         static_cast<long double>(P[b].x) * P[a].y) / 2;
+        boundary.push_back({detail::edge_key(a, b), (a < b) != (flip[p] != 0)});
+        segments.push_back({detail::edge_key(a, b), static_cast<std::uint32_t>(p), 1});
+        const long double ax = P[a].x - ref.x, ay = P[a].y - ref.y;
+        const long double bx = P[b].x - ref.x, by = P[b].y - ref.y;
+        loop_area[p] += (ax * by - bx * ay) / 2;
       }
     }
   }
+  std::sort(segments.begin(), segments.end());
+  {
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      if (n > 0 && segments[n - 1].key == segments[k].key && segments[n - 1].patch == segments[k].patch)
+        ++segments[n - 1].uses;
+      else
+        segments[n++] = segments[k];
+    }
+    segments.resize(n);
+  }
+  // Patch p's loop segment over edge key, or nullptr when its loops never run there.
+  auto find_segment = [&segments](std::uint64_t key, std::uint32_t p) -> const detail::PatchSegment* {
+    const auto it = std::lower_bound(segments.begin(), segments.end(), detail::PatchSegment{key, p, 0});
+    return it != segments.end() && it->key == key && it->patch == p ? &*it : nullptr;
+  };
+  std::vector<char> segment_used(segments.size(), 0);
   long double domain = 0;
   for (auto a : loop_area) domain += a < 0 ? -a : a;
 
@@ -189,6 +265,8 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   };
 
   std::size_t n_edges = 0;
+  std::vector<long> patch_edges(model.patches.size(), 0);
+  std::vector<std::size_t> patch_edge_mismatch(model.patches.size(), 0);
   const auto uses = detail::sorted_edge_uses(tris);
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
@@ -199,6 +277,20 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     const bool on_boundary = bit != boundary.end() && bit->first == key;
     const std::string name = std::to_string(e.lo) + "-" + std::to_string(e.hi);
     ++n_edges;
+    // Per patch: its edges, and whether each has the triangles of that patch its
+    // loops call for (one on a loop segment, two inside or on a seam within it).
+    for (std::size_t k = i; k < j && !model.patches.empty(); ++k) {
+      const std::size_t p = patch_of(uses[k].tri);
+      bool seen_before = false;
+      for (std::size_t q = i; q < k && !seen_before; ++q) seen_before = patch_of(uses[q].tri) == p;
+      if (seen_before) continue;
+      std::size_t c = 0;
+      for (std::size_t q = k; q < j; ++q) c += patch_of(uses[q].tri) == p ? 1 : 0;
+      ++patch_edges[p];
+      const detail::PatchSegment* seg = find_segment(key, static_cast<std::uint32_t>(p));
+      if (seg) segment_used[static_cast<std::size_t>(seg - segments.data())] = 1;
+      if (c != (seg && seg->uses == 1 ? 1u : 2u)) ++patch_edge_mismatch[p];
+    }
     if (j - i == 1) ++rep.n_free_edges;
     if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
       ++rep.n_nonmanifold_edges;
@@ -225,10 +317,12 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
         // A fold: the two triangles lie nearly on top of each other (normals more
         // than 150 degrees apart). A sharp apex with few neighbours (a CAD cone's
         // tip) legitimately bends its facets by up to about 140 degrees.
-        if (dot(normal[t1], normal[t2]) < detail::kFoldCos) {
+        const double cos_normals = dot(normal[t1], normal[t2]);
+        if (cos_normals < detail::kFoldCos) {
           ++rep.n_folds;
           note("edge " + name + ": its two triangles fold against each other");
         }
+        if (cos_normals < detail::kSharpCos) ++rep.n_sharp_edges;
         if (strictly_inside(t1, uses[i + 1].opposite) && strictly_inside(t2, uses[i].opposite)) {
           ++rep.n_delaunay_violations;
           if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(t1)];
@@ -255,6 +349,107 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   for (char u : used) n_vertices += u ? 1 : 0;
   rep.euler_characteristic = static_cast<long>(n_vertices) - static_cast<long>(n_edges) +
                              static_cast<long>(tris.size());
+
+  // The triangles around each vertex (all patches): one fan each.
+  std::vector<std::uint32_t> first_around(model.n_points() + 1, 0), around(3 * tris.size());
+  for (const auto& t : tris)
+    for (std::uint32_t v : t) ++first_around[v + 1];
+  for (std::size_t v = 1; v < first_around.size(); ++v) first_around[v] += first_around[v - 1];
+  {
+    std::vector<std::uint32_t> fill(first_around.begin(), first_around.end() - 1);
+    for (std::uint32_t t = 0; t < tris.size(); ++t)
+      for (std::uint32_t v : tris[t]) around[fill[v]++] = t;
+  }
+  detail::FanCounter fans;
+  std::vector<char> patch_bad_vertex(model.patches.size(), 0);
+  std::vector<long> patch_vertices(model.patches.size(), 0);
+  std::vector<std::size_t> patches_here;
+  for (std::uint32_t v = 0; v < model.n_points(); ++v) {
+    const std::uint32_t* begin = around.data() + first_around[v];
+    const std::size_t n = first_around[v + 1] - first_around[v];
+    if (n == 0) continue;
+    patches_here.clear();
+    for (std::size_t k = 0; k < n && !model.patches.empty(); ++k) patches_here.push_back(patch_of(begin[k]));
+    std::sort(patches_here.begin(), patches_here.end());
+    patches_here.erase(std::unique(patches_here.begin(), patches_here.end()), patches_here.end());
+    for (std::size_t p : patches_here) ++patch_vertices[p];
+    const std::size_t n_fans = fans.count(v, begin, n, tris, [](std::uint32_t) { return true; });
+    if (n_fans > 1) {
+      ++rep.n_nonmanifold_vertices;
+      for (std::size_t p : patches_here) patch_bad_vertex[p] = 1;
+      note("vertex " + std::to_string(v) + " has " + std::to_string(n_fans) + " fans of triangles");
+    }
+  }
+
+  // Each patch's Euler characteristic against its loops: 2 - 2g - L. A curve the
+  // patch runs both ways (a seam within it) is cut open first, as its loops draw
+  // the patch: each of its edges counts twice, each of its vertices once per fan
+  // of the patch's triangles left when those edges no longer join them.
+  if (!model.patches.empty()) {
+    std::vector<long> patch_faces(model.patches.size(), 0);
+    for (std::uint32_t t = 0; t < tris.size(); ++t) ++patch_faces[patch_of(t)];
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> seam_vertices;  // (vertex, patch)
+    for (const auto& seg : segments) {
+      if (seg.uses < 2) continue;
+      patch_edges[seg.patch] += 1;
+      seam_vertices.push_back({static_cast<std::uint32_t>(seg.key >> 32), seg.patch});
+      seam_vertices.push_back({static_cast<std::uint32_t>(seg.key), seg.patch});
+    }
+    std::sort(seam_vertices.begin(), seam_vertices.end());
+    seam_vertices.erase(std::unique(seam_vertices.begin(), seam_vertices.end()), seam_vertices.end());
+    std::vector<std::uint32_t> in_patch;
+    for (const auto& [v, p] : seam_vertices) {
+      in_patch.clear();
+      for (std::uint32_t k = first_around[v]; k < first_around[v + 1]; ++k)
+        if (patch_of(around[k]) == p) in_patch.push_back(around[k]);
+      if (in_patch.empty()) continue;
+      const std::uint32_t pv = v, pp = p;
+      const std::size_t whole = fans.count(v, in_patch.data(), in_patch.size(), tris, [](std::uint32_t) { return true; });
+      const std::size_t cut = fans.count(v, in_patch.data(), in_patch.size(), tris, [&](std::uint32_t w) {
+        const detail::PatchSegment* seg = find_segment(detail::edge_key(pv, w), pp);
+        return !(seg && seg->uses >= 2);
+      });
+      patch_vertices[p] += static_cast<long>(cut) - static_cast<long>(whole);
+    }
+    for (std::size_t k = 0; k < segments.size(); ++k)
+      if (!segment_used[k]) ++patch_edge_mismatch[segments[k].patch];  // a loop segment of none of its triangles
+    rep.patch_euler_characteristic.assign(model.patches.size(), 0);
+    rep.patch_genus.assign(model.patches.size(), -1);
+    for (std::size_t p = 0; p < model.patches.size(); ++p) {
+      const long chi = patch_vertices[p] - patch_edges[p] + patch_faces[p];
+      const long gap = 2 - static_cast<long>(model.patches[p].loops.size()) - chi;  // 2g
+      rep.patch_euler_characteristic[p] = chi;
+      if (gap == 0) {
+        rep.patch_genus[p] = 0;
+      } else if (gap > 0 && gap % 2 == 0 && patch_edge_mismatch[p] == 0 && !patch_bad_vertex[p]) {
+        rep.patch_genus[p] = static_cast<int>(gap / 2);
+        ++rep.n_patches_with_genus;
+      } else {
+        ++rep.n_bad_euler;
+        note("patch " + std::to_string(p) + ": Euler characteristic " + std::to_string(chi) + " with " +
+             std::to_string(model.patches[p].loops.size()) + " loop(s) matches no genus");
+      }
+    }
+  }
+
+  // Interior points belong to their own patch's triangles only.
+  for (std::uint32_t t = 0; t < tris.size(); ++t) {
+    const std::uint32_t p = t < result.triangle_patch.size() ? result.triangle_patch[t] : 0;
+    for (std::uint32_t v : tris[t]) {
+      if (v < model.owner.size() && model.owner[v] >= 0 && static_cast<std::uint32_t>(model.owner[v]) != p) {
+        ++rep.n_foreign_triangles;
+        note("triangle " + std::to_string(t) + " of patch " + std::to_string(p) + " has point " +
+             std::to_string(v) + " of patch " + std::to_string(model.owner[v]));
+        break;
+      }
+    }
+  }
+
+  // No two triangles meet where they should not.
+  const detail::SelfIntersections crossings = detail::find_self_intersections(Q, tris, plane);
+  rep.n_intersections = crossings.n_pairs;
+  for (const auto& pair : crossings.examples)
+    note("triangles " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " meet where they should not");
 
   // Angles: smallest overall and per patch, and the 1st percentile.
   std::vector<double> angles;

@@ -22,28 +22,59 @@ struct ValidationReport {
   std::size_t n_delaunay_violations = 0;
   std::size_t n_degenerate = 0;           ///< triangles of zero area (surface models)
   std::size_t n_folds = 0;                ///< interior edges whose two normals differ by over 150 degrees
+  /// Vertices whose triangles (of all patches together) form two or more
+  /// edge-connected fans: the mesh is not a surface there.
+  std::size_t n_nonmanifold_vertices = 0;
+  /// Pairs of triangles that meet where they should not: beyond their shared edge
+  /// or vertex, or at all when they share none (exact; degenerate triangles are
+  /// left to n_degenerate). A duplicated triangle meets its original.
+  std::size_t n_intersections = 0;
+  /// Triangles with a corner that is an interior point of another patch
+  /// (model.owner[v] >= 0 and != the triangle's patch).
+  std::size_t n_foreign_triangles = 0;
+  /// Patches whose Euler characteristic (patch_euler_characteristic) matches no
+  /// genus: not 2 - 2g - L for an integer g >= 0 (L = its loops), or g >= 1 while
+  /// the patch's edges do not bound exactly its loops.
+  std::size_t n_bad_euler = 0;
+  std::size_t n_patches_with_genus = 0;   ///< patches of genus >= 1 (reported, not a failure)
+  /// Interior edges whose two normals differ by over 120 degrees (reported, not a
+  /// failure; those over 150 are n_folds).
+  std::size_t n_sharp_edges = 0;
   long euler_characteristic = 0;          ///< V - E + F over the used vertices
   std::size_t n_free_edges = 0;           ///< edges with one triangle (free boundary)
   double angle_p01_deg = 0;               ///< 1st percentile of all triangle angles
-  double area_mesh = 0;                   ///< sum of triangle areas (plane)
-  double area_domain = 0;                 ///< area enclosed by the loops (plane)
+  /// Sum of triangle areas (plane), from coordinates relative to each patch's
+  /// first loop point (translation-invariant).
+  double area_mesh = 0;
+  double area_domain = 0;                 ///< area enclosed by the loops (plane), likewise
   double min_angle_deg = 0;
   std::vector<double> patch_min_angle_deg;             ///< per patch (plane)
   std::vector<std::size_t> patch_delaunay_violations;  ///< per patch (plane)
+  /// Per patch: V - E + F over its triangles, a curve the patch runs both ways
+  /// (a seam within the patch) counted cut open, as the patch's loops draw it.
+  std::vector<long> patch_euler_characteristic;
+  /// Per patch: g with patch_euler_characteristic == 2 - 2g - (its loops), or -1
+  /// when there is no such g (see n_bad_euler).
+  std::vector<int> patch_genus;
   std::vector<std::string> messages;      ///< first few findings, human readable
 
   bool area_matches() const;
   bool ok() const {
     return n_lost_points == 0 && n_bad_orientation == 0 && n_missing_boundary == 0 &&
            n_nonmanifold_edges == 0 && n_open_interior_edges == 0 &&
-           n_delaunay_violations == 0 && n_degenerate == 0 && n_folds == 0 && area_matches();
+           n_delaunay_violations == 0 && n_degenerate == 0 && n_folds == 0 &&
+           n_nonmanifold_vertices == 0 && n_intersections == 0 && n_foreign_triangles == 0 &&
+           n_bad_euler == 0 && area_matches();
   }
 };
 
 /// Checks nothing lost, orientation, boundary segments present, edge manifoldness
-/// and orientation across every edge, folds and degenerate triangles, and the
-/// Delaunay property of interior edges (exact in the plane, Definition 4 d) on
-/// surfaces). Works on any mesh against its model. O(T log T).
+/// and orientation across every edge, one fan per vertex, no two triangles meeting
+/// improperly (exact, through a grid), interior points only in their own patch's
+/// triangles, each patch's Euler characteristic against its loops, folds and
+/// degenerate triangles, and the Delaunay property of interior edges (exact in the
+/// plane, Definition 4 d) on surfaces). Works on any mesh against its model.
+/// O(T log T) time (expected, for meshes of roughly even density), serial.
 /// Runs against result.flipped_patches: those patches' triangles must run against
 /// their loops (so that every seam is used once each way), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);

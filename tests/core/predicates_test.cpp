@@ -529,3 +529,88 @@ TEST_CASE("predicates respect antisymmetry and permutations", "[predicates]") {
   INFO(t.first);
   CHECK(t.mismatches == 0);
 }
+
+// ---------------------------------------------------------------------------
+// orient3d
+
+namespace {
+
+using sdmesh::detail::Vec3;
+
+/// orient3d of small integers in 128-bit arithmetic (exact for |coordinates| < 2^30).
+int int_orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const auto i = [](double v) { return static_cast<Int128>(v); };
+  const Int128 adx = i(a.x) - i(d.x), ady = i(a.y) - i(d.y), adz = i(a.z) - i(d.z);
+  const Int128 bdx = i(b.x) - i(d.x), bdy = i(b.y) - i(d.y), bdz = i(b.z) - i(d.z);
+  const Int128 cdx = i(c.x) - i(d.x), cdy = i(c.y) - i(d.y), cdz = i(c.z) - i(d.z);
+  return sign_of(adz * (bdx * cdy - cdx * bdy) + bdz * (cdx * ady - adx * cdy) +
+                 cdz * (adx * bdy - bdx * ady));
+}
+
+}  // namespace
+
+TEST_CASE("orient3d: sign convention and the 128-bit oracle on integers", "[predicates][orient3d]") {
+  CHECK(pred::orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, -1}) == 1);
+  CHECK(pred::orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}) == -1);
+  CHECK(pred::orient3d({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 7, 0}) == 0);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> small(-20, 20), large(-(1 << 29), 1 << 29);
+  int mismatches = 0;
+  for (int iter = 0; iter < 20000; ++iter) {
+    std::array<Vec3, 4> v;
+    for (Vec3& p : v) {
+      auto& dist = iter % 2 ? small : large;
+      p = {double(dist(rng)), double(dist(rng)), double(dist(rng))};
+    }
+    // Every fourth case made coplanar: d = a + s (b - a) + t (c - a), integers.
+    if (iter % 4 == 0) {
+      const double s = small(rng), t = small(rng);
+      v[3] = {v[0].x + s * (v[1].x - v[0].x) + t * (v[2].x - v[0].x),
+              v[0].y + s * (v[1].y - v[0].y) + t * (v[2].y - v[0].y),
+              v[0].z + s * (v[1].z - v[0].z) + t * (v[2].z - v[0].z)};
+      if (std::fabs(v[3].x) >= 0x1p30 || std::fabs(v[3].y) >= 0x1p30 || std::fabs(v[3].z) >= 0x1p30)
+        continue;
+    }
+    const int want = int_orient3d(v[0], v[1], v[2], v[3]);
+    if (pred::orient3d(v[0], v[1], v[2], v[3]) != want || exact::orient3d(v[0], v[1], v[2], v[3]) != want ||
+        ref::orient3d(v[0], v[1], v[2], v[3]) != want)
+      ++mismatches;
+  }
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("orient3d: near-coplanar, translated and extreme inputs agree with the reference",
+          "[predicates][orient3d]") {
+  const std::uint32_t seed = GENERATE(11u, 12u);
+  CAPTURE(seed);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double denorm = std::numeric_limits<double>::denorm_min();
+  const std::array<double, 8> special = {0.0, 1e-300, 1e300, denorm, 1e-160, 1e160, 0x1p-260, 0x1p260};
+  std::uniform_int_distribution<int> pick(0, special.size() - 1);
+  int mismatches = 0, zeros = 0;
+  for (int iter = 0; iter < 6000; ++iter) {
+    std::array<Vec3, 4> v;
+    const int kind = iter % 3;
+    const double offset = kind == 1 ? 1e6 : 0.0;
+    for (Vec3& p : v) p = {offset + unit(rng), offset + unit(rng), offset + unit(rng)};
+    if (kind == 0) {
+      // d rounded onto the plane of a, b, c: the sign is decided by the last bits.
+      const double s = unit(rng), t = unit(rng);
+      v[3] = {v[0].x + s * (v[1].x - v[0].x) + t * (v[2].x - v[0].x),
+              v[0].y + s * (v[1].y - v[0].y) + t * (v[2].y - v[0].y),
+              v[0].z + s * (v[1].z - v[0].z) + t * (v[2].z - v[0].z)};
+    } else if (kind == 2) {
+      for (Vec3& p : v)
+        p = {special[pick(rng)] * unit(rng), special[pick(rng)] * unit(rng), special[pick(rng)] * unit(rng)};
+    }
+    const int want = ref::orient3d(v[0], v[1], v[2], v[3]);
+    zeros += want == 0;
+    if (pred::orient3d(v[0], v[1], v[2], v[3]) != want || exact::orient3d(v[0], v[1], v[2], v[3]) != want)
+      ++mismatches;
+    // Swapping two points flips the sign.
+    if (pred::orient3d(v[1], v[0], v[2], v[3]) != -want) ++mismatches;
+  }
+  CAPTURE(zeros);
+  CHECK(mismatches == 0);
+}

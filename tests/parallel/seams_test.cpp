@@ -111,7 +111,9 @@ std::vector<Shape> shapes() {
   s.push_back({"cylinder-sphere", generate_cylinder_sphere(0.12), false, 1});  // open at the far end
   s.push_back({"cylinder-cuboid", generate_cylinder_cuboid(0.2), true, 2});
   s.push_back({"sphere-cap", generate_sphere_cap(0.12), false, 1});
-  s.push_back({"two tori", concatenate(generate_torus(0.35), shifted(generate_torus(0.35), 5)), true,
+  // 7 apart: the tori (outer radius 3) must not overlap, else validate() rightly
+  // finds their triangles crossing (at 5 apart the tubes interpenetrate).
+  s.push_back({"two tori", concatenate(generate_torus(0.35), shifted(generate_torus(0.35), 7)), true,
                0});
   s.push_back({"torus and cap",
                concatenate(generate_torus(0.4), shifted(generate_sphere_cap(0.15), 6)), false, 1});
