@@ -436,6 +436,10 @@ std::string validation_summary(const ValidationReport& v) {
   add(v.n_delaunay_violations, "Delaunay violations");
   add(v.n_degenerate, "degenerate triangles");
   add(v.n_folds, "folds");
+  add(v.n_nonmanifold_vertices, "vertices with several fans");
+  add(v.n_intersections, "intersecting triangle pairs");
+  add(v.n_foreign_triangles, "triangles in the wrong patch");
+  add(v.n_bad_euler, "patches with a wrong Euler characteristic");
   if (!v.area_matches()) {
     if (!s.empty()) s += ", ";
     s += "mesh area " + fixed(v.area_mesh, 9) + " != domain area " + fixed(v.area_domain, 9);
@@ -446,6 +450,12 @@ std::string validation_summary(const ValidationReport& v) {
 void print_validation_failure(std::ostream& err, const std::string& what, const ValidationReport& v) {
   err << "sdmesh: error: " << what << ": validation failed: " << validation_summary(v) << "\n";
   for (const std::string& m : v.messages) err << "sdmesh:   " << m << "\n";
+}
+
+/// values[p], or fallback past its end (a model without patches has no per-patch figures).
+template <class T>
+T patch_value(const std::vector<T>& values, std::size_t p, T fallback) {
+  return p < values.size() ? values[p] : fallback;
 }
 
 /// Writes v as the object "validation": ok, every count, areas, angles, messages.
@@ -460,6 +470,12 @@ void put_validation(JsonWriter& j, const ValidationReport& v) {
       .value("delaunay_violations", v.n_delaunay_violations)
       .value("degenerate", v.n_degenerate)
       .value("folds", v.n_folds)
+      .value("nonmanifold_vertices", v.n_nonmanifold_vertices)
+      .value("intersections", v.n_intersections)
+      .value("foreign_triangles", v.n_foreign_triangles)
+      .value("bad_euler", v.n_bad_euler)
+      .value("patches_with_genus", v.n_patches_with_genus)
+      .value("sharp_edges", v.n_sharp_edges)
       .value("euler_characteristic", v.euler_characteristic)
       .value("free_edges", v.n_free_edges)
       .value("area_mesh", v.area_mesh)
@@ -542,6 +558,8 @@ std::string mesh_report_json(const std::string& input, const std::string& output
         .value("seconds_stitch", r.seconds_stitch)
         .value("min_angle_deg", r.min_angle_deg)
         .value("delaunay_violations", r.n_delaunay_violations)
+        .value("euler_characteristic", patch_value(v.patch_euler_characteristic, p, 0L))
+        .value("genus", patch_value(v.patch_genus, p, -1))
         .end_object();
   }
   j.end_array();
@@ -696,6 +714,8 @@ std::string check_report_json(const std::string& input, const std::string& mesh_
         .value("triangles", p < result.patches.size() ? result.patches[p].n_triangles : std::size_t{0})
         .value("min_angle_deg", v.patch_min_angle_deg[p])
         .value("delaunay_violations", v.patch_delaunay_violations[p])
+        .value("euler_characteristic", patch_value(v.patch_euler_characteristic, p, 0L))
+        .value("genus", patch_value(v.patch_genus, p, -1))
         .end_object();
   }
   j.end_array();
@@ -722,8 +742,21 @@ void print_check_table(std::ostream& out, const Model& model, const ValidationRe
   count("Delaunay violations", v.n_delaunay_violations, plane ? "exact incircle" : "Definition 4 d)");
   count("degenerate triangles", v.n_degenerate);
   count("folds", v.n_folds, "normals over 150 deg apart");
+  count("vertices, several fans", v.n_nonmanifold_vertices, "triangles around a vertex not one fan");
+  count("intersecting pairs", v.n_intersections, "triangles meeting beyond a shared vertex or edge");
+  count("foreign triangles", v.n_foreign_triangles, "an interior point of another patch");
+  count("bad Euler patches", v.n_bad_euler, "V - E + F not 2 - 2g - loops");
+  count("patches with genus", v.n_patches_with_genus, "g >= 1, reported only");
+  count("sharp edges", v.n_sharp_edges, "normals over 120 deg apart, reported only");
   count("free edges", v.n_free_edges);
   row("Euler characteristic", std::to_string(v.euler_characteristic));
+  if (v.n_patches_with_genus > 0) {
+    std::string list;
+    for (std::size_t p = 0; p < v.patch_genus.size(); ++p)
+      if (v.patch_genus[p] > 0)
+        list += (list.empty() ? "patch " : ", patch ") + std::to_string(p) + ": " + std::to_string(v.patch_genus[p]);
+    row("genus", list);
+  }
   row("smallest angle",
       fixed(v.min_angle_deg, 2) + " deg, 1st percentile " + fixed(v.angle_p01_deg, 2) + " deg");
   if (plane) {
