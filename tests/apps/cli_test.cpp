@@ -3,7 +3,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +19,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sdmesh/io.h>
+#include <sdmesh/validate.h>
 #include <sdmesh/version.h>
 
 #ifndef SDMESH_CLI_PATH
@@ -479,6 +485,63 @@ TEST_CASE("cli: check counts the Delaunay violation of the wrong diagonal", "[cl
   CAPTURE(r.out, r.err);
   REQUIRE(r.code == 0);
   CHECK(contains(r.out, "verdict: ok"));
+}
+
+TEST_CASE("cli: check refuses a duplicated and a crossing triangle, with their counts", "[cli][check]") {
+  const Sandbox box;
+  REQUIRE(box.run("generate torus --rho 0.5 -o t.mpc").code == 0);
+  REQUIRE(box.run("mesh t.mpc -o t.obj").code == 0);
+  const std::vector<std::string> lines = lines_of(read_text(box.at("t.obj")));
+
+  // The middle face twice.
+  std::vector<std::string> twice = lines;
+  twice.push_back(lines[face_line(lines, static_cast<int>(std::count_if(lines.begin(), lines.end(), [](const std::string& l) {
+                                        return starts_with(l, "f ");
+                                      }) / 2))]);
+  write_text(box.at("twice.obj"), joined(twice));
+  RunResult r = box.run("check t.mpc twice.obj --report r.json");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  CHECK(contains(r.out, "intersecting pairs     1   (triangles meeting beyond a shared vertex or edge)"));
+  CHECK(contains(r.out, "non-manifold edges     3"));
+  CHECK(contains(r.out, "verdict: FAIL"));
+  CHECK(contains(r.err, "1 intersecting triangle pairs"));
+  CHECK(contains(r.err, "meet where they should not"));
+  CHECK(contains(read_text(box.at("r.json")), "\"intersections\": 1"));
+
+  // A face across the hole through the tube, from the points nearest (3, 0, 0),
+  // (0, 1, 0) and (-3, 0, 0): its count is what the library finds in that file.
+  std::vector<std::array<double, 3>> v;
+  for (const std::string& l : lines)
+    if (starts_with(l, "v ")) {
+      std::istringstream in(l.substr(2));
+      std::array<double, 3> p{};
+      in >> p[0] >> p[1] >> p[2];
+      v.push_back(p);
+    }
+  const auto nearest = [&v](double x, double y) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < v.size(); ++i)
+      if (std::hypot(v[i][0] - x, v[i][1] - y, v[i][2]) < std::hypot(v[best][0] - x, v[best][1] - y, v[best][2]))
+        best = i;
+    return std::to_string(best + 1);
+  };
+  std::vector<std::string> crossed = lines;
+  crossed.push_back("f " + nearest(3, 0) + " " + nearest(0, 1) + " " + nearest(-3, 0));
+  write_text(box.at("crossed.obj"), joined(crossed));
+  const sdmesh::Model model = sdmesh::read_model(box.at("t.mpc").string());
+  sdmesh::MeshResult read = sdmesh::read_mesh(box.at("crossed.obj").string(), model);
+  read.flipped_patches = sdmesh::infer_flipped_patches(model, read);
+  const std::size_t n = sdmesh::validate(model, read).n_intersections;
+  CHECK(n >= 4);
+  r = box.run("check t.mpc crossed.obj");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.code == 3);
+  char row[64];
+  std::snprintf(row, sizeof row, "intersecting pairs     %zu   (", n);
+  CHECK(contains(r.out, row));
+  CHECK(contains(r.err, std::to_string(n) + " intersecting triangle pairs"));
+  CHECK(contains(r.out, "verdict: FAIL"));
 }
 
 TEST_CASE("cli: check usage and input errors exit 2", "[cli][check]") {
