@@ -1,4 +1,4 @@
-// Exact 2D predicates in three stages.
+// Exact predicates (the 2D ones and orient3d) in three stages.
 //
 //   1. A floating-point filter: evaluate the determinant in plain doubles and
 //      compare it with a proved bound on the rounding error, computed from the

@@ -198,6 +198,7 @@ SelfIntersections find_self_intersections(const std::vector<Vec3>& P,
       std::size_t n = 1;
       for (int k = 0; k < 3; ++k) n *= index(box[t].hi[k], k) - index(box[t].lo[k], k) + 1;
       n_entries += n;
+      if (n_entries > 8 * live.size()) break;  // too fine (and no overflow of the sum)
     }
     if (n_entries <= 8 * live.size()) break;
     cell *= 2;
