@@ -63,13 +63,19 @@ class ExitError : public std::runtime_error {
 // Help texts
 
 constexpr const char* kUsageMesh =
-    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--report FILE.json] [--debug-front FILE.obj]\n"
+    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--orientation MODE] [--report FILE.json]\n"
+    "              [--debug-front FILE.obj]\n"
     "      Read INPUT (.mpc, .poly or .msh), mesh every patch, validate the result, then\n"
     "      write OUTPUT (.obj, .off, .ply, .stl, .msh or .vtk) and, if asked, a JSON report.\n"
     "      -o, --output OUTPUT   the mesh file to write (required)\n"
     "      --threads N           worker threads for the whole command, N >= 0 (0 = all\n"
     "                            cores; default 0)\n"
-    "      --report FILE.json    write timings, sizes and validation counts as JSON\n"
+    "      --orientation MODE    outward (default): every closed part's normals point\n"
+    "                            out (positive enclosed volume); inward: they point in;\n"
+    "                            loops: only make seams agree. In every mode the side\n"
+    "                            of a part with the larger area keeps its loops' way\n"
+    "      --report FILE.json    write timings, sizes, validation counts and what was\n"
+    "                            flipped (per connected part, and why) as JSON\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
     "                            left of it as OBJ line segments over every input point\n"
     "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
@@ -117,6 +123,7 @@ constexpr const char* kUsageDemo =
 
 constexpr const char* kUsageBatch =
     "  sdmesh batch LIST -o DIR [--threads N] [--keep-going] [--format EXT]\n"
+    "               [--orientation MODE]\n"
     "      Mesh every input named in LIST (one path a line; blank lines and lines\n"
     "      starting with # are skipped; relative paths are relative to LIST's folder),\n"
     "      up to 2 at once, validate each and write it to DIR/STEM.EXT, then print a\n"
@@ -127,6 +134,8 @@ constexpr const char* kUsageBatch =
     "      --threads N           worker threads in all, shared by the inputs meshed\n"
     "                            at once, N >= 0 (0 = all cores; default 0)\n"
     "      --format EXT          obj, off, ply, stl, msh or vtk (default obj)\n"
+    "      --orientation MODE    outward, inward or loops, as for 'mesh' (default\n"
+    "                            outward)\n"
     "      --keep-going          mesh every input even after one fails; exit with the\n"
     "                            most severe failure (1 over 3 over 2). Without it, no\n"
     "                            new input starts after a failure and the exit code is\n"
@@ -253,6 +262,35 @@ T parse_number(const std::string& option, const std::string& text) {
 template <class T>
 T number_option(const ParsedArgs& args, const std::string& name, T fallback) {
   return args.has(name) ? parse_number<T>(name, args.get(name)) : fallback;
+}
+
+/// The name of an orientation mode, as --orientation takes it.
+const char* orientation_name(Orientation o) {
+  switch (o) {
+    case Orientation::outward: return "outward";
+    case Orientation::inward: return "inward";
+    case Orientation::loops: return "loops";
+  }
+  return "outward";
+}
+
+/// --orientation outward|inward|loops (default outward), or a usage error.
+Orientation orientation_option(const ParsedArgs& args) {
+  if (!args.has("orientation")) return Orientation::outward;
+  const std::string& text = args.get("orientation");
+  for (Orientation o : {Orientation::outward, Orientation::inward, Orientation::loops})
+    if (text == orientation_name(o)) return o;
+  usage_error("option '--orientation' must be outward, inward or loops, got '" + text + "'");
+}
+
+const char* reason_name(FlipReason r) {
+  switch (r) {
+    case FlipReason::none: return "none";
+    case FlipReason::seams: return "seams";
+    case FlipReason::outward: return "outward";
+    case FlipReason::inward: return "inward";
+  }
+  return "none";
 }
 
 const std::string& required_output(const ParsedArgs& args, const std::string& command) {
@@ -505,7 +543,7 @@ struct Timings {
 
 std::string mesh_report_json(const std::string& input, const std::string& output, const Model& model,
                              const MeshResult& result, const ValidationReport& v, const Timings& t,
-                             int threads) {
+                             int threads, Orientation orientation) {
   JsonWriter j;
   j.begin_object();
   j.value("sdmesh_version", kVersion);
@@ -515,8 +553,27 @@ std::string mesh_report_json(const std::string& input, const std::string& output
   j.value("input_points", model.n_points());
   j.value("patches", result.patches.size());
   j.value("triangles", result.triangles.size());
+  j.value("orientation", orientation_name(orientation));
   j.begin_array("flipped_patches");
   for (auto p : result.flipped_patches) j.value(nullptr, std::size_t{p});
+  j.end_array();
+  // Per connected part: closed ones with their volume before and after the volume
+  // rule; reason says why its flipped patches were flipped.
+  j.begin_array("parts");
+  for (const OrientedPart& part : result.parts) {
+    j.begin_object();
+    j.begin_array("patches");
+    for (auto p : part.patches) j.value(nullptr, std::size_t{p});
+    j.end_array();
+    j.value("closed", part.closed);
+    j.value("area", part.area);
+    if (part.closed) j.value("volume_before", part.volume_before).value("volume_after", part.volume_after);
+    j.begin_array("flipped");
+    for (auto p : part.flipped) j.value(nullptr, std::size_t{p});
+    j.end_array();
+    j.value("reason", reason_name(part.reason));
+    j.end_object();
+  }
   j.end_array();
   j.begin_object("seconds")
       .value("read", t.read)
@@ -551,7 +608,8 @@ std::string mesh_report_json(const std::string& input, const std::string& output
 
 int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs a =
-      parse_args(args, {{"output", "-o"}, {"threads", ""}, {"report", ""}, {"debug-front", ""}}, "mesh");
+      parse_args(args, {{"output", "-o"}, {"threads", ""}, {"orientation", ""}, {"report", ""}, {"debug-front", ""}},
+                 "mesh");
   if (a.help) {
     print_help(out, "mesh");
     return kExitOk;
@@ -565,6 +623,7 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
     usage_error("output '" + output + "' must end in .obj, .off, .ply, .stl, .msh or .vtk");
   const int threads = number_option<int>(a, "threads", 0);
   if (threads < 0) usage_error("option '--threads' must be >= 0, got " + std::to_string(threads));
+  const Orientation orientation = orientation_option(a);
   const std::string report = a.has("report") ? a.get("report") : std::string();
   if (a.has("report") && report.empty()) usage_error("option '--report' needs a file name");
   if (!report.empty() && fs::path(report).lexically_normal() == fs::path(output).lexically_normal())
@@ -597,6 +656,7 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
   Options options;
   options.threads = threads;
+  options.orientation = orientation;
   options.validate = false;  // validate() below checks everything once, per patch too
   const std::string n_patches = std::to_string(model.patches.size());
   bar.update("meshing", 0, "0/" + n_patches + " patches");
@@ -640,7 +700,7 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
 
   if (!report.empty()) {
     try {
-      write_file_atomic(report, mesh_report_json(input, output, model, result, v, t, threads));
+      write_file_atomic(report, mesh_report_json(input, output, model, result, v, t, threads, orientation));
     } catch (...) {
       // A failed run leaves no output behind: take the mesh back.
       std::error_code ec;
@@ -655,9 +715,13 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
       << ", stitch " << fixed(t.stitch, 3) << ", validate " << fixed(t.validate, 3) << ", write "
       << fixed(t.write, 3) << ") -> " << output << "\n";
   if (!result.flipped_patches.empty()) {
-    out << input << ": flipped " << result.flipped_patches.size()
-        << " patch(es) so that every seam runs once each way:";
-    for (auto p : result.flipped_patches) out << " " << p;
+    out << input << ": flipped " << result.flipped_patches.size() << " patch(es) (orientation "
+        << orientation_name(orientation) << "):";
+    for (const OrientedPart& part : result.parts) {
+      if (part.flipped.empty()) continue;
+      for (auto p : part.flipped) out << " " << p;
+      out << " (" << reason_name(part.reason) << ")";
+    }
     out << "\n";
   }
   return kExitOk;
@@ -962,7 +1026,7 @@ struct BatchItem {
 };
 
 /// Reads, meshes, validates and writes one input; never throws.
-void run_batch_item(BatchItem& item, int threads) {
+void run_batch_item(BatchItem& item, int threads, Orientation orientation) {
   const Clock::time_point start = Clock::now();
   try {
     Model model;
@@ -974,6 +1038,7 @@ void run_batch_item(BatchItem& item, int threads) {
     item.points = model.n_points();
     Options options;
     options.threads = threads;
+    options.orientation = orientation;
     options.validate = false;  // validate() below checks everything once
     MeshResult result;
     try {
@@ -1082,7 +1147,8 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
       ++it;
     }
   }
-  const ParsedArgs a = parse_args(args, {{"output", "-o"}, {"threads", ""}, {"format", ""}}, "batch");
+  const ParsedArgs a =
+      parse_args(args, {{"output", "-o"}, {"threads", ""}, {"format", ""}, {"orientation", ""}}, "batch");
   if (a.help) {
     print_help(out, "batch");
     return kExitOk;
@@ -1100,6 +1166,7 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
     usage_error("option '--format' must be obj, off, ply, stl, msh or vtk, got '" + format + "'");
   const int threads = number_option<int>(a, "threads", 0);
   if (threads < 0) usage_error("option '--threads' must be >= 0, got " + std::to_string(threads));
+  const Orientation orientation = orientation_option(a);
 
   std::vector<BatchItem> items = read_batch_list(list, dir, ext);
   std::error_code ec;
@@ -1125,7 +1192,7 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
         item = &items[next++];
         item->started = true;
       }
-      run_batch_item(*item, per_job);
+      run_batch_item(*item, per_job, orientation);
       const std::lock_guard<std::mutex> lock(mutex);
       item->done = true;
       ++finished;

@@ -1,4 +1,5 @@
 target_sources(sdmesh PRIVATE
   mesh.cpp
+  orient.cpp
   stitch.cpp
 )

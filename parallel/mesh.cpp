@@ -16,6 +16,7 @@
 
 #include "core/huge_pages.h"
 #include "core/plane_mesher.h"
+#include "parallel/orient.h"
 #include "parallel/stitch.h"
 #include "patches/plane_domain.h"
 #include "patches/quality.h"
@@ -216,19 +217,23 @@ MeshResult mesh(const Model& model, const Options& options) {
   }
   const auto t1 = std::chrono::steady_clock::now();
   result.seconds_mesh = std::chrono::duration<double>(t1 - t0).count();
-  // Orientation from the loops (a patch's triangles run its loops' way), then the
-  // triangles in patch order with the flipped patches reversed, then the OpenMesh
+  // Orientation from the loops (a patch's triangles run its loops' way) and each
+  // closed part's volume (Options::orientation), then the triangles in patch order with the flipped patches reversed, then the OpenMesh
   // mesh from each patch's half-edges (each patch's task built them).
   in_arena([&] {
     const std::size_t P = slots.size();
     std::vector<std::size_t> n_tris(P), offset(P + 1, 0);
     std::vector<char> skip(P);
+    std::vector<detail::TriangleSpan> spans(P);
     for (std::size_t p = 0; p < P; ++p) {
       n_tris[p] = slots[p].triangles.size();
       skip[p] = n_tris[p] == 0;
       offset[p + 1] = offset[p] + n_tris[p];
+      spans[p] = {slots[p].triangles.data(), n_tris[p]};
     }
-    const std::vector<char> flip = detail::flips_from_loops(model, n_tris, skip);
+    const std::vector<char> flip =
+        detail::choose_flips(model.points, detail::colour_from_loops(model, skip), spans,
+                             options.orientation, result.parts);
     detail::assign_huge(result.triangles, offset[P], {});
     detail::assign_huge(result.triangle_patch, offset[P], std::uint32_t{0});
     tbb::parallel_for(std::size_t{0}, P, [&](std::size_t p) {

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -23,17 +22,11 @@
 #include <sdmesh/error.h>
 
 #include "core/huge_pages.h"
+#include "parallel/orient.h"
 #include "parallel/stitch.h"
 
 namespace sdmesh {
 namespace {
-
-// A seam constraint: patches p and q meet across edge lo-hi; `same` when both
-// run the edge in the same direction, so exactly one of them must be flipped.
-struct Seam {
-  std::uint32_t p, q, lo, hi;
-  bool same;
-};
 
 void check_result(const Model& model, const MeshResult& result) {
   if (result.triangle_patch.size() != result.triangles.size())
@@ -56,100 +49,6 @@ void check_result(const Model& model, const MeshResult& result) {
   }
 }
 
-
-// Seam uses (p, a -> b) collected from loops or triangles; each later use of an edge
-// by another patch is tied to its first use. O(uses) expected.
-class SeamFinder {
- public:
-  explicit SeamFinder(std::size_t n_uses) { first_.reserve(2 * n_uses); }
-  void use(std::uint32_t patch, std::uint32_t a, std::uint32_t b) {
-    const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
-    const std::uint64_t key = (std::uint64_t{lo} << 32) | hi;
-    const auto [it, inserted] = first_.try_emplace(key, FirstUse{patch, a < b});
-    if (inserted || it->second.patch == patch) return;
-    seams_.push_back({it->second.patch, patch, lo, hi, it->second.forward == (a < b)});
-  }
-  std::vector<Seam>& seams() { return seams_; }
-
- private:
-  struct FirstUse {
-    std::uint32_t patch;
-    bool forward;  // runs lo -> hi
-  };
-  std::unordered_map<std::uint64_t, FirstUse> first_;
-  std::vector<Seam> seams_;
-};
-
-// Both directions of every seam as adjacency in CSR form, sorted by (patch,
-// neighbour, discovery order) with two stable counting sorts: O(S + P).
-struct Adjacency {
-  std::vector<std::size_t> start;  // per patch, into `to`
-  std::vector<Seam> to;            // to[i].p = this patch, to[i].q = neighbour
-};
-
-Adjacency build_adjacency(const std::vector<Seam>& seams, std::size_t n_patches) {
-  std::vector<Seam> both;
-  both.reserve(seams.size() * 2);
-  for (const auto& s : seams) {
-    both.push_back(s);
-    both.push_back({s.q, s.p, s.lo, s.hi, s.same});
-  }
-  auto counting_sort = [n_patches](const std::vector<Seam>& in, bool by_p,
-                                   std::vector<std::size_t>* start_out) {
-    std::vector<std::size_t> start(n_patches + 1, 0);
-    for (const auto& s : in) ++start[(by_p ? s.p : s.q) + 1];
-    for (std::size_t i = 0; i < n_patches; ++i) start[i + 1] += start[i];
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
-    std::vector<Seam> out(in.size());
-    for (const auto& s : in) out[next[by_p ? s.p : s.q]++] = s;
-    if (start_out) *start_out = std::move(start);
-    return out;
-  };
-  Adjacency adj;
-  adj.to = counting_sort(counting_sort(both, false, nullptr), true, &adj.start);
-  return adj;
-}
-
-// Two colours per connected part of the patch graph (BFS, patches and neighbours
-// in index order), the colour with fewer triangles flipped.
-std::vector<char> colour_patches(const Model& model, const std::vector<Seam>& seams,
-                                 const std::vector<std::size_t>& n_tris) {
-  const std::size_t n_patches = model.patches.size();
-  const Adjacency adj = build_adjacency(seams, n_patches);
-  std::vector<signed char> colour(n_patches, -1);
-  std::vector<char> flip(n_patches, 0);
-  std::vector<std::uint32_t> component;
-  for (std::uint32_t root = 0; root < n_patches; ++root) {
-    if (colour[root] >= 0) continue;
-    component.assign(1, root);
-    colour[root] = 0;
-    std::size_t count[2] = {n_tris[root], 0};
-    // Invariant: component[0, head) have had every seam checked against colour.
-    for (std::size_t head = 0; head < component.size(); ++head) {
-      const std::uint32_t p = component[head];
-      for (std::size_t i = adj.start[p]; i < adj.start[p + 1]; ++i) {
-        const Seam& s = adj.to[i];
-        const signed char want = static_cast<signed char>(colour[p] ^ (s.same ? 1 : 0));
-        if (colour[s.q] < 0) {
-          colour[s.q] = want;
-          count[want] += n_tris[s.q];
-          component.push_back(s.q);
-        } else if (colour[s.q] != want) {
-          throw InputError(model.source.file, 0,
-                           "the patches cannot be oriented consistently (a Moebius-like patch "
-                           "graph): patches " +
-                               std::to_string(p) + " and " + std::to_string(s.q) +
-                               " across seam " + std::to_string(s.lo) + "-" +
-                               std::to_string(s.hi));
-        }
-      }
-    }
-    // Flip the colour with fewer triangles; on a tie the root's colour (0) stays.
-    const signed char flipped = count[0] < count[1] ? 0 : 1;
-    for (auto p : component) flip[p] = colour[p] == flipped;
-  }
-  return flip;
-}
 
 // Why OpenMesh would refuse face (a b c), checked before add_face so that the
 // library's own error stream stays silent; empty when the face fits.
@@ -214,54 +113,6 @@ void allocate_on_huge_pages(TriMesh& mesh, std::size_t n_vertices, std::size_t n
 }  // namespace
 
 namespace detail {
-
-std::vector<char> flips_from_loops(const Model& model, const std::vector<std::size_t>& n_triangles,
-                                   const std::vector<char>& skip) {
-  std::vector<std::vector<std::vector<std::uint32_t>>> loops(model.patches.size());
-  std::size_t n_uses = 0;
-  for (std::size_t p = 0; p < model.patches.size(); ++p) {
-    if (skip[p]) continue;
-    loops[p] = patch_loops(model, p);
-    for (const auto& loop : loops[p]) n_uses += loop.size();
-  }
-  SeamFinder finder(n_uses);
-  for (std::uint32_t p = 0; p < loops.size(); ++p)
-    for (const auto& loop : loops[p])
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        finder.use(p, loop[i], loop[(i + 1) % loop.size()]);
-  return colour_patches(model, finder.seams(), n_triangles);
-}
-
-// A seam is a loop segment of two patches, so only edges between two curve points
-// (owner -1) can be one: only those are hashed.
-std::vector<char> flips_from_triangles(const Model& model, const MeshResult& result) {
-  std::size_t n_curve_points = 0;
-  for (int o : model.owner) n_curve_points += o == -1 ? 1 : 0;
-  auto on_curve = [&](std::uint32_t v) { return v < model.owner.size() && model.owner[v] == -1; };
-  SeamFinder finder(n_curve_points);
-  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-    const auto& tri = result.triangles[t];
-    for (int k = 0; k < 3; ++k) {
-      const std::uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      if (on_curve(a) && on_curve(b)) finder.use(result.triangle_patch[t], a, b);
-    }
-  }
-  std::vector<std::size_t> n_tris(model.patches.size(), 0);
-  for (auto p : result.triangle_patch) ++n_tris[p];
-  return colour_patches(model, finder.seams(), n_tris);
-}
-
-std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result) {
-  const std::vector<char> flip = flips_from_triangles(model, result);
-  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-    if (flip[result.triangle_patch[t]]) std::swap(result.triangles[t][1], result.triangles[t][2]);
-  }
-  std::vector<std::uint32_t> flipped;
-  for (std::uint32_t p = 0; p < flip.size(); ++p) {
-    if (flip[p]) flipped.push_back(p);
-  }
-  return flipped;
-}
 
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points) {
@@ -683,14 +534,10 @@ std::shared_ptr<TriMesh> build_by_add_face(const Model& model, const MeshResult&
 
 }  // namespace detail
 
-TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report) {
+TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report,
+               Orientation orientation) {
   check_result(model, result);
-  std::vector<std::uint32_t> flipped = detail::orient_patches(model, result);
-  // Patches flipped before (by mesh()) and now again are back to their loops' way.
-  std::vector<std::uint32_t> net;
-  std::set_symmetric_difference(result.flipped_patches.begin(), result.flipped_patches.end(),
-                                flipped.begin(), flipped.end(), std::back_inserter(net));
-  result.flipped_patches = std::move(net);
+  std::vector<std::uint32_t> flipped = detail::orient_patches(model, result, orientation);
   if (report) report->flipped_patches = std::move(flipped);
   return std::move(*detail::build_trimesh(model, result));
 }

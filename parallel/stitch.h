@@ -1,5 +1,5 @@
 #pragma once
-/// Orientation across seams and the OpenMesh half-edge mesh of a result, in two
+/// The OpenMesh half-edge mesh of a result (orientation: parallel/orient.h), in two
 /// halves: each patch's own half-edges (PatchTopology, built by the patch's task
 /// right after meshing, so that this work runs in parallel with the other patches),
 /// then one assembly that numbers the seams, sizes OpenMesh's arrays once and
@@ -49,24 +49,6 @@ struct PatchTopology {
 /// points `points[global[v]]`, for the normals). O(F * degree) time, O(F + V) memory.
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points);
-
-/// Which patches to flip so that every seam is run once each way: BFS over the
-/// patch graph (patches and neighbours in index order), two colours per connected
-/// part, the colour with fewer triangles flipped (a tie flips the part's lowest
-/// patch's colour's opposite: the lowest patch stays). Seams are taken from the
-/// loops as each patch runs them (a patch's triangles run its loops' way by
-/// construction), skipping patches with `skip[p]` set (failed, no triangles).
-/// Throws InputError for a Moebius-like patch graph. O(loop edges + P) expected.
-std::vector<char> flips_from_loops(const Model& model, const std::vector<std::size_t>& n_triangles,
-                                   const std::vector<char>& skip);
-
-/// The same for a result whose triangles are given (stitch()): seams from the
-/// triangles' edges between two curve points. O(T + P) expected.
-std::vector<char> flips_from_triangles(const Model& model, const MeshResult& result);
-
-/// Reverses the triangles of the patches that must flip (flips_from_triangles);
-/// returns those patches, ascending.
-std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result);
 
 /// The half-edge mesh from each patch's topology: `result` holds the final
 /// triangles (patch p's already reversed when flip[p]), topology[p] was built from

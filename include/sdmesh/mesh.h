@@ -21,6 +21,13 @@ struct Progress {
   std::size_t n_patches = 0;
 };
 
+/// Which way the triangles of each connected part face (Options::orientation).
+enum class Orientation {
+  outward,  ///< closed parts enclose a positive volume (normals out); open parts as `loops`
+  inward,   ///< closed parts enclose a negative volume (normals in); open parts as `loops`
+  loops,    ///< seam consistency only: the larger-area side keeps its loops' way
+};
+
 /// Options of mesh(); every field documents its default.
 struct Options {
   int threads = 0;                ///< worker threads; 0 = all cores (a task_arena of this many)
@@ -38,6 +45,12 @@ struct Options {
   /// true: a failing patch keeps its error in its PatchReport and contributes no
   /// triangles; the other patches are meshed, oriented and stitched as usual.
   bool keep_going = false;
+  /// outward (default): every closed part (no free edge) has its normals outward;
+  /// inward: inward; loops: no volume rule. In every mode the patches of a part are
+  /// first made to run each seam once each way, the side of the part with the
+  /// larger area (sum of triangle areas; tie: the side of its lowest patch) keeping
+  /// its loops' orientation. See MeshResult::parts.
+  Orientation orientation = Orientation::outward;
 };
 
 /// What happened to one patch.
@@ -54,17 +67,43 @@ struct PatchReport {
   std::string error;              ///< empty on success
 };
 
+/// Why the patches in OrientedPart::flipped run against their loops.
+enum class FlipReason {
+  none,     ///< no patch of the part was flipped
+  seams,    ///< they ran a seam the same way as a neighbour: the smaller-area side was flipped
+  outward,  ///< the part is closed and enclosed a negative volume: every patch was turned
+  inward,   ///< Orientation::inward: the closed part enclosed a positive volume, every patch turned
+};
+
+/// One connected part of the patch graph (patches joined by seams) and how it was
+/// oriented; volumes are signed (> 0: normals outward), in the model's units cubed.
+struct OrientedPart {
+  std::vector<std::uint32_t> patches;  ///< its patches, ascending
+  std::vector<std::uint32_t> flipped;  ///< those of `patches` in flipped_patches, ascending
+  bool closed = false;                 ///< no free edge: the part encloses a volume
+  double area = 0;                     ///< sum of its triangles' areas
+  /// Closed parts: the volume after the seam rule, before the volume rule (what
+  /// Orientation::loops gives); 0 for open parts.
+  double volume_before = 0;
+  double volume_after = 0;             ///< closed parts: the volume as output; 0 for open parts
+  FlipReason reason = FlipReason::none;
+};
+
 /// The triangles of every patch, in global point indices, counter-clockwise seen
 /// from the patch normal and consistently oriented across seams (see
-/// flipped_patches); triangles of patch p come before those of p+1.
+/// flipped_patches and Options::orientation); triangles of patch p come before
+/// those of p+1.
 struct MeshResult {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::uint32_t> triangle_patch;  ///< per triangle: patch index
   std::vector<PatchReport> patches;
-  /// Patches whose triangles were reversed against their loops' orientation so
-  /// that every seam is run once each way (per connected part of the patch graph
-  /// the side with fewer triangles is flipped; tie: the lowest patch stays), ascending.
+  /// Patches whose triangles were reversed against their loops' orientation, so
+  /// that every seam is run once each way and closed parts face as
+  /// Options::orientation asks, ascending (why: `parts`).
   std::vector<std::uint32_t> flipped_patches;
+  /// The connected parts of the patch graph, ordered by their lowest patch; every
+  /// patch is in exactly one (a failed patch, without triangles, alone and open).
+  std::vector<OrientedPart> parts;
   /// The stitched half-edge mesh (Options::stitch): vertex i = model point i, face f
   /// = triangles[f], properties as sdmesh/trimesh.h says (include it to use the
   /// mesh). Null when not asked for.

@@ -15,11 +15,15 @@ struct StitchReport {
   std::vector<std::uint32_t> flipped_patches;  ///< patches whose triangles were reversed, ascending
 };
 
-/// Makes the orientation consistent across seams (edges shared by two patches),
-/// then builds the half-edge mesh: vertex i is model point i (every point, in order),
-/// faces are result.triangles in order. Per connected component of the patch graph
-/// the orientation flipping fewer triangles is chosen (tie: the lowest-indexed patch
-/// keeps its orientation); flipped patches have their triangles reversed in `result`.
+/// Makes the orientation consistent across seams (edges shared by two patches) and
+/// turns closed parts as `orientation` asks (Options::orientation: per connected
+/// part of the patch graph the side with the larger area keeps how its triangles
+/// run, tie: the lowest-indexed patch's side; a closed part is then turned whole if
+/// its volume has the wrong sign), then builds the half-edge mesh: vertex i is model
+/// point i (every point, in order), faces are result.triangles in order. Flipped
+/// patches have their triangles reversed in `result`; result.flipped_patches lists
+/// the patches now running against their loops, result.parts what stitch() decided
+/// (its `flipped` and `reason` relative to the triangles it was given).
 /// The mesh carries a face property "patch_tag" (int, the patch's tag), a vertex
 /// property "curve_point" (bool, owner == -1) and face normals; fetch a property with
 /// mesh.get_property_handle(handle, "patch_tag").
@@ -27,6 +31,7 @@ struct StitchReport {
 /// or result does not fit the model, MeshError when OpenMesh refuses a face (complex
 /// edge, non-manifold vertex, repeated vertex); no face is dropped silently.
 /// O(T + P + N) expected time (hashing the edges); not thread safe on one `result`.
-TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report = nullptr);
+TriMesh stitch(const Model& model, MeshResult& result, StitchReport* report = nullptr,
+               Orientation orientation = Orientation::outward);
 
 }  // namespace sdmesh

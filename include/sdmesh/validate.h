@@ -50,7 +50,10 @@ ValidationReport validate(const Model& model, const MeshResult& result);
 
 /// The patches whose triangles mostly run their own loop segments against the
 /// loops' direction, ascending: what MeshResult::flipped_patches should be for a
-/// mesh read from a file (sdmesh check). O(T log T).
+/// mesh read from a file (sdmesh check), whatever Options::orientation made it. A
+/// patch that runs each of its loop segments both ways (a closed surface of one
+/// patch whose loops are only its seams, as a Gmsh sphere or torus) shows no side
+/// of its loops: it is never listed, and validate() passes it either way. O(T log T).
 std::vector<std::uint32_t> infer_flipped_patches(const Model& model, const MeshResult& result);
 
 }  // namespace sdmesh

@@ -1,6 +1,6 @@
 // Seams run inconsistently on purpose (issue 4): patches whose loops are reversed
-// still mesh, mesh() flips the smaller side of each connected part of the patch
-// graph, the stitched OpenMesh mesh is a closed (or correctly bounded), consistently
+// still mesh, mesh() flips the smaller-area side of each open connected part of the
+// patch graph and the inward-facing patches of each closed one (issue 11), the stitched OpenMesh mesh is a closed (or correctly bounded), consistently
 // oriented 2-manifold with the input's Euler characteristic, several bodies orient
 // independently, a Moebius band is refused, and every thread count gives the same
 // triangles.
@@ -60,15 +60,38 @@ std::vector<std::vector<std::uint32_t>> patch_components(const Model& m) {
   return out;
 }
 
-// What mesh() must flip: per connected part, the reversed patches or the others,
-// whichever holds fewer triangles (tie: the side without the part's first patch).
+// Whether every curve of the part is used by exactly two loop references of its
+// patches (no free edge: the part is closed).
+bool part_closed(const Model& m, const std::vector<std::uint32_t>& part) {
+  std::map<std::uint32_t, int> uses;
+  for (auto p : part)
+    for (const auto& loop : m.patches[p].loops)
+      for (const auto& r : loop.curves) ++uses[r.curve];
+  for (const auto& [curve, n] : uses)
+    if (n != 2) return false;
+  return true;
+}
+
+// What mesh() must flip (Options::orientation outward; the generators' loops face
+// outward): per connected part, a closed part has its reversed patches flipped;
+// an open part flips the reversed patches or the others, whichever has the smaller
+// area (near tie: the side without the part's first patch).
 std::set<std::uint32_t> expected_flips(const Model& m, const std::set<std::uint32_t>& reversed,
                                        const MeshResult& r) {
+  std::vector<double> area(m.patches.size(), 0);
+  for (std::size_t f = 0; f < r.triangles.size(); ++f) {
+    const auto& t = r.triangles[f];
+    const Point3 &A = m.points[t[0]], &B = m.points[t[1]], &C = m.points[t[2]];
+    const double u[3] = {B.x - A.x, B.y - A.y, B.z - A.z}, v[3] = {C.x - A.x, C.y - A.y, C.z - A.z};
+    area[r.triangle_patch[f]] += std::hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                            u[0] * v[1] - u[1] * v[0]) / 2;
+  }
   std::set<std::uint32_t> flips;
   for (const auto& part : patch_components(m)) {
-    std::size_t in = 0, out = 0;
-    for (auto p : part) (reversed.count(p) ? in : out) += r.patches[p].n_triangles;
-    const bool flip_reversed = in < out || (in == out && !reversed.count(part.front()));
+    double in = 0, out = 0;
+    for (auto p : part) (reversed.count(p) ? in : out) += area[p];
+    const bool tie = std::abs(in - out) <= 1e-6 * (in + out);
+    const bool flip_reversed = part_closed(m, part) || (tie ? !reversed.count(part.front()) : in < out);
     for (auto p : part)
       if ((reversed.count(p) != 0) == flip_reversed) flips.insert(p);
   }
@@ -174,7 +197,7 @@ Model plane_grid(int k, int per_side, std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("seams run the same way: the smaller side is flipped", "[stitch][seams]") {
+TEST_CASE("seams run the same way: the smaller side or the inward side is flipped", "[stitch][seams]") {
   for (Shape& s : shapes()) {
     const std::size_t n = s.model.patches.size();
     // Several reversal patterns: none, one, about half (seeded), all but one, all.

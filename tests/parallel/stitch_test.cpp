@@ -164,19 +164,47 @@ TEST_CASE("stitch: a torus patch meshed the other way round is flipped back", "[
   }
 }
 
-TEST_CASE("stitch: the smaller side is flipped, ties keep the lower patch", "[stitch]") {
-  SECTION("tie: patch 1 is flipped") {
-    const Model model = two_patch_model();
+TEST_CASE("stitch: the smaller-area side is flipped, ties keep the lower patch", "[stitch]") {
+  // Issue 11: the side with the larger area keeps its orientation (it used to be the
+  // side with more triangles).
+  SECTION("patch 1 has the larger area: patch 0 is flipped") {
+    const Model model = two_patch_model();  // areas 1 and 2.5, two triangles each
     MeshResult r = result_of({{0, 1, 2}, {1, 3, 2}, {3, 2, 4}, {0, 1, 4}}, {0, 0, 1, 1});
     StitchReport report;
     const TriMesh m = stitch(model, r, &report);
-    CHECK(report.flipped_patches == std::vector<std::uint32_t>{1});
-    CHECK(r.triangles[2] == std::array<std::uint32_t, 3>{3, 4, 2});
-    CHECK(r.triangles[3] == std::array<std::uint32_t, 3>{0, 4, 1});
-    CHECK(r.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
+    CHECK(report.flipped_patches == std::vector<std::uint32_t>{0});
+    CHECK(r.triangles[0] == std::array<std::uint32_t, 3>{0, 2, 1});
+    CHECK(r.triangles[1] == std::array<std::uint32_t, 3>{1, 2, 3});
+    CHECK(r.triangles[2] == std::array<std::uint32_t, 3>{3, 2, 4});
+    REQUIRE(r.parts.size() == 1);
+    CHECK_FALSE(r.parts[0].closed);
+    CHECK(r.parts[0].reason == FlipReason::seams);
+    CHECK(r.parts[0].area == 3.5);
     check_common(model, r, m);
   }
-  SECTION("patch 0 has fewer triangles: patch 0 is flipped") {
+  SECTION("patch 0 has fewer triangles but the larger area: patch 1 is flipped") {
+    Model model = two_patch_model();
+    model.points = {{0.5, -10, 0}, {0, 0, 0}, {1, 0, 0}, {0.5, 0.3, 0}, {1, 0.5, 0}};
+    MeshResult r = result_of({{0, 1, 2}, {1, 2, 3}, {2, 4, 3}}, {0, 1, 1});
+    StitchReport report;
+    const TriMesh m = stitch(model, r, &report);
+    CHECK(report.flipped_patches == std::vector<std::uint32_t>{1});
+    CHECK(r.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
+    CHECK(r.triangles[1] == std::array<std::uint32_t, 3>{1, 3, 2});
+    check_common(model, r, m);
+  }
+  SECTION("tie: patch 1 is flipped") {
+    Model model = two_patch_model(4);
+    model.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};  // two triangles of area 1/2
+    MeshResult r = result_of({{0, 1, 2}, {1, 2, 3}}, {0, 1});
+    StitchReport report;
+    const TriMesh m = stitch(model, r, &report);
+    CHECK(report.flipped_patches == std::vector<std::uint32_t>{1});
+    CHECK(r.triangles[0] == std::array<std::uint32_t, 3>{0, 1, 2});
+    CHECK(r.triangles[1] == std::array<std::uint32_t, 3>{1, 3, 2});
+    check_common(model, r, m);
+  }
+  SECTION("patch 0 has the smaller area: patch 0 is flipped") {
     const Model model = two_patch_model(6);
     MeshResult r = result_of({{0, 1, 2}, {1, 2, 3}, {0, 5, 2}}, {0, 1, 1});
     StitchReport report;

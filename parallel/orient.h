@@ -1,0 +1,62 @@
+#pragma once
+/// Which patches to flip: first every seam run once each way (two colours per
+/// connected part of the patch graph, the larger-area colour keeping its loops'
+/// way), then each closed part turned as Options::orientation asks, by the sign of
+/// the volume it encloses. docs/architecture.md, "Orientation and stitching".
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <sdmesh/mesh.h>
+#include <sdmesh/model.h>
+
+namespace sdmesh::detail {
+
+/// The connected parts of the patch graph (patches joined by seams), each
+/// two-coloured so that flipping one colour makes every seam run once each way.
+struct SeamColouring {
+  std::vector<std::uint32_t> part;  ///< per patch: its part, parts numbered by their lowest patch
+  std::vector<signed char> colour;  ///< per patch: 0 = runs seams as the part's lowest patch, 1 = against it
+  std::vector<char> closed;         ///< per part: it has triangles and no free edge
+
+  std::size_t n_parts() const { return closed.size(); }
+};
+
+/// The colouring from the loops as each patch runs them (a patch's triangles run
+/// its loops' way by construction), skipping patches with `skip[p]` set (failed, no
+/// triangles); a loop segment used once is a free edge. Throws InputError for a
+/// Moebius-like patch graph. O(loop edges + P) expected.
+SeamColouring colour_from_loops(const Model& model, const std::vector<char>& skip);
+
+/// The same for a result whose triangles are given (stitch()): seams and free
+/// edges from the triangles' edges between two curve points. O(T + P) expected.
+SeamColouring colour_from_triangles(const Model& model, const MeshResult& result);
+
+/// One patch's triangles, as they run before any flip.
+struct TriangleSpan {
+  const std::array<std::uint32_t, 3>* data = nullptr;
+  std::size_t size = 0;
+};
+
+/// Per patch whether to flip it, and per part what was decided (MeshResult::parts,
+/// with `flipped` relative to the spans' orientation). The seam rule keeps the
+/// colour with the larger area (tie, within 1e-9 of their sum: colour 0, the
+/// part's lowest patch); then a
+/// closed part whose volume has the wrong sign for `orientation` is turned whole.
+/// Volumes are summed about each part's bounding-box centre (translation-invariant),
+/// areas and volumes in fixed blocks of each patch's triangles (in parallel), the
+/// blocks and patches added in order: the result does not depend on the threads.
+/// O(T) work.
+std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColouring& colouring,
+                               const std::vector<TriangleSpan>& triangles, Orientation orientation,
+                               std::vector<OrientedPart>& parts);
+
+/// Flips the triangles of `result` as choose_flips() says for its own triangles
+/// (colour_from_triangles) and records it: flipped_patches becomes the patches now
+/// running against their loops (those flipped before and not again, or now and
+/// not before), parts what was decided here. Returns the patches flipped now,
+/// ascending.
+std::vector<std::uint32_t> orient_patches(const Model& model, MeshResult& result,
+                                          Orientation orientation);
+
+}  // namespace sdmesh::detail
