@@ -683,3 +683,65 @@ TEST_CASE("cli: batch refuses bad lists before meshing anything", "[cli][batch]"
   CHECK(contains(box.run("--help").out, "--keep-going"));
   CHECK(box.run("help batch").code == 0);
 }
+
+TEST_CASE("cli: --orientation outward, inward, loops; other values are usage errors",
+          "[cli][orientation]") {
+  const Sandbox box;
+  const RunResult g = box.run("generate torus --rho 0.5 -o t.mpc");
+  CAPTURE(g.err);
+  REQUIRE(g.code == 0);
+  // The torus generator's loops face outward: outward and loops flip nothing,
+  // inward flips all 8 patches, and says why.
+  for (const char* mode : {"outward", "inward", "loops"}) {
+    CAPTURE(mode);
+    const std::string obj = std::string(mode) + ".obj", json = std::string(mode) + ".json";
+    const RunResult m = box.run(std::string("mesh t.mpc -o ") + obj + " --orientation " + mode + " --report " + json);
+    CAPTURE(m.out, m.err);
+    REQUIRE(m.code == 0);
+    const std::string report = read_text(box.at(json));
+    CHECK(contains(report, std::string("\"orientation\": \"") + mode + "\""));
+    CHECK(contains(report, "\"parts\": ["));
+    CHECK(contains(report, "\"closed\": true"));
+    CHECK(contains(report, "\"volume_before\""));
+    CHECK(contains(report, "\"volume_after\""));
+    if (std::string(mode) == "inward") {
+      CHECK(contains(m.out, "flipped 8 patch(es) (orientation inward): 0 1 2 3 4 5 6 7 (inward)"));
+      CHECK(contains(report, "\"reason\": \"inward\""));
+    } else {
+      CHECK_FALSE(contains(m.out, "flipped"));
+      CHECK(contains(report, "\"flipped_patches\": []"));
+      CHECK(contains(report, "\"reason\": \"none\""));
+    }
+    // check infers the flips of a file written in any mode.
+    const RunResult c = box.run("check t.mpc " + obj);
+    CAPTURE(c.out, c.err);
+    CHECK(c.code == 0);
+  }
+  CHECK(read_text(box.at("outward.obj")) == read_text(box.at("loops.obj")));
+  CHECK(read_text(box.at("outward.obj")) != read_text(box.at("inward.obj")));
+  CHECK(read_text(box.at("outward.obj")) == (box.run("mesh t.mpc -o default.obj").code == 0
+                                                  ? read_text(box.at("default.obj"))
+                                                  : std::string()));
+
+  for (const char* args : {"mesh t.mpc -o x.obj --orientation sideways", "mesh t.mpc -o x.obj --orientation",
+                           "mesh t.mpc -o x.obj --orientation=Outward", "mesh t.mpc -o x.obj --orientation ''"}) {
+    CAPTURE(args);
+    const RunResult r = box.run(args);
+    require_bad_input(r);
+    CHECK(!fs::exists(box.at("x.obj")));
+  }
+  CHECK(contains(box.run("mesh t.mpc -o x.obj --orientation sideways").err,
+                 "option '--orientation' must be outward, inward or loops, got 'sideways'"));
+
+  fs::create_directories(box.at("out"));
+  write_text(box.at("l.txt"), "t.mpc\n");
+  const RunResult b = box.run("batch l.txt -o out --orientation inward");
+  CAPTURE(b.out, b.err);
+  REQUIRE(b.code == 0);
+  CHECK(read_text(box.at("out/t.obj")) == read_text(box.at("inward.obj")));
+  const RunResult bad = box.run("batch l.txt -o out --orientation up");
+  require_bad_input(bad);
+  CHECK(contains(bad.err, "got 'up'"));
+
+  for (const char* help : {"mesh --help", "batch --help"}) CHECK(contains(box.run(help).out, "--orientation"));
+}
