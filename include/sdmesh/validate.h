@@ -45,7 +45,8 @@ struct ValidationReport {
 /// Delaunay property of interior edges (exact in the plane, Definition 4 d) on
 /// surfaces). Works on any mesh against its model. O(T log T).
 /// Runs against result.flipped_patches: those patches' triangles must run against
-/// their loops (so that every seam is used once each way), the others with them.
+/// their loops (so that every seam is used once each way and closed parts face as
+/// Options::orientation asked), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);
 
 /// The patches whose triangles mostly run their own loop segments against the
