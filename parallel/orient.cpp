@@ -220,40 +220,50 @@ std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColo
   auto for_blocks = [&blocks](const auto& body) {
     tbb::parallel_for(std::size_t{0}, blocks.size(), [&](std::size_t b) { body(blocks[b], b); });
   };
-  // Each part's reference point: its bounding box's centre (min and max are exact,
-  // so the merge order does not matter).
+  // First pass: areas (translation-invariant) and the boxes of closed parts (min
+  // and max are exact, so the merge order does not matter); an open part needs no
+  // volume, so open models take one pass.
   std::vector<Box> box(blocks.size());
+  std::vector<Sums> block_sums(blocks.size());
   for_blocks([&](const Block& k, std::size_t b) {
-    for (std::size_t i = k.first; i < k.last; ++i)
-      for (auto v : triangles[k.patch].data[i]) box[b].add(points[v]);
+    const bool closed = colouring.closed[colouring.part[k.patch]] != 0;
+    double area2 = 0;
+    for (std::size_t i = k.first; i < k.last; ++i) {
+      const auto& t = triangles[k.patch].data[i];
+      const Point3 &A = points[t[0]], &B = points[t[1]], &C = points[t[2]];
+      const double u[3] = {B.x - A.x, B.y - A.y, B.z - A.z};
+      const double w[3] = {C.x - A.x, C.y - A.y, C.z - A.z};
+      const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                           u[0] * w[1] - u[1] * w[0]};
+      area2 += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      if (closed) box[b].add(A), box[b].add(B), box[b].add(C);
+    }
+    block_sums[b].area2 = area2;
   });
+  // Each closed part's reference point: its bounding box's centre.
   std::vector<Box> part_box(n_parts);
   for (std::size_t b = 0; b < blocks.size(); ++b) part_box[colouring.part[blocks[b].patch]].add(box[b]);
   std::vector<Point3> centre(n_parts);
   for (std::size_t k = 0; k < n_parts; ++k) centre[k] = part_box[k].centre();
   box.clear();
-  // Areas and volumes about the centre, per block, then per patch in block order.
-  std::vector<Sums> block_sums(blocks.size());
+  // Second pass, closed parts only: volumes about the centre.
   for_blocks([&](const Block& k, std::size_t b) {
-    const Point3& r = centre[colouring.part[k.patch]];
-    Sums s;
+    const std::uint32_t part = colouring.part[k.patch];
+    if (!colouring.closed[part]) return;
+    const Point3& r = centre[part];
+    double volume6 = 0;
     for (std::size_t i = k.first; i < k.last; ++i) {
       const auto& t = triangles[k.patch].data[i];
       const Point3 &A = points[t[0]], &B = points[t[1]], &C = points[t[2]];
       const double a[3] = {A.x - r.x, A.y - r.y, A.z - r.z};
       const double u[3] = {B.x - r.x, B.y - r.y, B.z - r.z};
       const double w[3] = {C.x - r.x, C.y - r.y, C.z - r.z};
-      const double bc[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                            u[0] * w[1] - u[1] * w[0]};
-      s.volume6 += a[0] * bc[0] + a[1] * bc[1] + a[2] * bc[2];
-      const double e1[3] = {u[0] - a[0], u[1] - a[1], u[2] - a[2]};
-      const double e2[3] = {w[0] - a[0], w[1] - a[1], w[2] - a[2]};
-      const double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                           e1[0] * e2[1] - e1[1] * e2[0]};
-      s.area2 += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      volume6 += a[0] * (u[1] * w[2] - u[2] * w[1]) + a[1] * (u[2] * w[0] - u[0] * w[2]) +
+                 a[2] * (u[0] * w[1] - u[1] * w[0]);
     }
-    block_sums[b] = s;
+    block_sums[b].volume6 = volume6;
   });
+  // Per patch, the blocks in order.
   std::vector<Sums> patch_sums(P);
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     patch_sums[blocks[b].patch].area2 += block_sums[b].area2;

@@ -46,7 +46,7 @@ struct TriangleSpan {
 /// Volumes are summed about each part's bounding-box centre (translation-invariant),
 /// areas and volumes in fixed blocks of each patch's triangles (in parallel), the
 /// blocks and patches added in order: the result does not depend on the threads.
-/// O(T) work.
+/// O(T) work: one pass over the triangles, two for those of closed parts.
 std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColouring& colouring,
                                const std::vector<TriangleSpan>& triangles, Orientation orientation,
                                std::vector<OrientedPart>& parts);
