@@ -76,12 +76,16 @@ struct ValidationReport {
 /// plane, Definition 4 d) on surfaces). Works on any mesh against its model.
 /// O(T log T) time (expected, for meshes of roughly even density), serial.
 /// Runs against result.flipped_patches: those patches' triangles must run against
-/// their loops (so that every seam is used once each way), the others with them.
+/// their loops (so that every seam is used once each way and closed parts face as
+/// Options::orientation asked), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);
 
 /// The patches whose triangles mostly run their own loop segments against the
 /// loops' direction, ascending: what MeshResult::flipped_patches should be for a
-/// mesh read from a file (sdmesh check). O(T log T).
+/// mesh read from a file (sdmesh check), whatever Options::orientation made it. A
+/// patch that runs each of its loop segments both ways (a closed surface of one
+/// patch whose loops are only its seams, as a Gmsh sphere or torus) shows no side
+/// of its loops: it is never listed, and validate() passes it either way. O(T log T).
 std::vector<std::uint32_t> infer_flipped_patches(const Model& model, const MeshResult& result);
 
 }  // namespace sdmesh
