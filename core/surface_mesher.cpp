@@ -25,6 +25,9 @@ constexpr double kRecoveryReach = 64.0;
 // cos 150 degrees: neighbours whose normals are further apart fold (as validate()
 // counts folds).
 constexpr double kFoldCos = -0.8660254037844386;
+// A point this close to a new triangle's edge (relative to the triangle's size)
+// counts as on it, far above the rounding of the projection into its plane.
+constexpr double kEdgeMargin = 1e-12;
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
@@ -719,15 +722,22 @@ class SurfaceMesher {
     const Vec2 a2{0, 0}, b2 = flat(B), p2 = flat(P);
     // A point outside the triangle's box is outside the triangle (the orientations
     // below are exact on these very coordinates).
-    const double x_lo = std::min({0.0, b2.x, p2.x}), x_hi = std::max({0.0, b2.x, p2.x});
-    const double y_lo = std::min({0.0, b2.y, p2.y}), y_hi = std::max({0.0, b2.y, p2.y});
+    // A point within kEdgeMargin * size of an edge counts as on it: the projection
+    // into the plane rounds, and a loop point exactly on the edge (three collinear
+    // loop points) must not be read as just outside.
+    const double margin = kEdgeMargin * size;
+    const double x_lo = std::min({0.0, b2.x, p2.x}) - margin, x_hi = std::max({0.0, b2.x, p2.x}) + margin;
+    const double y_lo = std::min({0.0, b2.y, p2.y}) - margin, y_hi = std::max({0.0, b2.y, p2.y}) + margin;
+    auto left_or_on = [&](const Vec2& u, const Vec2& v, const Vec2& q) {
+      const double c = (v.x - u.x) * (q.y - u.y) - (v.y - u.y) * (q.x - u.x);
+      return c >= -margin * std::hypot(v.x - u.x, v.y - u.y) || orient(u, v, q) >= 0;
+    };
     // No available point in the closed triangle (other than its corners).
     for (std::uint32_t q : seen_) {
       if (q == p || !near_plane(pts_[q])) continue;
       const Vec2 q2 = flat(pts_[q]);
       if (q2.x < x_lo || q2.x > x_hi || q2.y < y_lo || q2.y > y_hi) continue;
-      if (orient(a2, b2, q2) >= 0 && orient(b2, p2, q2) >= 0 && orient(p2, a2, q2) >= 0)
-        return false;
+      if (left_or_on(a2, b2, q2) && left_or_on(b2, p2, q2) && left_or_on(p2, a2, q2)) return false;
     }
     // No front segment near the triangle crossing AP or BP: those registered in the
     // grid cubes that the triangle's box, widened by the band, meets.
