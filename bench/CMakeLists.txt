@@ -34,3 +34,9 @@ endif()
 add_executable(bench_patches bench_patches.cpp)
 target_link_libraries(bench_patches PRIVATE sdmesh::sdmesh benchmark::benchmark sdmesh_warnings)
 target_include_directories(bench_patches PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Issue 11's robustness sweep: success rate of mesh() + validate() against noise,
+# curvature and spacing ratios over seeds (a table, not a timing benchmark).
+add_executable(bench_robustness bench_robustness.cpp)
+target_link_libraries(bench_robustness PRIVATE sdmesh::sdmesh sdmesh_warnings)
+target_include_directories(bench_robustness PRIVATE ${PROJECT_SOURCE_DIR})

@@ -21,7 +21,7 @@ constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before
 // After passes without progress the reach grows 4x a pass; from this many |AB| on, a
 // stalled front is first filled by the recovery (core/front_recovery.h), and only
 // where that fails does R go on growing, up to the patch's size (the paper's rule).
-constexpr double kRecoveryReach = 64.0;
+constexpr double kRecoveryReach = 16.0;
 // cos 150 degrees: neighbours whose normals are further apart fold (as validate()
 // counts folds).
 constexpr double kFoldCos = -0.8660254037844386;
@@ -209,6 +209,7 @@ class SurfaceMesher {
       stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
       deferred_.clear();
     }
+    refill_lost_points();
     stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
@@ -246,6 +247,73 @@ class SurfaceMesher {
         suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
     }
     return true;
+  }
+
+  // What we add where the front closed over a point it never reached (noise can put
+  // a point just outside every band test): the triangles around each such point
+  // (those at its nearest meshed points) are taken out and the hole, with the lost
+  // point inside, is filled like a stalled front (fill_stalled_front), its edges
+  // then checked by the repair pass. Nothing changes when the fill fails (the
+  // caller then sees the lost point).
+  void refill_lost_points() {
+    std::vector<std::uint32_t> lost;
+    for (std::uint32_t v = 0; v < pts_.size(); ++v)
+      if (!ever_on_front_[v]) lost.push_back(v);
+    if (lost.empty()) return;
+    std::vector<std::vector<std::uint32_t>> at(pts_.size());
+    for (std::uint32_t t = 0; t < triangles_.size(); ++t)
+      for (std::uint32_t v : triangles_[t]) at[v].push_back(t);
+    for (std::size_t k : {12, 32}) {
+      std::vector<char> removed(triangles_.size(), 0);
+      std::vector<std::uint32_t> near;
+      for (std::uint32_t q : lost) {
+        nearest(pts_[q], k, near, [&](std::uint32_t v) { return at[v].empty(); });
+        for (std::uint32_t v : near)
+          for (std::uint32_t t : at[v]) removed[t] = 1;
+      }
+      // The hole's boundary: edges of removed triangles whose twin stays.
+      EdgeMap gone(3 * triangles_.size() + 16);
+      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
+        if (removed[t])
+          for (int c = 0; c < 3; ++c) gone.insert(edge_key(triangles_[t][c], triangles_[t][(c + 1) % 3]), t);
+      StalledFront hole;
+      for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
+        if (!removed[t]) continue;
+        const auto& tri = triangles_[t];
+        const Vec3 normal = cross(pts_[tri[1]] - pts_[tri[0]], pts_[tri[2]] - pts_[tri[0]]);
+        for (int c = 0; c < 3; ++c) {
+          if (gone.find(edge_key(tri[(c + 1) % 3], tri[c])) != EdgeMap::kNone) continue;
+          hole.segments.push_back({tri[c], tri[(c + 1) % 3]});
+          hole.normals.push_back(normal);
+        }
+      }
+      // Inside the hole: the lost points, and meshed points all of whose triangles went.
+      std::vector<char> on_boundary(pts_.size(), 0);
+      for (const auto& s : hole.segments) on_boundary[s[0]] = on_boundary[s[1]] = 1;
+      hole.unreached = lost;
+      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
+        if (removed[t])
+          for (std::uint32_t v : triangles_[t])
+            if (!on_boundary[v] && ever_on_front_[v]) {
+              on_boundary[v] = 1;  // listed once
+              hole.unreached.push_back(v);
+            }
+      FrontFill fill = fill_stalled_front(pts_, hole);
+      if (!fill.failure.empty()) continue;
+      std::size_t kept = 0;
+      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
+        if (!removed[t]) triangles_[kept++] = triangles_[t];
+      triangles_.resize(kept);
+      stats_.n_recovered_regions += fill.n_regions;
+      stats_.n_recovered_points += fill.n_points;
+      for (const auto& t : fill.triangles) {
+        triangles_.push_back(t);
+        for (int c = 0; c < 3; ++c)
+          suspects_.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
+      }
+      for (std::uint32_t q : lost) ever_on_front_[q] = 1;
+      return;
+    }
   }
 
   // What we add after the front closes: where the balls of Theorem 6 (centred in
@@ -644,13 +712,19 @@ class SurfaceMesher {
       const Vec3 c = O + t_r * u2;
       seen_.clear();
       radius_query(c, r * (1 + kQueryInflation) + tiny_, seen_);
+      // seen_: the available points of the ball; its first `ahead_` are those ahead
+      // of AB (the candidates), the rest behind it (tested by acceptable() only: a
+      // triangle bent off the plane behind AB can cover one of those).
       std::size_t k = 0;
       for (std::uint32_t q : seen_)
-        if (q != a && q != b && available(q) && dot(pts_[q] - O, u2) > 0) seen_[k++] = q;
+        if (q != a && q != b && available(q)) seen_[k++] = q;
       seen_.resize(k);
+      ahead_ = static_cast<std::size_t>(
+          std::partition(seen_.begin(), seen_.end(), [&](std::uint32_t q) { return dot(pts_[q] - O, u2) > 0; }) -
+          seen_.begin());
       cand_.clear();
-      for (std::uint32_t q : seen_)
-        if (std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()) cand_.push_back(q);
+      for (std::size_t i = 0; i < ahead_; ++i)
+        if (std::find(rejected_.begin(), rejected_.end(), seen_[i]) == rejected_.end()) cand_.push_back(seen_[i]);
       while (!cand_.empty()) {
         // Theorem 6: the ball centre's u2 coordinate orders the candidates; the
         // singular case takes the largest u2, then the smallest u3, then the index.
@@ -846,6 +920,7 @@ class SurfaceMesher {
   std::vector<std::uint64_t> stack_, deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
+  std::size_t ahead_ = 0;  // seen_[0, ahead_) lie ahead of the current segment
   // The front grid: cubes of side grid_cell_ holding the segments whose box meets them.
   Vec3 grid_origin_;
   double grid_cell_ = 1;
@@ -913,17 +988,21 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
   for (std::uint32_t v = 0; v < n; ++v) {
     const std::uint32_t first = corner[start[v]];
     std::uint32_t seen = 1;
-    // Forward: across the edge v -> c of triangle (v, b, c) into the triangle with c -> v.
+    bool closed = false;
+    // Forward: across the edge c -> v of triangle (v, b, c) into the triangle with v -> c.
     for (std::uint32_t h = first;;) {
       const auto& t = tris[h / 3];
       const std::uint32_t c = t[(h % 3 + 2) % 3];
       const std::uint32_t across = directed.find(edge_key(v, c));
       if (across == EdgeMap::kNone) break;  // c -> v is a loop segment: the fan's end
       h = across;  // corner of v in that triangle (v -> c starts at v)
-      if (h == first) break;
+      if (h == first) {
+        closed = true;
+        break;
+      }
       ++seen;
     }
-    if (seen != n_at[v]) {
+    if (!closed) {
       // An open fan: also walk backwards from the first triangle.
       for (std::uint32_t h = first;;) {
         const auto& t = tris[h / 3];

@@ -6,4 +6,5 @@ target_sources(sdmesh PRIVATE
   self_intersection.cpp
   generators.cpp
   surface_generators.cpp
+  hard_clouds.cpp
 )

@@ -12,8 +12,12 @@
 
 #include <sdmesh/error.h>
 
+#include "patches/splitmix.h"
+
 namespace sdmesh {
 namespace {
+
+using detail::SplitMix64;
 
 /// The most points a generator may produce.
 constexpr double kMaxPoints = 2e7;
@@ -22,22 +26,6 @@ struct Xy {
   double x, y;
 };
 
-/// splitmix64 (Steele, Lea, Flood 2014): tiny, fast, fully specified.
-class SplitMix64 {
- public:
-  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1): the top 53 bits scaled by 2^-53 (exact).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
 
 double squared_distance_to_segment(Xy p, Xy a, Xy b) {
   const double dx = b.x - a.x, dy = b.y - a.y;

@@ -6,4 +6,5 @@ target_sources(sdmesh_tests PRIVATE
   mesh_api_test.cpp
   bounded_work_test.cpp
   degenerate_geometry_test.cpp
+  robustness_test.cpp
 )
