@@ -126,10 +126,8 @@ TEST_CASE("MSH written, read back: the same model, oriented, meshing the same", 
 }
 
 TEST_CASE("Gmsh re-saves our MSH and we read its file", "[io][msh][gmsh][roundtrip]") {
-  if (!have_gmsh()) {
-    WARN("gmsh is not installed: skipped (scripts/setup.sh installs it)");
-    return;
-  }
+  // A missing tool fails the test: a skipped check passes unnoticed.
+  if (!have_gmsh()) FAIL("gmsh is not installed (no 'gmsh' on PATH): scripts/setup.sh installs it");
   for (const Case& c : cases()) {
     INFO(c.name);
     TempDir dir;
@@ -161,10 +159,9 @@ TEST_CASE("Gmsh re-saves our MSH and we read its file", "[io][msh][gmsh][roundtr
 }
 
 TEST_CASE("meshio reads every format we write", "[io][meshio][roundtrip][slow]") {
-  if (!have_meshio()) {
-    WARN("python3-meshio is not installed: skipped (scripts/setup.sh installs it)");
-    return;
-  }
+  if (!have_meshio())
+    FAIL("python3-meshio is not installed ('/usr/bin/python3 -c \"import meshio\"' fails): "
+         "scripts/setup.sh installs it");
   for (const Case& c : cases()) {
     INFO(c.name);
     TempDir dir;
