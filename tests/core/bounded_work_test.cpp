@@ -1,6 +1,8 @@
 // Bounded work (issue 6, item 3): adversarial inputs must end, well before a
 // watchdog deadline, with a mesh that validates or a typed error (InputError for
 // invalid geometry, MeshError when the front cannot close: the CLI's exit 3).
+// Those that are valid clouds, only degenerate (near-collinear, slivers, clustered,
+// rough), must end with a mesh (issue 11, item 6: tests that can fail).
 // An endless loop would hang ctest, so each mesh() runs on its own thread and the
 // process ends at once (std::_Exit) when one is still running at the deadline.
 #include <catch2/catch.hpp>
@@ -69,10 +71,15 @@ Outcome mesh_with_watchdog(const std::string& name, const Model& model) {
   return future.get();
 }
 
+// What an input may end with: a valid cloud (points on a surface inside their
+// loop, however degenerate) must mesh; an adversarial one may end in a typed error.
+enum class Expect { mesh, mesh_or_error };
+
 // The property every ending must have: a returned mesh passes validate().
-void require_bounded(const std::string& name, const Model& model) {
+void require_bounded(const std::string& name, const Model& model, Expect expect = Expect::mesh_or_error) {
   const Outcome out = mesh_with_watchdog(name, model);
   CAPTURE(name, out.message, out.seconds);
+  if (expect == Expect::mesh) REQUIRE(out.ending == Ending::meshed);
   if (out.ending == Ending::meshed) {
     const ValidationReport report = validate(model, out.result);
     CAPTURE(report.messages.empty() ? std::string() : report.messages.front());
@@ -152,8 +159,8 @@ TEST_CASE("bounded work: a thousand points stacked nearly on one line", "[core][
     plane.push_back({x, 1e-12 * (i % 3), 0});
     surface.push_back({x, 1e-12 * (i % 3), 1e-12 * (i % 2)});
   }
-  require_bounded("a plane line of 1000 points", loop_model(square_loop(4), plane));
-  require_bounded("a surface line of 1000 points", loop_model(square_loop(4), surface));
+  require_bounded("a plane line of 1000 points", loop_model(square_loop(4), plane), Expect::mesh);
+  require_bounded("a surface line of 1000 points", loop_model(square_loop(4), surface), Expect::mesh);
 }
 
 TEST_CASE("bounded work: a sliver loop with interior points 1e-13 from it", "[core][bounded]") {
@@ -166,8 +173,8 @@ TEST_CASE("bounded work: a sliver loop with interior points 1e-13 from it", "[co
     near_base.push_back({0.0125 + i / 40.0 * 0.975, 1e-13, 0});
     near_base_3d.push_back({0.0125 + i / 40.0 * 0.975, 1e-13, 1e-13});
   }
-  require_bounded("plane sliver", loop_model(loop, near_base));
-  require_bounded("surface sliver", loop_model(loop, near_base_3d));
+  require_bounded("plane sliver", loop_model(loop, near_base), Expect::mesh);
+  require_bounded("surface sliver", loop_model(loop, near_base_3d), Expect::mesh);
 }
 
 TEST_CASE("bounded work: interior points on the wrong side of the loop", "[core][bounded]") {
@@ -185,7 +192,7 @@ TEST_CASE("bounded work: interior points on the wrong side of the loop", "[core]
   std::vector<Point3> inside_3d;
   for (int i = 0; i < 100; ++i)
     inside_3d.push_back({rng.uniform(-0.9, 0.9), rng.uniform(-0.9, 0.9), rng.uniform(-0.05, 0.05)});
-  require_bounded("surface, clockwise loop", loop_model(cw, inside_3d));
+  require_bounded("surface, clockwise loop", loop_model(cw, inside_3d), Expect::mesh);
 }
 
 TEST_CASE("bounded work: two sheets, noise and extreme coordinates", "[core][bounded]") {
@@ -209,7 +216,7 @@ TEST_CASE("bounded work: 200 points within 2e-13 mesh to the exact CDT",
           "[core][bounded]") {
   std::vector<Point3> clustered;
   for (int i = 0; i < 200; ++i) clustered.push_back({0.25 + 1e-15 * i, 0.25 - 1e-15 * i, 0});
-  require_bounded("200 points within 2e-13", loop_model(square_loop(4), clustered));
+  require_bounded("200 points within 2e-13", loop_model(square_loop(4), clustered), Expect::mesh);
 }
 
 // Once a finding: the surface mesher's radius loop never ended when |AB|

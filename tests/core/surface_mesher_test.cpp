@@ -142,20 +142,26 @@ TEST_CASE("the paper's surfaces at several sizes: closed, oriented, nothing lost
 
 TEST_CASE("perturbed clouds: every point moved off the surface by up to half the spacing",
           "[surface]") {
+  // Valid clouds, however rough: each must mesh (no MeshError) and validate, on
+  // every seed. A failure names the shape, jitter and seed to reproduce it.
   for (const Shape& shape : shapes()) {
+    const double rho = shape.rhos[1];  // the paper's size
     for (double jitter : {0.1, 0.3, 0.5}) {
-      for (std::uint64_t seed : {1u, 2u}) {
-        const double rho = shape.rhos[1];
-        CAPTURE(shape.name, rho, jitter, seed);
+      // 30 seeds at the full jitter, 10 at the milder ones (the test stays near 2 s).
+      const std::uint64_t n_seeds = jitter == 0.5 ? 30 : 10;
+      for (std::uint64_t seed = 1; seed <= n_seeds; ++seed) {
+        const std::uint64_t rng_seed = seed * 1000 + static_cast<std::uint64_t>(jitter * 10);
+        CAPTURE(shape.name, rho, jitter, seed, rng_seed);
         Model m = shape.make(rho);
-        test::Rng rng(seed * 1000 + static_cast<std::uint64_t>(jitter * 10));
+        test::Rng rng(rng_seed);
         // Seam points move too, keeping their one index: the patches still share them.
         for (auto& p : m.points) {
           p.x += jitter * rho * rng.uniform(-0.5, 0.5);
           p.y += jitter * rho * rng.uniform(-0.5, 0.5);
           p.z += jitter * rho * rng.uniform(-0.5, 0.5);
         }
-        const MeshResult r = mesh(m);
+        MeshResult r;
+        REQUIRE_NOTHROW(r = mesh(m));
         require_surface_ok(m, r, shape.euler);
       }
     }
@@ -186,8 +192,10 @@ TEST_CASE("a cloud far from any surface ends with a MeshError, not a hang", "[su
   m.patches.push_back(patch);
   try {
     const MeshResult r = mesh(m);
-    // If it does close, the result must still be a valid mesh.
-    CHECK(validate(m, r).n_nonmanifold_edges == 0);
+    // If it does close, the result must still pass every check of validate().
+    const ValidationReport v = validate(m, r);
+    CAPTURE(v.messages.empty() ? std::string() : v.messages.front());
+    CHECK(v.ok());
   } catch (const MeshError& e) {
     CHECK(e.patch() == 0);
     CHECK(!e.front().empty());
