@@ -74,8 +74,9 @@ constexpr const char* kUsageMesh =
     "                            out (positive enclosed volume); inward: they point in;\n"
     "                            loops: only make seams agree. In every mode the side\n"
     "                            of a part with the larger area keeps its loops' way\n"
-    "      --report FILE.json    write timings, sizes, validation counts and what was\n"
-    "                            flipped (per connected part, and why) as JSON\n"
+    "      --report FILE.json    write timings, sizes, validation counts, what was\n"
+    "                            flipped (per connected part, and why) and where the\n"
+    "                            surface mesher departed from Algorithm 3 as JSON\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
     "                            left of it as OBJ line segments over every input point\n"
     "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
@@ -127,7 +128,9 @@ constexpr const char* kUsageBatch =
     "      Mesh every input named in LIST (one path a line; blank lines and lines\n"
     "      starting with # are skipped; relative paths are relative to LIST's folder),\n"
     "      up to 2 at once, validate each and write it to DIR/STEM.EXT, then print a\n"
-    "      table in LIST's order: input, points, triangles, seconds, status.\n"
+    "      table in LIST's order: input, points, triangles, seconds, status (\"ok\",\n"
+    "      \"ok (departures from Algorithm 3)\" when the surface mesher had to repair,\n"
+    "      defer or recover, as 'mesh --report' details, or the error).\n"
     "      DIR must exist. Two inputs with the same stem are refused (exit 2) before\n"
     "      anything is meshed. Meshes that succeeded stay written.\n"
     "      -o, --output DIR      the folder to write into (required, must exist)\n"
@@ -448,6 +451,54 @@ std::size_t delaunay_violations(const MeshResult& result) {
   return n;
 }
 
+/// How far the surface mesher departed from Algorithm 3, for one patch or summed
+/// (PatchReport's five counts; all 0 on plane patches and clean clouds).
+struct Departures {
+  std::size_t repair_flips = 0, deferred = 0, reach_growths = 0, recovered_regions = 0, recovered_points = 0;
+
+  Departures& operator+=(const Departures& d) {
+    repair_flips += d.repair_flips;
+    deferred += d.deferred;
+    reach_growths += d.reach_growths;
+    recovered_regions += d.recovered_regions;
+    recovered_points += d.recovered_points;
+    return *this;
+  }
+  bool any() const {
+    return repair_flips > 0 || deferred > 0 || reach_growths > 0 || recovered_regions > 0 || recovered_points > 0;
+  }
+};
+
+Departures departures(const PatchReport& r) {
+  return {r.n_repair_flips, r.n_deferred, r.n_reach_growths, r.n_recovered_regions, r.n_recovered_points};
+}
+
+Departures departures(const MeshResult& result) {
+  Departures d;
+  for (const PatchReport& r : result.patches) d += departures(r);
+  return d;
+}
+
+/// "12 repair flips, 40 deferred segments, 2 reach growths, 1 recovered region (57
+/// points)": the non-zero counts only; empty when there are none.
+std::string departures_text(const Departures& d) {
+  std::string text;
+  const auto add = [&text](std::size_t n, const char* one, const char* many) {
+    if (n == 0) return;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  add(d.repair_flips, "repair flip", "repair flips");
+  add(d.deferred, "deferred segment", "deferred segments");
+  add(d.reach_growths, "reach growth", "reach growths");
+  add(d.recovered_regions, "recovered region", "recovered regions");
+  if (d.recovered_regions > 0)
+    text += " (" + std::to_string(d.recovered_points) + (d.recovered_points == 1 ? " point)" : " points)");
+  else
+    add(d.recovered_points, "recovered point", "recovered points");
+  return text;
+}
+
 /// Meshes and throws MeshError for the first patch whose report carries an error
 /// (mesh() normally throws itself; this keeps the CLI honest if it does not).
 MeshResult mesh_checked(const Model& model, const Options& options) {
@@ -494,6 +545,15 @@ void print_validation_failure(std::ostream& err, const std::string& what, const 
 template <class T>
 T patch_value(const std::vector<T>& values, std::size_t p, T fallback) {
   return p < values.size() ? values[p] : fallback;
+}
+
+/// Writes d's five counts as values of the open object (the keys of --report).
+JsonWriter& put_departures(JsonWriter& j, const Departures& d) {
+  return j.value("repair_flips", d.repair_flips)
+      .value("deferred", d.deferred)
+      .value("reach_growths", d.reach_growths)
+      .value("recovered_regions", d.recovered_regions)
+      .value("recovered_points", d.recovered_points);
 }
 
 /// Writes v as the object "validation": ok, every count, areas, angles, messages.
@@ -601,6 +661,9 @@ std::string mesh_report_json(const std::string& input, const std::string& output
       .end_object();
   j.value("min_angle_deg", min_angle(result));
   j.value("delaunay_violations", delaunay_violations(result));
+  // Where the surface mesher departed from Algorithm 3, summed over the patches.
+  j.begin_object("departures");
+  put_departures(j, departures(result)).end_object();
   put_validation(j, v);
   j.begin_array("per_patch");
   for (std::size_t p = 0; p < result.patches.size(); ++p) {
@@ -616,8 +679,8 @@ std::string mesh_report_json(const std::string& input, const std::string& output
         .value("min_angle_deg", r.min_angle_deg)
         .value("delaunay_violations", r.n_delaunay_violations)
         .value("euler_characteristic", patch_value(v.patch_euler_characteristic, p, 0L))
-        .value("genus", patch_value(v.patch_genus, p, -1))
-        .end_object();
+        .value("genus", patch_value(v.patch_genus, p, -1));
+    put_departures(j, departures(r)).end_object();
   }
   j.end_array();
   j.end_object();
@@ -731,7 +794,10 @@ int cmd_mesh(const std::vector<std::string>& args, std::ostream& out, std::ostre
       << "min angle " << fixed(v.min_angle_deg, 2) << " deg (1st percentile " << fixed(v.angle_p01_deg, 2)
       << "), " << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
       << ", stitch " << fixed(t.stitch, 3) << ", validate " << fixed(t.validate, 3) << ", write "
-      << fixed(t.write, 3) << ") -> " << output << "\n";
+      << fixed(t.write, 3) << ") -> " << output;
+  const Departures d = departures(result);
+  if (d.any()) out << "; departures from Algorithm 3: " << departures_text(d);
+  out << "\n";
   if (!result.flipped_patches.empty()) {
     out << input << ": flipped " << result.flipped_patches.size() << " patch(es) (orientation "
         << orientation_name(orientation) << "):";
@@ -1056,6 +1122,7 @@ struct BatchItem {
   std::string message;  ///< full message when code != 0
   std::size_t points = 0, triangles = 0;
   double seconds = 0;
+  bool departed = false;  ///< the surface mesher departed from Algorithm 3 (Departures::any)
 };
 
 /// Reads, meshes, validates and writes one input; never throws.
@@ -1080,6 +1147,7 @@ void run_batch_item(BatchItem& item, int threads, Orientation orientation) {
       throw ExitError(kExitMeshFailed, std::string("meshing failed: ") + e.what());
     }
     item.triangles = result.triangles.size();
+    item.departed = departures(result).any();
     const ValidationReport v = validate(model, result);
     if (!v.ok()) throw ExitError(kExitMeshFailed, "validation failed: " + validation_summary(v));
     try {
@@ -1273,8 +1341,9 @@ int cmd_batch(std::vector<std::string> args, std::ostream& out, std::ostream& er
     const std::string points = item.code == kExitOk || item.points ? std::to_string(item.points) : "-";
     const std::string triangles = item.code == kExitOk || item.triangles ? std::to_string(item.triangles) : "-";
     row(item.entry, points, triangles, fixed(item.seconds, 3),
-        item.code == kExitOk ? std::string("ok")
-                             : "error " + std::to_string(item.code) + ": " + first_line(item.message));
+        item.code != kExitOk ? "error " + std::to_string(item.code) + ": " + first_line(item.message)
+        : item.departed      ? std::string("ok (departures from Algorithm 3)")
+                             : std::string("ok"));
     if (item.code == kExitOk) {
       ++n_ok;
     } else {

@@ -19,9 +19,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <sdmesh/generate.h>
 #include <sdmesh/io.h>
 #include <sdmesh/validate.h>
 #include <sdmesh/version.h>
+
+#include "test_models.h"
 
 #ifndef SDMESH_CLI_PATH
 #error "SDMESH_CLI_PATH must name the sdmesh binary"
@@ -747,7 +750,7 @@ TEST_CASE("cli: batch refuses bad lists before meshing anything", "[cli][batch]"
   CHECK(box.run("help batch").code == 0);
 }
 
-TEST_CASE("cli: --orientation outward, inward, loops; other values are usage errors",
+TEST_CASE("cli: --orientation outward, inward, loops, and other values are usage errors",
           "[cli][orientation]") {
   const Sandbox box;
   const RunResult g = box.run("generate torus --rho 0.5 -o t.mpc");
@@ -807,4 +810,116 @@ TEST_CASE("cli: --orientation outward, inward, loops; other values are usage err
   CHECK(contains(bad.err, "got 'up'"));
 
   for (const char* help : {"mesh --help", "batch --help"}) CHECK(contains(box.run(help).out, "--orientation"));
+}
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+const char* const kDepartureKeys[] = {"repair_flips", "deferred", "reach_growths", "recovered_regions",
+                                      "recovered_points"};
+
+/// The unsigned numbers following `"key": ` in text[from, to), in order.
+std::vector<std::size_t> json_numbers(const std::string& text, const std::string& key, std::size_t from = 0,
+                                      std::size_t to = std::string::npos) {
+  std::vector<std::size_t> values;
+  const std::string needle = "\"" + key + "\": ";
+  for (std::size_t at = text.find(needle, from); at != std::string::npos && at < to;
+       at = text.find(needle, at + 1))
+    values.push_back(std::stoul(text.substr(at + needle.size())));
+  return values;
+}
+
+/// The report's top-level "departures" object and the sums of its keys over the
+/// per_patch entries (which must each carry every key once).
+struct ReportDepartures {
+  std::vector<std::size_t> total, per_patch_sum;
+};
+
+ReportDepartures report_departures(const std::string& report, std::size_t n_patches) {
+  ReportDepartures d;
+  const std::size_t begin = report.find("\"departures\": {");
+  REQUIRE(begin != std::string::npos);
+  const std::size_t end = report.find('}', begin);
+  const std::size_t per_patch = report.find("\"per_patch\": [");
+  REQUIRE(per_patch != std::string::npos);
+  for (const char* key : kDepartureKeys) {
+    CAPTURE(key);
+    const std::vector<std::size_t> total = json_numbers(report, key, begin, end);
+    REQUIRE(total.size() == 1);
+    d.total.push_back(total[0]);
+    const std::vector<std::size_t> each = json_numbers(report, key, per_patch);
+    REQUIRE(each.size() == n_patches);
+    std::size_t sum = 0;
+    for (std::size_t n : each) sum += n;
+    d.per_patch_sum.push_back(sum);
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("cli: mesh reports departures from Algorithm 3 per patch and summed, none on a clean cloud",
+          "[cli][report]") {
+  const Sandbox box;
+  // The torus of Fig. 9 (rho 0.35), every point moved along the torus normal by
+  // up to a quarter of the spacing: a cloud the mesher must repair, defer or recover on.
+  sdmesh::Model bumpy = sdmesh::generate_torus(0.35);
+  sdmesh::test::Rng rng(11);
+  for (sdmesh::Point3& p : bumpy.points) {
+    const double r = std::hypot(p.x, p.y);
+    const double nx = p.x - 2 * p.x / r, ny = p.y - 2 * p.y / r, nz = p.z;  // p - c, |p - c| = 1
+    const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
+    const double t = 0.35 * rng.uniform(-0.25, 0.25) / len;
+    p = {p.x + t * nx, p.y + t * ny, p.z + t * nz};
+  }
+  sdmesh::write_mpc(box.at("bumpy.mpc").string(), bumpy);
+
+  const RunResult m = box.run("mesh bumpy.mpc -o bumpy.obj --report bumpy.json");
+  CAPTURE(m.out, m.err);
+  REQUIRE(m.code == 0);
+  const std::string report = read_text(box.at("bumpy.json"));
+  const ReportDepartures d = report_departures(report, bumpy.patches.size());
+  const char* const phrases[] = {"repair flip", "deferred segment", "reach growth", "recovered region", nullptr};
+  bool any = false;
+  for (std::size_t k = 0; k < d.total.size(); ++k) {
+    CAPTURE(kDepartureKeys[k], d.total[k], d.per_patch_sum[k]);
+    CHECK(d.total[k] == d.per_patch_sum[k]);
+    any = any || d.total[k] > 0;
+    // The summary line names each non-zero count (recovered points beside the regions).
+    if (phrases[k] && d.total[k] > 0) CHECK(contains(m.out, std::to_string(d.total[k]) + " " + phrases[k]));
+  }
+  // Observed: 40 repair flips. Should the mesher one day mesh this cloud without
+  // departing, pick a rougher one: the test is about the non-zero path.
+  CHECK(any);
+  CHECK(contains(m.out, "; departures from Algorithm 3: ") == any);
+  const std::string summary = lines_of(m.out).at(0);
+  if (any) CHECK(contains(summary, "-> bumpy.obj; departures from Algorithm 3: "));
+
+  // A clean cloud: every count 0, and the summary line as it always was.
+  REQUIRE(box.run("generate sphere-cap -o cap.mpc").code == 0);
+  const RunResult c = box.run("mesh cap.mpc -o cap.obj --report cap.json");
+  CAPTURE(c.out, c.err);
+  REQUIRE(c.code == 0);
+  CHECK_FALSE(contains(c.out, "departure"));
+  CHECK(ends_with(c.out, "-> cap.obj\n"));
+  const ReportDepartures zero = report_departures(read_text(box.at("cap.json")), 3);
+  for (std::size_t k = 0; k < zero.total.size(); ++k) {
+    CAPTURE(kDepartureKeys[k]);
+    CHECK(zero.total[k] == 0);
+    CHECK(zero.per_patch_sum[k] == 0);
+  }
+
+  // batch marks the input that departed, and only that one.
+  fs::create_directories(box.at("out"));
+  write_text(box.at("in.txt"), "bumpy.mpc\ncap.mpc\n");
+  const RunResult b = box.run("batch in.txt -o out");
+  CAPTURE(b.out, b.err);
+  REQUIRE(b.code == 0);
+  const std::vector<std::string> rows = summary_rows(b.out, {"bumpy.mpc", "cap.mpc"});
+  REQUIRE(rows.size() == 2);
+  CHECK(contains(rows[0], " ok (departures from Algorithm 3)") == any);
+  CHECK(ends_with(rows[1], " ok"));
 }
