@@ -325,6 +325,7 @@ class SurfaceMesher {
   // Bound: at most 4T flips. Returns the number of flips.
   std::size_t repair_by_flips() {
     if (suspects_.empty()) return 0;  // the common case: nothing to mend, no work
+    stats_.n_suspects += suspects_.size();
     const std::size_t n_tri = triangles_.size();
     EdgeMap half(3 * n_tri + 16);  // directed edge u -> v: 3 * triangle + corner
     for (std::uint32_t t = 0; t < n_tri; ++t)
@@ -1070,11 +1071,27 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     std::string wrong = unsound(problem, triangles);
     // Where the recovery filled a region, its triangles must also pass Definition 4
     // d) after the repair pass (a cloud far from any surface may not).
-    if (wrong.empty() && out.n_recovered_regions > 0) {
-      const std::size_t bad = count_d_violations(problem, triangles);
-      if (bad > 0) wrong = "breaks Definition 4 d) at " + std::to_string(bad) + " edges after the recovery";
+    std::size_t bad = 0;
+    if (wrong.empty() && out.n_suspects > 0) bad = count_d_violations(problem, triangles);
+    if (wrong.empty() && bad > 0 && out.n_recovered_regions > 0)
+      wrong = "breaks Definition 4 d) at " + std::to_string(bad) + " edges after the recovery";
+    if (wrong.empty() && bad == 0) return triangles;
+    if (wrong.empty()) {
+      // The front closed soundly but the repair pass left edges breaking d): the
+      // whole patch by projection where that does better, else the front's mesh
+      // (the certificate then reports the edges).
+      SurfaceStats again;
+      SurfaceMesher projected(problem, again, cancel);
+      std::string why;
+      std::vector<std::array<std::uint32_t, 3>> other = projected.run_projected(why);
+      if (why.empty() && unsound(problem, other).empty() && count_d_violations(problem, other) == 0) {
+        again.n_deferred += out.n_deferred;
+        again.n_reach_growths += out.n_reach_growths;
+        out = again;
+        return other;
+      }
+      return triangles;
     }
-    if (wrong.empty()) return triangles;
     const std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
     first = FrontError(v, problem.loops.empty() ? v : problem.loops[0][1], "the closed front " + wrong);
   } catch (const FrontError& e) {

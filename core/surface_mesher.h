@@ -29,6 +29,7 @@ struct SurfaceStats {
   std::size_t n_reach_growths = 0;   ///< passes over the deferred segments that widened the reach
   std::size_t n_recovered_regions = 0;  ///< regions of a stalled front filled by the recovery
   std::size_t n_recovered_points = 0;   ///< points of those regions
+  std::size_t n_suspects = 0;           ///< interior edges that broke Definition 4 d) when closed
 };
 
 /// Meshes the patch; returns triangles in local indices, counter-clockwise seen from
