@@ -62,8 +62,9 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
   using namespace sdmesh::detail;
   std::vector<Row> rows;
-  for (const char* shape : {"torus", "sphere-cap", "cylinder-sphere"}) {
-    const double rho = std::string(shape) == "torus" ? 0.35 : (std::string(shape) == "sphere-cap" ? 0.1 : 0.09);
+  for (const char* shape : {"torus", "sphere-cap", "cylinder-sphere", "cylinder-cuboid"}) {
+    const std::string name = shape;
+    const double rho = name == "torus" ? 0.35 : (name == "sphere-cap" ? 0.1 : (name == "cylinder-sphere" ? 0.09 : 0.15));
     for (double a : {0.0, 0.25, 0.5, 0.7, 1.0}) {
       char p[64];
       std::snprintf(p, sizeof p, "normal noise %.2f spacing", a);
@@ -75,8 +76,10 @@ int main(int argc, char** argv) {
   for (int n : {330, 1000, 3000}) {
     rows.push_back({"lifted polygon", std::to_string(n) + " points, z 0.5",
                     [=](std::uint64_t) { return lifted_polygon(n, 0.5, 0, false, 0); }, false});
+    // Every point on one circle: the exact incircle decides O(n^2) ties (5 s at
+    // 3000), so the largest runs once.
     rows.push_back({"tilted polygon", std::to_string(n) + " points, irregular",
-                    [=](std::uint64_t s) { return lifted_polygon(n, 0.3, 1.1, true, s); }});
+                    [=](std::uint64_t s) { return lifted_polygon(n, 0.3, 1.1, true, s); }, n < 3000});
   }
   for (double L : {8.0, 5.0, 4.0, 3.0}) {
     char p[64];

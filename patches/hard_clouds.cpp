@@ -84,6 +84,7 @@ Model noisy_paper_surface(const std::string& shape, double rho, double amplitude
   Model m = shape == "torus"             ? generate_torus(rho)
             : shape == "sphere-cap"      ? generate_sphere_cap(rho)
             : shape == "cylinder-sphere" ? generate_cylinder_sphere(rho)
+            : shape == "cylinder-cuboid" ? generate_cylinder_cuboid(rho)
                                          : throw InputError("", 0, "unknown shape '" + shape + "'");
   SplitMix64 rng(seed);
   for (std::size_t i = 0; i < m.points.size(); ++i) {
@@ -95,6 +96,21 @@ Model noisy_paper_surface(const std::string& shape, double rho, double amplitude
       nx = p.x - 2 * p.x / r, ny = p.y - 2 * p.y / r, nz = p.z;
     } else if (shape == "sphere-cap") {
       nx = p.x, ny = p.y, nz = p.z;
+    } else if (shape == "cylinder-cuboid") {
+      // The lid, the cylinder of radius 0.5 on the top face, then the box's faces
+      // (a point on an edge moves along one of its faces' normals).
+      const double r = std::hypot(p.x, p.y);
+      nx = 0, ny = 0, nz = 1;
+      if (p.z == 1) {
+      } else if (std::abs(r - 0.5) < 1e-9 && p.z >= 0) {
+        nx = p.x, ny = p.y, nz = 0;
+      } else if (std::abs(p.x) == 1.25) {
+        nx = p.x, nz = 0;
+      } else if (std::abs(p.y) == 1) {
+        ny = p.y, nz = 0;
+      } else if (p.z == -1) {
+        nz = -1;
+      }
     } else if (p.z <= 2) {  // the cylinder of radius 1
       nx = p.x, ny = p.y, nz = 0;
     } else {  // the cap: radius 1.25 about (0, 0, 1.25)

@@ -11,10 +11,10 @@
 namespace sdmesh::detail {
 
 /// A surface of the paper (generate_torus, generate_sphere_cap,
-/// generate_cylinder_sphere at rho) with every point moved along the surface's
+/// generate_cylinder_sphere, generate_cylinder_cuboid at rho) with every point moved along the surface's
 /// normal by a uniform amount in [-amplitude/2, amplitude/2] * rho (amplitude is
 /// peak to peak, in spacings), and interior points also moved along the surface by
-/// up to tangential * rho. shape: "torus", "sphere-cap" or "cylinder-sphere".
+/// up to tangential * rho. shape: "torus", "sphere-cap", "cylinder-sphere" or "cylinder-cuboid".
 Model noisy_paper_surface(const std::string& shape, double rho, double amplitude, double tangential,
                           std::uint64_t seed);
 

@@ -52,9 +52,9 @@ std::size_t recovered(const MeshResult& r) {
 }  // namespace
 
 TEST_CASE("robustness: the paper's surfaces with off-surface noise up to half the spacing", "[surface][robust]") {
-  for (const char* shape : {"torus", "sphere-cap", "cylinder-sphere"}) {
+  for (const char* shape : {"torus", "sphere-cap", "cylinder-sphere", "cylinder-cuboid"}) {
     const std::string name = shape;
-    const double rho = name == "torus" ? 0.35 : (name == "sphere-cap" ? 0.1 : 0.09);
+    const double rho = name == "torus" ? 0.35 : (name == "sphere-cap" ? 0.1 : (name == "cylinder-sphere" ? 0.09 : 0.15));
     for (double amplitude : {0.25, 0.5}) {
       for (double tangential : {0.0, 0.3}) {
         for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
