@@ -135,12 +135,8 @@ class SurfaceMesher {
       why = fill.failure;
       return {};
     }
-    stats_.n_recovered_regions += fill.n_regions;
-    stats_.n_recovered_points += fill.n_points;
-    triangles_ = std::move(fill.triangles);
-    for (const auto& t : triangles_)
-      for (int k = 0; k < 3; ++k)
-        suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
+    triangles_.clear();
+    adopt(fill);
     stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
@@ -239,6 +235,13 @@ class SurfaceMesher {
       why = fill.failure;
       return false;
     }
+    adopt(fill);
+    return true;
+  }
+
+  // Appends a fill's triangles, counts it, and hands every edge of it to the
+  // repair pass (a Delaunay fill in a plane need not be semi-Delaunay in space).
+  void adopt(const FrontFill& fill) {
     stats_.n_recovered_regions += fill.n_regions;
     stats_.n_recovered_points += fill.n_points;
     for (const auto& t : fill.triangles) {
@@ -246,7 +249,6 @@ class SurfaceMesher {
       for (int k = 0; k < 3; ++k)
         suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
     }
-    return true;
   }
 
   // What we add where the front closed over a point it never reached (noise can put
@@ -304,13 +306,7 @@ class SurfaceMesher {
       for (std::uint32_t t = 0; t < triangles_.size(); ++t)
         if (!removed[t]) triangles_[kept++] = triangles_[t];
       triangles_.resize(kept);
-      stats_.n_recovered_regions += fill.n_regions;
-      stats_.n_recovered_points += fill.n_points;
-      for (const auto& t : fill.triangles) {
-        triangles_.push_back(t);
-        for (int c = 0; c < 3; ++c)
-          suspects_.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
-      }
+      adopt(fill);
       for (std::uint32_t q : lost) ever_on_front_[q] = 1;
       return;
     }

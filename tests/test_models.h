@@ -7,6 +7,8 @@
 
 #include <sdmesh/model.h>
 
+#include "patches/splitmix.h"
+
 namespace sdmesh::test {
 
 struct XY {
@@ -15,20 +17,11 @@ struct XY {
 
 // A deterministic generator (splitmix64), independent of the standard library's
 // distributions so that test inputs are the same everywhere.
-class Rng {
+class Rng : public detail::SplitMix64 {  // the generators' own splitmix64
  public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return (next() >> 11) * 0x1.0p-53; }  // [0, 1)
+  using SplitMix64::SplitMix64;
+  using SplitMix64::uniform;
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
-
- private:
-  std::uint64_t s_;
 };
 
 // A one-patch plane model: loops[0] counter-clockwise outer, the rest clockwise
