@@ -362,6 +362,19 @@ class SurfaceMesher {
       const Vec3 n1 = cross(pts_[u] - pts_[c], pts_[d] - pts_[c]);
       const Vec3 n2 = cross(pts_[v] - pts_[d], pts_[c] - pts_[d]);
       if (!(dot(n1, n_old) > 0) || !(dot(n2, n_old) > 0) || !(dot(n1, n2) > 0)) continue;
+      // Nor may a new triangle fold (over 150 degrees) against its neighbour across
+      // the quad's sides: (c, u, d) has sides c -> u and u -> d, (d, v, c) has d -> v
+      // and v -> c; the neighbours run them the other way.
+      auto folds_across = [&](const Vec3& n, std::uint32_t x, std::uint32_t y) {
+        const std::uint32_t h = half.find(edge_key(y, x));
+        if (h == EdgeMap::kNone) return false;
+        const auto& t = triangles_[h / 3];
+        const Vec3 m = cross(pts_[t[1]] - pts_[t[0]], pts_[t[2]] - pts_[t[0]]);
+        const double dn = dot(n, m);
+        return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
+      };
+      if (folds_across(n1, c, u) || folds_across(n1, u, d) || folds_across(n2, d, v) || folds_across(n2, v, c))
+        continue;
       if (sphere_holds(c, u, d, v) && sphere_holds(d, v, c, u)) continue;  // no better
       triangles_[t1] = {c, u, d};
       triangles_[t2] = {d, v, c};
