@@ -5,6 +5,7 @@ target_sources(sdmesh PRIVATE
   plane_mesher.cpp
   surface_mesher.cpp
   front_recovery.cpp
+  surface_checks.cpp
 )
 # Exact arithmetic needs every product rounded on its own: no fused multiply-add.
 set_source_files_properties(predicates.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

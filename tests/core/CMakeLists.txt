@@ -7,4 +7,5 @@ target_sources(sdmesh_tests PRIVATE
   bounded_work_test.cpp
   degenerate_geometry_test.cpp
   robustness_test.cpp
+  surface_checks_test.cpp
 )
