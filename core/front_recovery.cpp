@@ -194,6 +194,15 @@ std::string fill_in_plane(const std::vector<Vec3>& points, const StalledFront& f
 
 }  // namespace
 
+Vec3 smallest_eigenvector(const double m[3][3]) {
+  Eigen::Matrix3d a;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) a(i, j) = m[i][j];
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(a);
+  const Eigen::Vector3d e = solver.eigenvectors().col(0);
+  return normalized(Vec3{e.x(), e.y(), e.z()});
+}
+
 FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront& front,
                              bool whole_patch) {
   FrontFill fill;

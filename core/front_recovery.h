@@ -31,6 +31,10 @@ struct FrontFill {
   std::string failure;        ///< empty on success: why a region could not be filled
 };
 
+/// The unit eigenvector of the smallest eigenvalue of a symmetric 3 x 3 matrix (a
+/// covariance: the normal of the best-fit plane). Eigen's SelfAdjointEigenSolver.
+Vec3 smallest_eigenvector(const double m[3][3]);
+
 /// Fills every region of the stalled front, or none: on failure `failure` says
 /// which region and why, and `triangles` is empty. O(m log m) for m = front
 /// segments + unreached points (the segment-crossing test uses a grid).

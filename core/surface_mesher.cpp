@@ -55,10 +55,56 @@ struct FrontSegment {
   std::uint32_t behind = kNone;  // third corner of the triangle behind; kNone on a loop
 };
 
+// What we add for a patch folded back on itself, its layers closer than the
+// spacing (docs/algorithm3.md, Recovery): the patch's points split by the plane
+// through their centroid normal to their best-fit plane; a triangle may have
+// corners on both sides only near the fold, the segment joining the two points
+// where the patch's loop crosses that plane, and the other layer away from the
+// fold is hidden from the acceptance tests.
+struct Layers {
+  Vec3 centre, normal, fold_a, fold_b;
+  double reach = 0;  // how far from the fold a triangle may cross the plane
+  bool near_fold(const Vec3& c) const {
+    const Vec3 u = fold_b - fold_a;
+    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), 1e-300), 0.0, 1.0);
+    return norm(c - (fold_a + t * u)) <= reach;
+  }
+  double fold_distance(const Vec3& c) const {
+    const Vec3 u = fold_b - fold_a;
+    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), 1e-300), 0.0, 1.0);
+    return norm(c - (fold_a + t * u));
+  }
+  // Each edge joining the two sides has an end on the fold itself (within 0.6
+  // spacings of it): the way round the fold, never straight across the gap.
+  bool allows(const Vec3& a, const Vec3& b, const Vec3& p) const {
+    auto crossing_ok = [&](const Vec3& u, const Vec3& v) {
+      if ((dot(u - centre, normal) < 0) == (dot(v - centre, normal) < 0)) return true;
+      return std::min(fold_distance(u), fold_distance(v)) <= 0.3 * reach;
+    };
+    return crossing_ok(a, b) && crossing_ok(b, p) && crossing_ok(p, a);
+  }
+  // -1 or +1: the side all three corners lie on, away from the fold; 0 otherwise.
+  int side(const Vec3& a, const Vec3& b, const Vec3& p) const {
+    const double ha = dot(a - centre, normal), hb = dot(b - centre, normal), hp = dot(p - centre, normal);
+    if (near_fold((1.0 / 3) * (a + b + p))) return 0;
+    if (ha < 0 && hb < 0 && hp < 0) return -1;
+    if (ha >= 0 && hb >= 0 && hp >= 0) return 1;
+    return 0;
+  }
+  // Whether q lies on the other layer than `side`, away from the fold.
+  bool hidden(const Vec3& q, int side) const {
+    const double h = dot(q - centre, normal);
+    return (side < 0 ? h >= 0 : h < 0) && !near_fold(q);
+  }
+};
+
 class SurfaceMesher {
  public:
-  SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel)
-      : input_(&problem.points),
+
+  SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel,
+                const Layers* layers = nullptr)
+      : layers_(layers ? std::make_unique<Layers>(*layers) : nullptr),
+        input_(&problem.points),
         on_loop_(problem.points.size(), 0),
         ever_on_front_(problem.points.size(), 0),
         // Written before read (closed_count_ says how many): no need to clear it.
@@ -496,13 +542,17 @@ class SurfaceMesher {
       // on the segment: the domain side is right there, across no boundary. Failing
       // that (after widening the search), the interior point nearest the segment.
       for (std::size_t k = 16;; k *= 4) {
-        nearest(0.5 * (A + B), k, near, [&](std::uint32_t q) { return q == a || q == b || on_loop_[q]; });
+        // On a folded patch, the other layer's points are no interior points of
+        // this segment's side.
+        const int side = layers_ ? layers_->side(A, B, B) : 0;
+        auto other = [&](std::uint32_t q) { return side != 0 && layers_->hidden(pts_[q], side); };
+        nearest(0.5 * (A + B), k, near, [&](std::uint32_t q) { return q == a || q == b || on_loop_[q] || other(q); });
         const bool last = k >= 1024 || near.size() >= pts_.size();
         double best = std::numeric_limits<double>::infinity();
         Vec3 best_n;
         bool best_on = false;
         for (std::uint32_t q : near) {
-          if (q == a || q == b || on_loop_[q]) continue;
+          if (q == a || q == b || on_loop_[q] || other(q)) continue;
           const Vec3 d = pts_[q] - A;
           const double t = dot(d, u) / dot(u, u);
           const bool on = t > 0 && t < 1;
@@ -781,6 +831,10 @@ class SurfaceMesher {
     const Vec3 n = cross(B - A, P - A);
     const double n_len = norm(n);
     if (!(n_len > 0) || dot(n, behind_normal) <= 0) return false;
+    if (layers_ && !layers_->allows(A, B, P)) return false;
+    // On a folded patch the other layer, away from the fold, is not in the way.
+    const int side = layers_ ? layers_->side(A, B, P) : 0;
+    auto hidden = [&](const Vec3& q) { return side != 0 && layers_->hidden(q, side); };
     // Edges: P->A closes a front segment P->A or is new (never used, not on the front
     // the other way); likewise B->P.
     const std::uint32_t pa = find_segment(p, a), bp = find_segment(b, p);
@@ -822,7 +876,7 @@ class SurfaceMesher {
     for (std::uint32_t q : seen_) {
       const Vec3 d = pts_[q] - A;
       const double qy = dot(d, ey);
-      if (qy < y_lo || qy > y_hi || q == p || !(std::abs(dot(d, nz)) < band)) continue;
+      if (qy < y_lo || qy > y_hi || q == p || !(std::abs(dot(d, nz)) < band) || hidden(pts_[q])) continue;
       const Vec2 q2{dot(d, ex), qy};
       if (q2.x < x_lo || q2.x > x_hi) continue;
       if (left_or_on(a2, b2, q2) && left_or_on(b2, p2, q2) && left_or_on(p2, a2, q2)) return false;
@@ -843,6 +897,7 @@ class SurfaceMesher {
       stamp_[slot] = query_stamp_;
       const FrontSegment& e = segments_[slot];
       if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return;
+      if (hidden(pts_[e.a]) && hidden(pts_[e.b])) return;
       const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
       if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) crossing = true;
     };
@@ -915,6 +970,7 @@ class SurfaceMesher {
            strictly_inside_sphere(pts_[v], centre, r2, pts_[c]);
   }
 
+  std::unique_ptr<Layers> layers_;                // see Layers; null on most patches
   const std::vector<Vec3>* input_;                // the problem's points
   mutable std::unique_ptr<PointIndex3> tree_;    // over *input_, in its order; see tree()
   PointGrid3 grid_;        // over pts_
@@ -958,6 +1014,49 @@ class SurfaceMesher {
 
 }  // namespace
 
+
+namespace {
+
+// The layers of a folded patch (see Layers): the best-fit plane's normal through
+// the centroid; the fold joins the two points where the one loop changes side.
+bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why) {
+  if (problem.loops.size() != 1 || problem.points.size() < 4) {
+    why = "not one loop";
+    return false;
+  }
+  const auto& P = problem.points;
+  Vec3 centre;
+  for (const Vec3& p : P) centre = centre + p;
+  centre = (1.0 / static_cast<double>(P.size())) * centre;
+  double cov[3][3] = {};
+  for (const Vec3& p : P) {
+    const double d[3] = {p.x - centre.x, p.y - centre.y, p.z - centre.z};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) cov[i][j] += d[i] * d[j];
+  }
+  layers.normal = smallest_eigenvector(cov);
+  layers.centre = centre;
+  const auto& loop = problem.loops[0];
+  const std::size_t n = loop.size();
+  std::vector<std::size_t> change;
+  double length = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 &a = P[loop[i]], &b = P[loop[(i + 1) % n]];
+    length += norm(b - a);
+    if ((dot(a - centre, layers.normal) < 0) != (dot(b - centre, layers.normal) < 0)) change.push_back(i);
+  }
+  if (change.size() != 2) {
+    why = "the loop crosses the layers' plane " + std::to_string(change.size()) + " times, not twice";
+    return false;
+  }
+  auto middle = [&](std::size_t i) { return 0.5 * (P[loop[i]] + P[loop[(i + 1) % n]]); };
+  layers.fold_a = middle(change[0]);
+  layers.fold_b = middle(change[1]);
+  layers.reach = 2 * length / static_cast<double>(n);
+  return true;
+}
+
+}  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats,
@@ -1016,11 +1115,32 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
     if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
   }
-  if (!why.empty())
+  if (!why.empty()) {
+    // A fold: the layers, where the patch's single loop crosses their plane twice.
+    Layers layers;
+    std::string fold_why;
+    if (find_layers(problem, layers, fold_why)) {
+      SurfaceStats folded;
+      try {
+        SurfaceMesher layered(problem, folded, cancel, &layers);
+        std::vector<std::array<std::uint32_t, 3>> tris = layered.run();
+        fold_why = unsound(problem, tris);
+        if (fold_why.empty() && count_d_violations(problem, tris) > 0) fold_why = "Definition 4 d) fails";
+        if (fold_why.empty()) {
+          folded.n_recovered_regions += 1;
+          folded.n_recovered_points += problem.points.size();
+          out = folded;
+          return tris;
+        }
+      } catch (const FrontError& e) {
+        fold_why = e.what();
+      }
+    }
     throw FrontError(first.a, first.b,
                      std::string(first.what()) + "; nor does the patch project one-to-one onto a plane (" +
-                         why + ")",
+                         why + "), nor mesh as two layers (" + fold_why + ")",
                      first.front);
+  }
   again.n_deferred += out.n_deferred;
   again.n_reach_growths += out.n_reach_growths;
   out = again;
