@@ -29,6 +29,9 @@ constexpr double kFoldCos = -0.8660254037844386;
 // A point this close to a new triangle's edge (relative to the triangle's size)
 // counts as on it, far above the rounding of the projection into its plane.
 constexpr double kEdgeMargin = 1e-12;
+// Doublings of R in one step before it takes its largest value (as in the plane
+// mesher: a segment 2^-60 of the patch or shorter).
+constexpr int kMaxRadiusGrowths = 60;
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
@@ -244,8 +247,13 @@ class SurfaceMesher {
                              "recovery could not fill what is left: " + why,
                              front_left());
           }
+          // The recovery could not help: the paper's R, grown at once to the whole
+          // patch for one more pass (a bounded number of passes however short the
+          // shortest segment; 1e-319 once took hundreds).
+          reach = std::max(reach * 4, 4 * diameter_ / min_deferred_length());
+        } else {
+          reach *= 4;
         }
-        reach *= 4;
         ++stats_.n_reach_growths;
       }
       made_at_last_pass = triangles_.size();
@@ -758,6 +766,9 @@ class SurfaceMesher {
     const std::uint32_t a = s.a, b = s.b;
     const Vec3 &A = pts_[a], &B = pts_[b];
     const double len = norm(B - A);
+    // Two points so close that |AB| underflows (1e-319 apart) give no frame and no
+    // ball: the segment waits, and the recovery or the error takes it.
+    if (!(len > 0)) return false;
     const Vec3 u1 = (1.0 / len) * (B - A);
     // The frame (17): u1 along AB, u3 the normal made perpendicular to AB, u2 = u3 x u1
     // pointing forward (condition 14).
@@ -765,7 +776,11 @@ class SurfaceMesher {
     const Vec3 u2 = cross(u3, u1);
     const Vec3 O = 0.5 * (A + B);
     rejected_.clear();
-    for (double r = kInitialRadius * len;; r *= 2) {
+    // R doubles from 0.8 |AB|; after kMaxRadiusGrowths doublings (a segment far
+    // shorter than the patch) it goes to its largest value at once.
+    int doublings = 0;
+    for (double r = kInitialRadius * len;;
+         r = ++doublings < kMaxRadiusGrowths ? 2 * r : std::max(2 * r, std::min(reach * len, 2 * diameter_ + len))) {
       // On a surface the ball stays local (a far point is never the right one), so
       // R stops at reach * |AB| and at the patch's size: the segment waits instead.
       if (r > reach * len || r > 2 * diameter_ + len) return false;
