@@ -348,17 +348,16 @@ FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront
     for (std::uint32_t v : vertices) centre = centre + points[v];
     for (std::uint32_t v : r.unreached) centre = centre + points[v];
     centre = (1.0 / static_cast<double>(n)) * centre;
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    double cov[3][3] = {};
     auto accumulate = [&](std::uint32_t v) {
       const Vec3 d = points[v] - centre;
-      const Eigen::Vector3d e(d.x, d.y, d.z);
-      cov += e * e.transpose();
+      const double e[3] = {d.x, d.y, d.z};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) cov[i][j] += e[i] * e[j];
     };
     for (std::uint32_t v : vertices) accumulate(v);
     for (std::uint32_t v : r.unreached) accumulate(v);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-    const Eigen::Vector3d e0 = solver.eigenvectors().col(0);
-    Vec3 fit = normalized(Vec3{e0.x(), e0.y(), e0.z()});
+    Vec3 fit = smallest_eigenvector(cov);
     // Turned so that the region's own loops run counter-clockwise (their vector
     // area; an outer cycle's area points the surface's way).
     Vec3 loop_area;

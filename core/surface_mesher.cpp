@@ -1071,6 +1071,18 @@ bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why
   return true;
 }
 
+// The whole patch by projection (SurfaceMesher::run_projected), kept only when it
+// is sound and passes Definition 4 d) after the repair pass; else why says why.
+std::vector<std::array<std::uint32_t, 3>> projected_patch(const SurfaceProblem& problem, SurfaceStats& stats,
+                                                          const std::atomic<bool>* cancel, std::string& why) {
+  SurfaceMesher mesher(problem, stats, cancel);
+  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why);
+  if (why.empty()) why = unsound(problem, triangles);
+  const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
+  if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
+  return triangles;
+}
+
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
@@ -1103,10 +1115,9 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
       // whole patch by projection where that does better, else the front's mesh
       // (the certificate then reports the edges).
       SurfaceStats again;
-      SurfaceMesher projected(problem, again, cancel);
       std::string why;
-      std::vector<std::array<std::uint32_t, 3>> other = projected.run_projected(why);
-      if (why.empty() && unsound(problem, other).empty() && count_d_violations(problem, other) == 0) {
+      std::vector<std::array<std::uint32_t, 3>> other = projected_patch(problem, again, cancel, why);
+      if (why.empty()) {
         again.n_deferred += out.n_deferred;
         again.n_reach_growths += out.n_reach_growths;
         out = again;
@@ -1122,14 +1133,8 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
   // The front failed: the whole patch by projection, where it lies flat enough.
   SurfaceStats again;
   again.n_steps = out.n_steps;
-  SurfaceMesher mesher(problem, again, cancel);
   std::string why;
-  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why);
-  if (why.empty()) {
-    why = unsound(problem, triangles);
-    const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
-    if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
-  }
+  std::vector<std::array<std::uint32_t, 3>> triangles = projected_patch(problem, again, cancel, why);
   if (!why.empty()) {
     // A fold: the layers, where the patch's single loop crosses their plane twice.
     Layers layers;
