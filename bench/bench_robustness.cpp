@@ -3,7 +3,8 @@
 // clouds of patches/hard_clouds.h. Prints a Markdown table (docs/algorithm3.md
 // shows it). A success is a mesh that passes the certificate; a failure is a
 // MeshError or a failed certificate. Not a timing benchmark.
-//   bench_robustness [--seeds N]   (default 30)
+//   bench_robustness [--seeds N] [--only TEXT]   (default 30 seeds; only the rows
+//   whose cloud or parameter contains TEXT; with --why, each failure's reason)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -32,6 +33,8 @@ struct Tally {
   std::size_t recovered = 0, flips = 0, deferred = 0;
 };
 
+bool g_why = false;  // --why: print each failure's reason to stderr
+
 Tally run(const Row& row, int seeds) {
   Tally t;
   for (int s = 1; s <= (row.seeded ? seeds : 1); ++s) {
@@ -47,8 +50,17 @@ Tally run(const Row& row, int seeds) {
         t.flips += p.n_repair_flips;
         t.deferred += p.n_deferred;
       }
-      if (validate(m, r).ok()) ++t.certified;
-    } catch (const Error&) {
+      const ValidationReport v = validate(m, r);
+      if (v.ok()) ++t.certified;
+      else if (g_why)
+        std::fprintf(stderr, "%s %s seed %d: certificate: lost %zu, non-manifold edges %zu, open %zu, "
+                     "boundary %zu, Delaunay %zu, degenerate %zu, folds %zu, fans %zu, intersections %zu, "
+                     "Euler %zu, area %s\n", row.cloud.c_str(), row.parameter.c_str(), s, v.n_lost_points,
+                     v.n_nonmanifold_edges, v.n_open_interior_edges, v.n_missing_boundary, v.n_delaunay_violations,
+                     v.n_degenerate, v.n_folds, v.n_nonmanifold_vertices, v.n_intersections, v.n_bad_euler,
+                     v.area_matches() ? "ok" : "differs");
+    } catch (const Error& e) {
+      if (g_why) std::fprintf(stderr, "%s %s seed %d: %s\n", row.cloud.c_str(), row.parameter.c_str(), s, e.what());
     }
   }
   return t;
@@ -58,8 +70,13 @@ Tally run(const Row& row, int seeds) {
 
 int main(int argc, char** argv) {
   int seeds = 30;
-  for (int i = 1; i + 1 < argc; ++i)
+  std::string only;
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--why") == 0) g_why = true;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--seeds") == 0) seeds = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--only") == 0) only = argv[i + 1];
+  }
   using namespace sdmesh::detail;
   std::vector<Row> rows;
   for (const char* shape : {"torus", "sphere-cap", "cylinder-sphere", "cylinder-cuboid"}) {
@@ -101,13 +118,18 @@ int main(int argc, char** argv) {
   for (double r : {5.0, 20.0, 50.0})
     rows.push_back({"slot on a cylinder", "radius " + std::to_string(static_cast<int>(r)),
                     [=](std::uint64_t s) { return slot_on_cylinder(r, s); }});
-  for (double gap : {2.0, 1.0, 0.5})
-    rows.push_back({"folded sheet", "gap " + std::to_string(gap).substr(0, 3) + " spacings, jitter 0.2",
-                    [=](std::uint64_t s) { return folded_sheet(gap, 0.2, s); }});
+  for (double gap : {2.0, 1.0, 0.5, 0.4, 0.3}) {
+    for (double jitter : {0.0, 0.1, 0.2}) {
+      char p[64];
+      std::snprintf(p, sizeof p, "gap %.1f spacings, jitter %.1f", gap, jitter);
+      rows.push_back({"folded sheet", p, [=](std::uint64_t s) { return folded_sheet(gap, jitter, s); }, jitter > 0});
+    }
+  }
 
   std::printf("| cloud | parameter | runs | meshed | certified | recovered regions | repair flips | deferred |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& row : rows) {
+    if (!only.empty() && (row.cloud + " " + row.parameter).find(only) == std::string::npos) continue;
     const Tally t = run(row, seeds);
     std::printf("| %s | %s | %d | %d | %d | %zu | %zu | %zu |\n", row.cloud.c_str(), row.parameter.c_str(), t.runs,
                 t.meshed, t.certified, t.recovered, t.flips, t.deferred);

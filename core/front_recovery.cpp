@@ -48,18 +48,13 @@ bool segments_meet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d, i
          (o3 == 0 && within(c, d, a)) || (o4 == 0 && within(c, d, b));
 }
 
-// Fills one region in the projection onto the plane through centre with normal n;
-// appends its triangles (in the points' indices) or returns why it cannot.
-std::string fill_in_plane(const std::vector<Vec3>& points, const StalledFront& front,
-                          const Region& region, const std::vector<std::uint32_t>& vertices,
-                          const Vec3& centre, const Vec3& n,
-                          std::vector<std::array<std::uint32_t, 3>>& out) {
-  // A frame e1, e2 with e1 x e2 = n: counter-clockwise in the plane is positive
-  // along n in space, so the projected triangles keep the surface's side.
-  const Vec3 axis = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z)
-                        ? Vec3{1, 0, 0}
-                        : (std::abs(n.y) <= std::abs(n.z) ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
-  const Vec3 e1 = normalized(cross(axis, n)), e2 = cross(n, e1);
+// Fills one region through a map of its points into the plane (place(g) for point
+// g; counter-clockwise there is the surface's side); appends its triangles (in the
+// points' indices) or returns why it cannot.
+template <class Place>
+std::string fill_mapped_region(const StalledFront& front, const Region& region,
+                               const std::vector<std::uint32_t>& vertices, Place place,
+                               std::vector<std::array<std::uint32_t, 3>>& out) {
   PlaneProblem problem;
   std::unordered_map<std::uint32_t, std::uint32_t> local;
   local.reserve(vertices.size() + region.unreached.size());
@@ -68,8 +63,7 @@ std::string fill_in_plane(const std::vector<Vec3>& points, const StalledFront& f
     const auto [it, fresh] = local.emplace(g, static_cast<std::uint32_t>(global.size()));
     if (fresh) {
       global.push_back(g);
-      const Vec3 d = points[g] - centre;
-      problem.points.push_back({dot(d, e1), dot(d, e2)});
+      problem.points.push_back(place(g));
     }
     return it->second;
   };
@@ -190,6 +184,33 @@ std::string fill_in_plane(const std::vector<Vec3>& points, const StalledFront& f
     }
   for (const auto& t : tris) out.push_back({global[t[0]], global[t[1]], global[t[2]]});
   return {};
+}
+
+// Fills one region in the projection onto the plane through centre with normal n.
+std::string fill_in_plane(const std::vector<Vec3>& points, const StalledFront& front,
+                          const Region& region, const std::vector<std::uint32_t>& vertices,
+                          const Vec3& centre, const Vec3& n,
+                          std::vector<std::array<std::uint32_t, 3>>& out) {
+  // A frame e1, e2 with e1 x e2 = n: counter-clockwise in the plane is positive
+  // along n in space, so the projected triangles keep the surface's side.
+  const Vec3 axis = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z)
+                        ? Vec3{1, 0, 0}
+                        : (std::abs(n.y) <= std::abs(n.z) ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+  const Vec3 e1 = normalized(cross(axis, n)), e2 = cross(n, e1);
+  return fill_mapped_region(front, region, vertices, [&](std::uint32_t g) {
+    const Vec3 d = points[g] - centre;
+    return Vec2{dot(d, e1), dot(d, e2)};
+  }, out);
+}
+
+// The front's points, each once, in order.
+std::vector<std::uint32_t> region_vertices(const StalledFront& front, const Region& r) {
+  std::vector<std::uint32_t> vertices;
+  for (std::uint32_t s : r.segments)
+    for (std::uint32_t v : front.segments[s]) vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
 }
 
 }  // namespace
@@ -335,11 +356,7 @@ FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront
   for (std::uint32_t k = 0; k < n_pieces; ++k) {
     const Region& r = region[k];
     if (r.segments.empty()) continue;
-    std::vector<std::uint32_t> vertices;
-    for (std::uint32_t s : r.segments)
-      for (std::uint32_t v : front.segments[s]) vertices.push_back(v);
-    std::sort(vertices.begin(), vertices.end());
-    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    const std::vector<std::uint32_t> vertices = region_vertices(front, r);
     // The best-fit plane through the region's points (the eigenvector of the
     // smallest eigenvalue of their covariance), turned to the front's side; the
     // front's mean normal as a second choice.
@@ -383,6 +400,30 @@ FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront
     fill.n_points += n;
   }
   fill.triangles = std::move(triangles);
+  return fill;
+}
+
+FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front) {
+  FrontFill fill;
+  Region whole;
+  whole.segments.resize(front.segments.size());
+  std::iota(whole.segments.begin(), whole.segments.end(), 0u);
+  whole.unreached = front.unreached;
+  // Mirrored where the loops turn clockwise in the map (their area's sign), so that
+  // the triangles run the loops' way.
+  double twice_area = 0;
+  for (const auto& s : front.segments) twice_area += map[s[0]].x * map[s[1]].y - map[s[0]].y * map[s[1]].x;
+  const double flip = twice_area < 0 ? -1 : 1;
+  const std::string why = fill_mapped_region(front, whole, region_vertices(front, whole), [&](std::uint32_t g) {
+    return Vec2{map[g].x, flip * map[g].y};
+  }, fill.triangles);
+  if (!why.empty()) {
+    fill.triangles.clear();
+    fill.failure = why;
+    return fill;
+  }
+  fill.n_regions = 1;
+  fill.n_points = region_vertices(front, whole).size() + whole.unreached.size();
   return fill;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/predicates.h"
 #include "core/vec3.h"
 
 namespace sdmesh::detail {
@@ -43,5 +44,11 @@ Vec3 smallest_eigenvector(const double m[3][3]);
 /// not used).
 FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront& front,
                              bool whole_patch = false);
+
+/// Fills a whole patch (front.segments its loops, front.unreached its interior
+/// points) through a given map of every point into the plane (an unfolding of a
+/// folded patch): the same one-to-one checks and Algorithm 2 as above, the map
+/// mirrored first where the loops turn clockwise in it. map is indexed by point.
+FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front);
 
 }  // namespace sdmesh::detail

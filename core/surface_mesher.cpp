@@ -173,14 +173,24 @@ class SurfaceMesher {
   // The whole patch in the projection onto its best-fit plane (Algorithm 2 there,
   // every point used, the loops kept), then the repair pass: for a patch on which
   // the front failed (docs/algorithm3.md, Recovery). Empty why on success.
-  std::vector<std::array<std::uint32_t, 3>> run_projected(std::string& why) {
+  // With unfolded (the input's points mapped into the plane, see unfold()), that
+  // map instead of the projection.
+  std::vector<std::array<std::uint32_t, 3>> run_projected(std::string& why,
+                                                          const std::vector<Vec2>* unfolded = nullptr) {
     StalledFront whole;
     for (const auto& loop : loops_)
       for (std::size_t i = 0; i < loop.size(); ++i) whole.segments.push_back({loop[i], loop[(i + 1) % loop.size()]});
     whole.normals.assign(whole.segments.size(), Vec3{});
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
       if (!on_loop_[v]) whole.unreached.push_back(v);
-    FrontFill fill = fill_stalled_front(pts_, whole, /*whole_patch=*/true);
+    FrontFill fill;
+    if (unfolded) {
+      std::vector<Vec2> map(pts_.size());
+      for (std::uint32_t v = 0; v < pts_.size(); ++v) map[v] = (*unfolded)[original_[v]];
+      fill = fill_mapped(map, whole);
+    } else {
+      fill = fill_stalled_front(pts_, whole, /*whole_patch=*/true);
+    }
     if (!fill.failure.empty()) {
       why = fill.failure;
       return {};
@@ -188,9 +198,178 @@ class SurfaceMesher {
     triangles_.clear();
     adopt(fill);
     stats_.n_flips = repair_by_flips();
+    if (unfolded) {
+      std::vector<Vec2> map(pts_.size());
+      for (std::uint32_t v = 0; v < pts_.size(); ++v) map[v] = (*unfolded)[original_[v]];
+      std::size_t left = 0;
+      stats_.n_flips += mend_folds(map, left);
+      if (left > 0) why = "through the unfolding, " + std::to_string(left) + " edges fold over 150 degrees";
+    }
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
     return std::move(triangles_);
+  }
+
+  // On an unfolded patch whose layers are closer than its spacing, an edge along
+  // the fold's crest can have its two triangles reach back to the two layers, over
+  // 150 degrees apart (a fold to the certificate). A descent removes them: an
+  // edge is flipped where the flip is valid in the unfolding (both new triangles
+  // turned there as the old ones) and lowers the count of folds and Definition 4
+  // d) violations among the quad's five edges (so the whole mesh's count falls
+  // with every flip, and the descent ends). Returns the flips; left, the folds
+  // that stay.
+  std::size_t mend_folds(const std::vector<Vec2>& map, std::size_t& left) {
+    const std::size_t n_tri = triangles_.size();
+    EdgeMap half(3 * n_tri + 16);
+    for (std::uint32_t t = 0; t < n_tri; ++t)
+      for (std::uint32_t k = 0; k < 3; ++k)
+        half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
+    auto normal_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+      return cross(pts_[b] - pts_[a], pts_[c] - pts_[a]);
+    };
+    auto folded = [&](const Vec3& n, const Vec3& m) {
+      const double dn = dot(n, m);
+      return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
+    };
+    auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+      Vec3 centre;
+      double r2;
+      return plane_circumsphere(pts_[a], pts_[b], pts_[c], centre, r2) &&
+             strictly_inside_sphere(pts_[a], centre, r2, pts_[q]);
+    };
+    // The far corner of the triangle that runs y -> x (kNone past a loop segment).
+    auto across = [&](std::uint32_t x, std::uint32_t y) {
+      const std::uint32_t h = half.find(edge_key(y, x));
+      return h == EdgeMap::kNone ? kNone : triangles_[h / 3][(h % 3 + 2) % 3];
+    };
+    auto folds_at = [&](std::uint32_t u, std::uint32_t v) {
+      const std::uint32_t c = across(v, u), d = across(u, v);  // (u, v, c) and (v, u, d)
+      return c != kNone && d != kNone && folded(normal_of(u, v, c), normal_of(v, u, d));
+    };
+    // Folds plus d) violations at edge u-v (0 at a loop segment).
+    auto badness = [&](std::uint32_t u, std::uint32_t v) {
+      const std::uint32_t c = across(v, u), d = across(u, v);
+      if (c == kNone || d == kNone) return 0;
+      return int(folded(normal_of(u, v, c), normal_of(v, u, d))) +
+             int(sphere_holds(u, v, c, d) && sphere_holds(v, u, d, c));
+    };
+    auto relink = [&](std::uint32_t t1, std::uint32_t t2, const std::array<std::uint32_t, 3>& a,
+                      const std::array<std::uint32_t, 3>& b) {
+      for (std::uint32_t t : {t1, t2})
+        for (std::uint32_t j = 0; j < 3; ++j) half.erase(edge_key(triangles_[t][j], triangles_[t][(j + 1) % 3]));
+      triangles_[t1] = a;
+      triangles_[t2] = b;
+      for (std::uint32_t t : {t1, t2})
+        for (std::uint32_t j = 0; j < 3; ++j) half.insert(edge_key(triangles_[t][j], triangles_[t][(j + 1) % 3]), 3 * t + j);
+    };
+    // A flip of edge u-v (run u -> v by triangle t1) where it is valid in the
+    // unfolding: new triangles (c, u, d) and (d, v, c), turned as (u, v, c) is.
+    struct Flip {
+      std::uint32_t t1, t2;
+      std::array<std::uint32_t, 3> old1, old2;
+    };
+    auto flip = [&](std::uint32_t u, std::uint32_t v, Flip& f) {
+      if (constraints_.find(edge_key(std::min(u, v), std::max(u, v))) != EdgeMap::kNone) return false;
+      const std::uint32_t h1 = half.find(edge_key(u, v)), h2 = half.find(edge_key(v, u));
+      if (h1 == EdgeMap::kNone || h2 == EdgeMap::kNone) return false;
+      f.t1 = h1 / 3, f.t2 = h2 / 3;
+      const std::uint32_t c = triangles_[f.t1][(h1 % 3 + 2) % 3], d = triangles_[f.t2][(h2 % 3 + 2) % 3];
+      if (c == d || half.find(edge_key(c, d)) != EdgeMap::kNone || half.find(edge_key(d, c)) != EdgeMap::kNone)
+        return false;
+      const int turn = orient2d(map[u], map[v], map[c]);
+      if (turn == 0 || orient2d(map[c], map[u], map[d]) != turn || orient2d(map[d], map[v], map[c]) != turn)
+        return false;
+      f.old1 = triangles_[f.t1], f.old2 = triangles_[f.t2];
+      relink(f.t1, f.t2, {c, u, d}, {d, v, c});
+      return true;
+    };
+    auto undo = [&](const Flip& f) { relink(f.t1, f.t2, f.old1, f.old2); };
+    // The edges of the triangles on both sides of u-v, as pairs.
+    auto quad_edges = [&](std::uint32_t u, std::uint32_t v, std::vector<std::array<std::uint32_t, 2>>& out) {
+      const std::uint32_t c = across(v, u), d = across(u, v);
+      out.push_back({u, v});
+      if (c != kNone) out.insert(out.end(), {{v, c}, {c, u}});
+      if (d != kNone) out.insert(out.end(), {{u, d}, {d, v}});
+    };
+    auto total = [&](std::vector<std::array<std::uint32_t, 2>> edges) {
+      for (auto& e : edges)
+        if (e[0] > e[1]) std::swap(e[0], e[1]);
+      std::sort(edges.begin(), edges.end());
+      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      int sum = 0;
+      for (const auto& e : edges) sum += badness(e[0], e[1]);
+      return sum;
+    };
+    std::size_t flips = 0;
+    std::vector<std::array<std::uint32_t, 2>> near;
+    for (int pass = 0; pass < 64; ++pass) {
+      std::size_t made = 0;
+      for (std::uint32_t t1 = 0; t1 < n_tri; ++t1) {
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          const std::uint32_t u = triangles_[t1][k], v = triangles_[t1][(k + 1) % 3];
+          if (u > v && half.find(edge_key(v, u)) != EdgeMap::kNone) continue;  // each edge once
+          near.clear();
+          quad_edges(u, v, near);
+          if (total(near) == 0) continue;
+          // The edges a second flip, of one of the quad's sides, can change.
+          const std::size_t quad_size = near.size();
+          for (std::size_t i = 1; i < quad_size; ++i) quad_edges(near[i][0], near[i][1], near);
+          const int before = total(near);
+          const std::uint32_t c = across(v, u), d = across(u, v);
+          bool kept = false;
+          Flip first;
+          if (flip(u, v, first)) {
+            near.push_back({c, d});
+            kept = total(near) < before;
+            // Else the flip and one more: of a side of the new quad.
+            for (const auto& side : {std::array<std::uint32_t, 2>{c, u}, {u, d}, {d, v}, {v, c}}) {
+              if (kept) break;
+              Flip second;
+              if (!flip(side[0], side[1], second)) continue;
+              near.push_back({triangles_[second.t1][0], triangles_[second.t1][2]});
+              kept = total(near) < before;
+              if (!kept) {
+                near.pop_back();
+                undo(second);
+              } else {
+                ++made;
+              }
+            }
+            if (!kept) undo(first);
+          }
+          // Else a side of the quad first (where u-v cannot flip as it is), then u-v.
+          if (!kept && c != kNone && d != kNone) {
+            for (const auto& side : {std::array<std::uint32_t, 2>{v, c}, {c, u}, {u, d}, {d, v}}) {
+              Flip second;
+              if (!flip(side[0], side[1], second)) continue;
+              near.push_back({triangles_[second.t1][0], triangles_[second.t1][2]});
+              if (flip(u, v, first)) {
+                near.push_back({triangles_[first.t1][0], triangles_[first.t1][2]});
+                kept = total(near) < before;
+                if (kept) break;
+                near.pop_back();
+                undo(first);
+              }
+              near.pop_back();
+              undo(second);
+            }
+            if (kept) ++made;
+          }
+          if (!kept) continue;
+          ++made;
+          break;  // t1 changed: on to the next triangle
+        }
+      }
+      flips += made;
+      if (made == 0) break;
+    }
+    left = 0;
+    for (const auto& t : triangles_)
+      for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t u = t[k], v = t[(k + 1) % 3];
+        if (u < v && folds_at(u, v)) ++left;
+      }
+    return flips;
   }
 
   std::vector<std::array<std::uint32_t, 3>> run() {
@@ -1071,12 +1250,102 @@ bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why
   return true;
 }
 
-// The whole patch by projection (SurfaceMesher::run_projected), kept only when it
-// is sound and passes Definition 4 d) after the repair pass; else why says why.
+// The unfolding of a patch folded back on itself once (docs/algorithm3.md, Folds):
+// every point mapped into the plane as if the patch were flattened out around its
+// fold. The layers' mid-plane: the best-fit plane, then three times the plane
+// whose normal is the smallest eigenvector of the two sides' pooled covariance
+// (each side about its own mean; the two layers of a fold are then parallel to
+// it whatever their lengths) through the middle of the sides' means. The fold: the
+// line through the two points where the patch's one loop crosses the mid-plane.
+// A point at height h over the mid-plane and distance w behind the fold maps to
+// (its place along the fold, its arc length around a half cylinder of radius r =
+// the median |h| on the fold): lower layer (h < 0) first, upper layer mirrored.
+bool unfold(const SurfaceProblem& problem, std::vector<Vec2>& map, std::string& why) {
+  const auto& P = problem.points;
+  if (problem.loops.size() != 1 || P.size() < 4) {
+    why = "not one loop";
+    return false;
+  }
+  auto covariance_normal = [&](auto mean_of) {
+    double cov[3][3] = {};
+    for (std::uint32_t i = 0; i < P.size(); ++i) {
+      const Vec3 d = P[i] - mean_of(i);
+      const double e[3] = {d.x, d.y, d.z};
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) cov[r][c] += e[r] * e[c];
+    }
+    return smallest_eigenvector(cov);
+  };
+  Vec3 centre;
+  for (const Vec3& p : P) centre = centre + p;
+  centre = (1.0 / static_cast<double>(P.size())) * centre;
+  Vec3 n = covariance_normal([&](std::uint32_t) { return centre; });
+  for (int round = 0; round < 3; ++round) {
+    Vec3 mean[2];
+    std::size_t count[2] = {0, 0};
+    for (const Vec3& p : P) {
+      const int side = dot(p - centre, n) >= 0;
+      mean[side] = mean[side] + p;
+      ++count[side];
+    }
+    if (count[0] == 0 || count[1] == 0) {
+      why = "all points on one side of the best-fit plane";
+      return false;
+    }
+    for (int side = 0; side < 2; ++side) mean[side] = (1.0 / static_cast<double>(count[side])) * mean[side];
+    const Vec3 m = covariance_normal([&](std::uint32_t i) { return mean[dot(P[i] - centre, n) >= 0]; });
+    n = dot(m, n) < 0 ? -1.0 * m : m;
+    centre = 0.5 * (mean[0] + mean[1]);
+  }
+  const auto& loop = problem.loops[0];
+  std::vector<Vec3> crossing;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 &a = P[loop[i]], &b = P[loop[(i + 1) % loop.size()]];
+    const double ha = dot(a - centre, n), hb = dot(b - centre, n);
+    if ((ha < 0) != (hb < 0)) crossing.push_back(a + (ha / (ha - hb)) * (b - a));
+  }
+  if (crossing.size() != 2) {
+    why = "the loop crosses the layers' mid-plane " + std::to_string(crossing.size()) + " times, not twice";
+    return false;
+  }
+  Vec3 along = crossing[1] - crossing[0];
+  along = along - dot(along, n) * n;
+  if (!(norm(along) > 0)) {
+    why = "the loop crosses the mid-plane twice at one place";
+    return false;
+  }
+  along = normalized(along);
+  Vec3 behind = cross(along, n);  // in the plane, across the fold
+  double mean_w = 0;
+  std::vector<double> height(P.size());
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    mean_w += dot(P[i] - crossing[0], behind);
+    height[i] = std::abs(dot(P[i] - centre, n));
+  }
+  if (mean_w > 0) behind = -1.0 * behind;  // the points lie behind the fold (w < 0)
+  std::nth_element(height.begin(), height.begin() + height.size() / 2, height.end());
+  const double r = height[height.size() / 2];
+  constexpr double kPi = 3.14159265358979323846;
+  map.resize(P.size());
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    const double t = dot(P[i] - crossing[0], along), w = dot(P[i] - crossing[0], behind) + r;
+    const double h = dot(P[i] - centre, n);
+    double s;
+    if (w <= 0) s = h < 0 ? w : kPi * r - w;
+    else s = r * std::atan2(w, -h);
+    map[i] = {t, s};
+  }
+  return true;
+}
+
+// The whole patch by projection (SurfaceMesher::run_projected), or through the
+// unfolding where one is given, kept only when it is sound and passes Definition
+// 4 d) after the repair pass; else why says why.
 std::vector<std::array<std::uint32_t, 3>> projected_patch(const SurfaceProblem& problem, SurfaceStats& stats,
-                                                          const std::atomic<bool>* cancel, std::string& why) {
+                                                          const std::atomic<bool>* cancel, std::string& why,
+                                                          const std::vector<Vec2>* unfolded = nullptr) {
   SurfaceMesher mesher(problem, stats, cancel);
-  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why);
+  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why, unfolded);
   if (why.empty()) why = unsound(problem, triangles);
   const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
   if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
@@ -1136,7 +1405,21 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
   std::string why;
   std::vector<std::array<std::uint32_t, 3>> triangles = projected_patch(problem, again, cancel, why);
   if (!why.empty()) {
-    // A fold: the layers, where the patch's single loop crosses their plane twice.
+    // A fold: the patch unfolded around it, where its single loop crosses the
+    // layers' mid-plane twice; else the front run on the two layers.
+    std::vector<Vec2> unfolded;
+    std::string unfold_why;
+    if (unfold(problem, unfolded, unfold_why)) {
+      SurfaceStats flat;
+      flat.n_steps = out.n_steps;
+      std::vector<std::array<std::uint32_t, 3>> tris = projected_patch(problem, flat, cancel, unfold_why, &unfolded);
+      if (unfold_why.empty()) {
+        flat.n_deferred += out.n_deferred;
+        flat.n_reach_growths += out.n_reach_growths;
+        out = flat;
+        return tris;
+      }
+    }
     Layers layers;
     std::string fold_why;
     if (find_layers(problem, layers, fold_why)) {
@@ -1158,7 +1441,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     }
     throw FrontError(first.a, first.b,
                      std::string(first.what()) + "; nor does the patch project one-to-one onto a plane (" +
-                         why + "), nor mesh as two layers (" + fold_why + ")",
+                         why + "), nor unfold (" + unfold_why + "), nor mesh as two layers (" + fold_why + ")",
                      first.front);
   }
   again.n_deferred += out.n_deferred;

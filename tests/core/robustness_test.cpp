@@ -5,6 +5,7 @@
 // Definition 4 d)). The seed and the parameters are printed on failure.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 #include <sdmesh/error.h>
@@ -139,6 +140,53 @@ TEST_CASE("robustness: slot holes bounded by long segments on cylinders of radiu
       REQUIRE(validate(m, r).euler_characteristic == 0);  // an annulus
     }
   }
+}
+
+TEST_CASE("robustness: a patch folded back on itself", "[surface][robust]") {
+  // Layers one and two spacings apart mesh on every seed; half a spacing apart
+  // (closer than the spacing, so only the unfolding of docs/algorithm3.md, Folds,
+  // meshes them) on the regular grid and on at least 27 of 30 jittered seeds. The
+  // others fail with a MeshError: a mesh that fails the certificate is never
+  // handed back. Below half a spacing the edges along the crest fold over 150
+  // degrees whatever the triangulation (docs/algorithm3.md, Known limits).
+  for (double gap : {2.0, 1.0}) {
+    for (double jitter : {0.0, 0.1, 0.2}) {
+      for (std::uint64_t seed = 1; seed <= (jitter > 0 ? kSeeds : 1); ++seed) {
+        CAPTURE(gap, jitter, seed);
+        require_certified(folded_sheet(gap, jitter, seed));
+      }
+    }
+  }
+  // Turned, scaled and moved far from the origin: the same.
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    CAPTURE(seed);
+    Model m = seed == 1 ? folded_sheet(0.5, 0, 1) : folded_sheet(1.0, 0.2, seed);
+    const double c = std::cos(0.7), s = std::sin(0.7), c2 = std::cos(1.9), s2 = std::sin(1.9);
+    for (auto& p : m.points) {
+      const double x = c * p.x - s * p.y, y = s * p.x + c * p.y, z = p.z;
+      p = {3e3 * x + 1e5, 3e3 * (c2 * y - s2 * z) - 2e5, 3e3 * (s2 * y + c2 * z) + 7e4};
+    }
+    require_certified(m);
+  }
+  const MeshResult regular = require_certified(folded_sheet(0.5, 0, 1));
+  REQUIRE(recovered(regular) == 1);
+  REQUIRE(regular.patches[0].n_recovered_points == folded_sheet(0.5, 0, 1).points.size());
+  Options options;
+  options.threads = 1;
+  int certified = 0;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    CAPTURE(seed);
+    const Model m = folded_sheet(0.5, 0.2, seed);
+    MeshResult r;
+    try {
+      r = mesh(m, options);
+    } catch (const MeshError&) {
+      continue;
+    }
+    REQUIRE(validate(m, r).ok());
+    ++certified;
+  }
+  REQUIRE(certified >= 27);
 }
 
 TEST_CASE("robustness: the recovery reports what it did", "[surface][robust]") {
