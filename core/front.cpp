@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/huge_pages.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 
@@ -25,7 +26,7 @@ Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
     y1 = std::max(y1, p.y);
   }
   // About one cell per two points: a cell holds a handful of front segments.
-  const double w = std::max(x1 - x0, 1e-300), h = std::max(y1 - y0, 1e-300);
+  const double w = std::max(x1 - x0, kNoZero), h = std::max(y1 - y0, kNoZero);
   const double n_cells = std::max<double>(1.0, std::min<double>(points.size() / 2.0, 4e6));
   double cell = std::sqrt(w * h / n_cells);
   if (!(cell > 0) || !std::isfinite(cell)) cell = std::max(w, h);

@@ -13,6 +13,7 @@
 #include "core/plane_mesher.h"
 #include "core/predicates.h"
 #include "core/spatial_index.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 namespace {
@@ -105,7 +106,7 @@ std::string fill_mapped_region(const StalledFront& front, const Region& region,
       length += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
     }
     const double extent = std::max(hi_x - lo_x, hi_y - lo_y);
-    const double cell = std::max({length / seg.size(), extent / 512, 1e-300});
+    const double cell = std::max({length / seg.size(), extent / 512, kNoZero});
     const int nx = std::min(512, static_cast<int>((hi_x - lo_x) / cell) + 1);
     const int ny = std::min(512, static_cast<int>((hi_y - lo_y) / cell) + 1);
     auto col = [&](double x) { return std::clamp(static_cast<int>((x - lo_x) / cell), 0, nx - 1); };
@@ -333,7 +334,7 @@ FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront
       if (!outer[k]) continue;
       const Vec3 &a = points[front.segments[i][0]], &b = points[front.segments[i][1]];
       const Vec3 ab = b - a;
-      const double t = std::clamp(dot(q - a, ab) / std::max(dot(ab, ab), 1e-300), 0.0, 1.0);
+      const double t = std::clamp(dot(q - a, ab) / std::max(dot(ab, ab), kNoZero), 0.0, 1.0);
       const Vec3 d = q - (a + t * ab);
       const double d2 = dot(d, d);
       if (d2 < best) best = d2, at = k;

@@ -13,6 +13,7 @@
 #include "core/grid_cell.h"
 #include "core/huge_pages.h"
 #include "core/predicates.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 
@@ -97,7 +98,7 @@ class PlaneGrid {
     // Every point of the disk lies within w of c on each axis (far beyond rounding),
     // and the cell of a coordinate is monotone in it, so the cells of [c - w, c + w]
     // hold every such point.
-    const double m = 1e-9 * (radius + std::abs(c.x) + std::abs(c.y)) + 1e-300;
+    const double m = kGridSlack * (radius + std::abs(c.x) + std::abs(c.y)) + kNoZero;
     const double w = radius + m;
     const int cx0 = column(c.x - w), cx1 = column(c.x + w);
     const int cy0 = row(c.y - w), cy1 = row(c.y + w);
@@ -107,11 +108,11 @@ class PlaneGrid {
       if (tighten) {
         // The disk's width over this row's band (widened by a margin): the band's
         // nearest y to c bounds |y - c.y| from below for every point of the row.
-        const double band_m = m + 1e-9 * (cell_ + std::abs(origin_.y));
+        const double band_m = m + kGridSlack * (cell_ + std::abs(origin_.y));
         const double band_lo = origin_.y + cy * cell_ - band_m;
         const double band_hi = origin_.y + (cy + 1) * cell_ + band_m;
         const double dy = std::max({0.0, band_lo - c.y, c.y - band_hi});
-        const double half = std::sqrt(std::max(0.0, w * w - dy * dy)) * (1 + 1e-9) + m;
+        const double half = std::sqrt(std::max(0.0, w * w - dy * dy)) * (1 + kGridSlack) + m;
         a0 = std::max(cx0, column(c.x - half));
         a1 = std::min(cx1, column(c.x + half));
         if (a0 > a1) continue;

@@ -9,22 +9,16 @@
 #include "core/huge_pages.h"
 #include "core/plane_grid.h"
 #include "core/spatial_index.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 namespace {
 
-// The query disk is inflated by this relative amount so that every point of the
-// exact disk D_r is returned despite rounding in the distance computation.
-constexpr double kQueryInflation = 1e-6;
-// Definition 3's r at the first try, in units of |AB| (the paper: a multiple of
-// |AB|). Smaller disks return fewer points; most Delaunay circles fit.
-constexpr double kInitialRadius = 0.8;
-// Radius growths per front step before the query takes every point of the patch:
-// D_r doubles from 0.8|AB| and is complete once r > 2 * diameter, which takes at
-// most 60 doublings unless |AB| is below 2^-58 of the patch or the diameter
-// overflowed (coordinates near the largest double); then the step goes complete
-// at this count instead of doubling r towards infinity.
-constexpr int kMaxRadiusGrowths = 60;
+// kQueryInflation, kInitialRadius and kMaxRadiusGrowths: core/tolerances.h. D_r
+// doubles from 0.8|AB| and is complete once r > 2 * diameter, which takes at most
+// 60 doublings unless |AB| is below 2^-58 of the patch or the diameter overflowed
+// (coordinates near the largest double); then the step goes complete at
+// kMaxRadiusGrowths instead of doubling r towards infinity.
 
 class PlaneMesher {
  public:
@@ -57,7 +51,7 @@ class PlaneMesher {
     center_ = {0.5 * (x0 + x1), 0.5 * (y0 + y1)};
     // Absolute slack for the query radius: a few units in the last place of the
     // largest coordinate, so that rounding never drops a point on the disk.
-    tiny_ = 16 * std::numeric_limits<double>::epsilon() *
+    tiny_ = kRadiusUlps *
             std::max({std::abs(x0), std::abs(x1), std::abs(y0), std::abs(y1), diameter_});
     for (const auto& loop : problem.loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -128,7 +122,7 @@ class PlaneMesher {
   // (A floating-point center_v, off by far more than its size for a nearly
   // collinear P, once certified a circle that reached past the disk.)
   static bool circle_within(const Vec2& A, const Vec2& B, const Vec2& P, double len, double v_r) {
-    constexpr double e = 8 * std::numeric_limits<double>::epsilon();
+    constexpr double e = kFilterUlps;
     const double pax = P.x - A.x, pay = P.y - A.y, pbx = P.x - B.x, pby = P.y - B.y;
     const double bax = B.x - A.x, bay = B.y - A.y;
     const double dot = pax * pbx + pay * pby;

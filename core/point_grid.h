@@ -11,6 +11,7 @@
 #include "core/edge_map.h"
 #include "core/huge_pages.h"
 #include "core/vec3.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 
@@ -96,7 +97,7 @@ class PointGrid3 {
                        qz = static_cast<std::int64_t>(tz);
     const Vec3* p = points_->data();
     found_.clear();
-    const double slack = 1e-9 * (cell_ + std::abs(c.x) + std::abs(c.y) + std::abs(c.z) + std::abs(origin_.x) +
+    const double slack = kGridSlack * (cell_ + std::abs(c.x) + std::abs(c.y) + std::abs(c.z) + std::abs(origin_.x) +
                                  std::abs(origin_.y) + std::abs(origin_.z));
     std::size_t n_cubes = 0;  // looked up so far; past kMaxRingCubes the tree does it
     // A small patch, or nearly all of it asked for: every point, no rings.
@@ -136,7 +137,7 @@ class PointGrid3 {
       if (found_.size() <= k || gap <= 0) continue;
       // The (k + 1)-th nearest so far must lie closer than any point not seen yet.
       std::nth_element(found_.begin(), found_.begin() + static_cast<std::ptrdiff_t>(k), found_.end());
-      if (!(found_[k].first < gap * gap * (1 - 1e-9))) continue;
+      if (!(found_[k].first < gap * gap * (1 - kGridSlack))) continue;
       return take_nearest(k, out, ignored);
     }
     if (found_.size() < n) {
@@ -162,7 +163,7 @@ class PointGrid3 {
   bool radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
     // The box of the ball, widened far beyond rounding so that no point of the ball
     // falls outside its cubes.
-    const double m = radius * 1e-9 + 1e-9 * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + 1e-300;
+    const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
     const double w = radius + m;
     const std::uint64_t x0 = coord(c.x - w, origin_.x), x1 = coord(c.x + w, origin_.x);
     const std::uint64_t y0 = coord(c.y - w, origin_.y), y1 = coord(c.y + w, origin_.y);

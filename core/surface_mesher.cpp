@@ -12,26 +12,18 @@
 #include "core/point_grid.h"
 #include "core/surface_checks.h"
 #include "core/spatial_index.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 namespace {
 
-constexpr double kQueryInflation = 1e-6;  // as in the plane mesher
-constexpr double kInitialRadius = 0.8;    // R at the first try, in units of |AB|
 constexpr double kFirstReach = 4.0;       // R may grow to this many |AB| before deferring
 // After passes without progress the reach grows 4x a pass; from this many |AB| on, a
 // stalled front is first filled by the recovery (core/front_recovery.h), and only
 // where that fails does R go on growing, up to the patch's size (the paper's rule).
 constexpr double kRecoveryReach = 16.0;
-// cos 150 degrees: neighbours whose normals are further apart fold (as validate()
-// counts folds).
-constexpr double kFoldCos = -0.8660254037844386;
-// A point this close to a new triangle's edge (relative to the triangle's size)
-// counts as on it, far above the rounding of the projection into its plane.
-constexpr double kEdgeMargin = 1e-12;
-// Doublings of R in one step before it takes its largest value (as in the plane
-// mesher: a segment 2^-60 of the patch or shorter).
-constexpr int kMaxRadiusGrowths = 60;
+// kQueryInflation, kInitialRadius, kMaxRadiusGrowths, kFoldCos, kEdgeMargin:
+// core/tolerances.h.
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
 constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
@@ -44,7 +36,7 @@ inline int orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double left = (b.x - a.x) * (c.y - a.y);
   const double right = (b.y - a.y) * (c.x - a.x);
   const double det = left - right;
-  const double bound = 8 * std::numeric_limits<double>::epsilon() * (std::abs(left) + std::abs(right)) + 0x1p-1000;
+  const double bound = kFilterUlps * (std::abs(left) + std::abs(right)) + 0x1p-1000;
   if (det > bound) return 1;
   if (-det > bound) return -1;
   return orient2d(a, b, c);
@@ -69,12 +61,12 @@ struct Layers {
   double reach = 0;  // how far from the fold a triangle may cross the plane
   bool near_fold(const Vec3& c) const {
     const Vec3 u = fold_b - fold_a;
-    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), 1e-300), 0.0, 1.0);
+    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
     return norm(c - (fold_a + t * u)) <= reach;
   }
   double fold_distance(const Vec3& c) const {
     const Vec3 u = fold_b - fold_a;
-    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), 1e-300), 0.0, 1.0);
+    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
     return norm(c - (fold_a + t * u));
   }
   // Each edge joining the two sides has an end on the fold itself (within 0.6
@@ -124,7 +116,7 @@ class SurfaceMesher {
       hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
     diameter_ = norm(hi - lo);
-    tiny_ = 16 * std::numeric_limits<double>::epsilon() *
+    tiny_ = kRadiusUlps *
             std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
                       std::abs(hi.y), std::abs(hi.z), diameter_});
     double loop_length = 0;
@@ -139,7 +131,7 @@ class SurfaceMesher {
     // Work in the point grid's order: the points of one cube together, the cubes
     // along a Morton curve (queries read neighbouring memory). The k-d tree, built
     // only when needed, is over the input's order; renamed_ maps its answers.
-    original_ = grid_.build(input, lo, std::max({kPointCell * mean, diameter_ * 1e-6, 1e-300}));
+    original_ = grid_.build(input, lo, std::max({kPointCell * mean, diameter_ * kMinCell, kNoZero}));
     assign_huge(pts_, input.size(), Vec3{});
     assign_huge(renamed_, input.size(), std::uint32_t{0});
     for (std::uint32_t i = 0; i < input.size(); ++i) {
@@ -163,7 +155,7 @@ class SurfaceMesher {
     // The front grid: cubes of about three loop segments, so that the box around a
     // new triangle meets a handful of them.
     grid_origin_ = lo;
-    grid_cell_ = std::max({3 * mean, diameter_ * 1e-6, 1e-300});
+    grid_cell_ = std::max({3 * mean, diameter_ * kMinCell, kNoZero});
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
@@ -746,7 +738,7 @@ class SurfaceMesher {
           if (!last && !on) continue;
           const Vec3 n = cross(u, d);
           const double dist = norm(d - std::clamp(t, 0.0, 1.0) * u);
-          if (norm(n) > 1e-9 * dot(u, u) && dist < best) best = dist, best_n = n, best_on = on;
+          if (norm(n) > kCollinearSine * dot(u, u) && dist < best) best = dist, best_n = n, best_on = on;
         }
         if (best < std::numeric_limits<double>::infinity()) {
           weight = 1 / best;
@@ -762,7 +754,7 @@ class SurfaceMesher {
     for (std::uint32_t q : near) {
       if (q == a || q == b) continue;
       Vec3 n = cross(u, pts_[q] - A);
-      if (norm(n) <= 1e-9 * dot(u, u)) continue;
+      if (norm(n) <= kCollinearSine * dot(u, u)) continue;
       return normalized(dot(n, newell) < 0 ? -1.0 * n : n);
     }
     return normalized(newell);

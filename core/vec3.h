@@ -3,6 +3,8 @@
 /// headers; these few operations are all it needs).
 #include <cmath>
 
+#include "core/tolerances.h"
+
 namespace sdmesh::detail {
 
 /// A point or vector in 3D.
@@ -42,7 +44,7 @@ inline bool plane_circumsphere(const Vec3& a, const Vec3& b, const Vec3& c, Vec3
 /// are not "inside". Differences are taken from a, never from the far origin.
 inline bool strictly_inside_sphere(const Vec3& a, const Vec3& off, double radius2, const Vec3& q) {
   const Vec3 d = (q - a) - off;
-  return dot(d, d) < radius2 * (1 - 1e-12);
+  return dot(d, d) < radius2 * (1 - kSphereMargin);
 }
 
 }  // namespace sdmesh::detail

@@ -1,4 +1,5 @@
 #include "parallel/orient.h"
+#include "core/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -135,10 +136,10 @@ detail::SeamColouring colour_patches(const Model& model, const std::vector<Seam>
 // sizes only, never on the threads, and are added in order.
 constexpr std::size_t kBlock = std::size_t{1} << 14;
 
-// Two sides of a part whose areas differ by less than this share of their sum tie
-// (congruent patches sum their areas with different rounding): the side of the
-// part's lowest patch then keeps its loops' way, whatever the rounding.
-constexpr double kAreaTie = 1e-9;
+// Two sides of a part whose areas differ by less than kAreaTie (core/tolerances.h)
+// of their sum tie: the side of the part's lowest patch then keeps its loops' way,
+// whatever the rounding.
+using detail::kAreaTie;
 
 struct Block {
   std::uint32_t patch;

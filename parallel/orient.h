@@ -40,7 +40,7 @@ struct TriangleSpan {
 
 /// Per patch whether to flip it, and per part what was decided (MeshResult::parts,
 /// with `flipped` relative to the spans' orientation). The seam rule keeps the
-/// colour with the larger area (tie, within 1e-9 of their sum: colour 0, the
+/// colour with the larger area (tie, within kAreaTie of their sum: colour 0, the
 /// part's lowest patch); then a
 /// closed part whose volume has the wrong sign for `orientation` is turned whole.
 /// Volumes are summed about each part's bounding-box centre (translation-invariant),

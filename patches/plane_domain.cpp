@@ -7,6 +7,7 @@
 #include <sdmesh/error.h>
 
 #include "core/plane_grid.h"
+#include "core/tolerances.h"
 
 namespace sdmesh::detail {
 namespace {
@@ -158,7 +159,7 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
       total += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
     }
     const double cell = std::max({2 * total / segs.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
-                                  1e-300});
+                                  kNoZero});
     const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)) + 1);
     const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)) + 1);
     std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * ny);

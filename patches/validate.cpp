@@ -8,15 +8,14 @@
 #include "core/vec3.h"
 #include "patches/quality.h"
 #include "patches/self_intersection.h"
+#include "core/tolerances.h"
 
 namespace sdmesh {
 namespace detail {
 namespace {
 
-// cos 150 degrees: normals further apart than this across an edge are a fold.
-constexpr double kFoldCos = -0.8660254037844386;
-// cos 120 degrees: normals further apart than this make a sharp edge (reported).
-constexpr double kSharpCos = -0.5;
+// kFoldCos (a fold), kSharpCos (a sharp edge, reported), kAreaMatch:
+// core/tolerances.h.
 
 using Triangles = std::vector<std::array<std::uint32_t, 3>>;
 
@@ -131,7 +130,7 @@ std::size_t count_delaunay_violations(const std::vector<Vec2>& P,
 
 bool ValidationReport::area_matches() const {
   const double scale = std::max(std::abs(area_domain), std::abs(area_mesh));
-  return std::abs(area_mesh - area_domain) <= 1e-9 * scale;
+  return std::abs(area_mesh - area_domain) <= detail::kAreaMatch * scale;
 }
 
 ValidationReport validate(const Model& model, const MeshResult& result) {
