@@ -276,84 +276,74 @@ class SurfaceMesher {
       return true;
     };
     auto undo = [&](const Flip& f) { relink(f.t1, f.t2, f.old1, f.old2); };
-    // The edges of the triangles on both sides of u-v, as pairs.
-    auto quad_edges = [&](std::uint32_t u, std::uint32_t v, std::vector<std::array<std::uint32_t, 2>>& out) {
+    // A flip changes the two triangles of its quad only, so the badness of the
+    // quad's four sides and of its diagonal is all that changes: delta is exact.
+    auto flip_delta = [&](std::uint32_t u, std::uint32_t v, Flip& f, int& delta) {
       const std::uint32_t c = across(v, u), d = across(u, v);
-      out.push_back({u, v});
-      if (c != kNone) out.insert(out.end(), {{v, c}, {c, u}});
-      if (d != kNone) out.insert(out.end(), {{u, d}, {d, v}});
+      if (c == kNone || d == kNone) return false;
+      const int before = badness(u, v) + badness(v, c) + badness(c, u) + badness(u, d) + badness(d, v);
+      if (!flip(u, v, f)) return false;
+      delta = badness(c, d) + badness(v, c) + badness(c, u) + badness(u, d) + badness(d, v) - before;
+      return true;
     };
-    auto total = [&](std::vector<std::array<std::uint32_t, 2>> edges) {
-      for (auto& e : edges)
-        if (e[0] > e[1]) std::swap(e[0], e[1]);
-      std::sort(edges.begin(), edges.end());
-      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-      int sum = 0;
-      for (const auto& e : edges) sum += badness(e[0], e[1]);
-      return sum;
-    };
-    std::size_t flips = 0;
-    std::vector<std::array<std::uint32_t, 2>> near;
-    for (int pass = 0; pass < 64; ++pass) {
-      std::size_t made = 0;
-      for (std::uint32_t t1 = 0; t1 < n_tri; ++t1) {
-        for (std::uint32_t k = 0; k < 3; ++k) {
-          const std::uint32_t u = triangles_[t1][k], v = triangles_[t1][(k + 1) % 3];
-          if (u > v && half.find(edge_key(v, u)) != EdgeMap::kNone) continue;  // each edge once
-          near.clear();
-          quad_edges(u, v, near);
-          if (total(near) == 0) continue;
-          // The edges a second flip, of one of the quad's sides, can change.
-          const std::size_t quad_size = near.size();
-          for (std::size_t i = 1; i < quad_size; ++i) quad_edges(near[i][0], near[i][1], near);
-          const int before = total(near);
-          const std::uint32_t c = across(v, u), d = across(u, v);
-          bool kept = false;
-          Flip first;
-          if (flip(u, v, first)) {
-            near.push_back({c, d});
-            kept = total(near) < before;
-            // Else the flip and one more: of a side of the new quad.
-            for (const auto& side : {std::array<std::uint32_t, 2>{c, u}, {u, d}, {d, v}, {v, c}}) {
-              if (kept) break;
-              Flip second;
-              if (!flip(side[0], side[1], second)) continue;
-              near.push_back({triangles_[second.t1][0], triangles_[second.t1][2]});
-              kept = total(near) < before;
-              if (!kept) {
-                near.pop_back();
-                undo(second);
-              } else {
-                ++made;
-              }
-            }
-            if (!kept) undo(first);
-          }
-          // Else a side of the quad first (where u-v cannot flip as it is), then u-v.
-          if (!kept && c != kNone && d != kNone) {
-            for (const auto& side : {std::array<std::uint32_t, 2>{v, c}, {c, u}, {u, d}, {d, v}}) {
-              Flip second;
-              if (!flip(side[0], side[1], second)) continue;
-              near.push_back({triangles_[second.t1][0], triangles_[second.t1][2]});
-              if (flip(u, v, first)) {
-                near.push_back({triangles_[first.t1][0], triangles_[first.t1][2]});
-                kept = total(near) < before;
-                if (kept) break;
-                near.pop_back();
-                undo(first);
-              }
-              near.pop_back();
-              undo(second);
-            }
-            if (kept) ++made;
-          }
-          if (!kept) continue;
-          ++made;
-          break;  // t1 changed: on to the next triangle
+    // Depth-first over sequences of up to `depth` flips, each of an edge of the
+    // quads flipped so far (starting from u-v's); keeps the first sequence whose
+    // deltas sum below zero, else undoes everything. Returns the flips kept.
+    std::vector<Flip> done;
+    std::vector<std::array<std::uint32_t, 2>> edges;
+    auto search = [&](auto&& self, int depth, int sum) -> bool {
+      const std::size_t n_edges = edges.size();
+      for (std::size_t i = 0; i < n_edges; ++i) {
+        const auto e = edges[i];
+        Flip f;
+        int delta = 0;
+        if (!flip_delta(e[0], e[1], f, delta)) continue;
+        done.push_back(f);
+        if (sum + delta < 0) return true;
+        if (depth > 1) {
+          const std::uint32_t c = triangles_[f.t1][0], u = triangles_[f.t1][1], d = triangles_[f.t1][2],
+                              v = triangles_[f.t2][1];
+          edges.insert(edges.end(), {{c, d}, {c, u}, {u, d}, {d, v}, {v, c}});
+          if (self(self, depth - 1, sum + delta)) return true;
+          edges.resize(n_edges);
         }
+        undo(f);
+        done.pop_back();
       }
-      flips += made;
-      if (made == 0) break;
+      return false;
+    };
+    auto improve = [&](std::uint32_t u, std::uint32_t v, int depth) {
+      edges.clear();
+      done.clear();
+      const std::uint32_t c = across(v, u), d = across(u, v);
+      edges.push_back({u, v});
+      if (c != kNone) edges.insert(edges.end(), {{v, c}, {c, u}});
+      if (d != kNone) edges.insert(edges.end(), {{u, d}, {d, v}});
+      return search(search, depth, 0) ? done.size() : std::size_t{0};
+    };
+    // Passes over every edge that is bad or next to a bad one, two flips deep;
+    // then three deep where folds are left. Each kept sequence lowers the mesh's
+    // count of folds and d) violations, so the passes end.
+    std::size_t flips = 0;
+    for (int depth = 2; depth <= 3; ++depth) {
+      for (int pass = 0; pass < 64; ++pass) {
+        std::size_t made = 0;
+        for (std::uint32_t t1 = 0; t1 < n_tri; ++t1) {
+          for (std::uint32_t k = 0; k < 3; ++k) {
+            const std::uint32_t u = triangles_[t1][k], v = triangles_[t1][(k + 1) % 3];
+            if (u > v && half.find(edge_key(v, u)) != EdgeMap::kNone) continue;  // each edge once
+            const std::uint32_t c = across(v, u), d = across(u, v);
+            const int here = badness(u, v) + (c == kNone ? 0 : badness(v, c) + badness(c, u)) +
+                             (d == kNone ? 0 : badness(u, d) + badness(d, v));
+            if (here == 0 || (depth > 2 && !folds_at(u, v))) continue;
+            const std::size_t kept = improve(u, v, depth);
+            made += kept;
+            if (kept) break;  // t1 may have changed: on to the next triangle
+          }
+        }
+        flips += made;
+        if (made == 0) break;
+      }
     }
     left = 0;
     for (const auto& t : triangles_)

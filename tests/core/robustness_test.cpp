@@ -145,7 +145,7 @@ TEST_CASE("robustness: slot holes bounded by long segments on cylinders of radiu
 TEST_CASE("robustness: a patch folded back on itself", "[surface][robust]") {
   // Layers one and two spacings apart mesh on every seed; half a spacing apart
   // (closer than the spacing, so only the unfolding of docs/algorithm3.md, Folds,
-  // meshes them) on the regular grid and on at least 27 of 30 jittered seeds. The
+  // meshes them) on the regular grid and on at least 28 of 30 jittered seeds. The
   // others fail with a MeshError: a mesh that fails the certificate is never
   // handed back. Below half a spacing the edges along the crest fold over 150
   // degrees whatever the triangulation (docs/algorithm3.md, Known limits).
@@ -186,7 +186,7 @@ TEST_CASE("robustness: a patch folded back on itself", "[surface][robust]") {
     REQUIRE(validate(m, r).ok());
     ++certified;
   }
-  REQUIRE(certified >= 27);
+  REQUIRE(certified >= 28);
 }
 
 TEST_CASE("robustness: the recovery reports what it did", "[surface][robust]") {
