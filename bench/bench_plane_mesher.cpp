@@ -32,7 +32,7 @@ double peak_rss_mb() {
 
 // Times Algorithm 2 alone on a prepared patch (the mesh stage of the targets).
 void time_mesh_plane(benchmark::State& state, const sdmesh::Model& m) {
-  const auto patch = sdmesh::detail::make_plane_patch(m, 0);
+  const auto patch = sdmesh::detail::make_plane_patch(sdmesh::detail::prepare_model(m), 0);
   std::size_t n_tri = 0;
   for (auto _ : state) {
     auto tris = sdmesh::detail::mesh_plane(patch.problem);

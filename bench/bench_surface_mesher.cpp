@@ -24,8 +24,9 @@ double peak_rss_mb() {
 // Times Algorithm 3 alone on every patch of the model, patches prepared beforehand.
 void time_mesh_surface(benchmark::State& state, const sdmesh::Model& m) {
   std::vector<sdmesh::detail::SurfacePatch> patches;
+  const sdmesh::detail::PreparedModel prepared = sdmesh::detail::prepare_model(m);
   for (std::size_t p = 0; p < m.patches.size(); ++p)
-    patches.push_back(sdmesh::detail::make_surface_patch(m, p));
+    patches.push_back(sdmesh::detail::make_surface_patch(prepared, p));
   std::size_t n_tri = 0;
   for (auto _ : state) {
     n_tri = 0;

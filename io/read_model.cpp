@@ -68,12 +68,12 @@ namespace {
 void check_binary_msh(Model& model) {
   try {
     check_model(model);
-    const bool plane = is_plane(model);
+    const detail::PreparedModel prepared = detail::prepare_model(model);
     for (std::size_t p = 0; p < model.patches.size(); ++p) {
-      if (plane) {
-        detail::make_plane_patch(model, p);
+      if (prepared.plane) {
+        detail::make_plane_patch(prepared, p);
       } else {
-        detail::make_surface_patch(model, p);
+        detail::make_surface_patch(prepared, p);
       }
     }
   } catch (const InputError& e) {

@@ -70,9 +70,11 @@ void prepare_stitch(const Model& model, PatchSlot& slot, const std::vector<std::
 }
 
 // Algorithm 3 on one patch of a surface model.
-void mesh_surface_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
+void mesh_surface_patch(const detail::PreparedModel& prepared, std::size_t p, const Options& options,
+                        PatchSlot& slot) {
+  const Model& model = *prepared.model;
   const auto t0 = std::chrono::steady_clock::now();
-  detail::SurfacePatch patch = detail::make_surface_patch(model, p);
+  detail::SurfacePatch patch = detail::make_surface_patch(prepared, p);
   std::vector<std::array<std::uint32_t, 3>> local;
   detail::SurfaceStats stats;
   try {
@@ -98,10 +100,11 @@ void mesh_surface_patch(const Model& model, std::size_t p, const Options& option
   if (options.stitch) prepare_stitch(model, slot, local, std::move(patch.global));
 }
 
-void mesh_patch(const Model& model, std::size_t p, const Options& options, PatchSlot& slot) {
-  if (!is_plane(model)) return mesh_surface_patch(model, p, options, slot);
+void mesh_patch(const detail::PreparedModel& prepared, std::size_t p, const Options& options, PatchSlot& slot) {
+  if (!prepared.plane) return mesh_surface_patch(prepared, p, options, slot);
+  const Model& model = *prepared.model;
   const auto t0 = std::chrono::steady_clock::now();
-  detail::PlanePatch patch = detail::make_plane_patch(model, p);
+  detail::PlanePatch patch = detail::make_plane_patch(prepared, p);
   std::vector<std::array<std::uint32_t, 3>> local;
   try {
     local = detail::mesh_plane(patch.problem, nullptr, options.cancel);
@@ -126,20 +129,18 @@ MeshResult mesh(const Model& model, const Options& options) {
   const auto t0 = std::chrono::steady_clock::now();
   check_model(model);
   if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
+  const detail::PreparedModel prepared = detail::prepare_model(model);
   std::vector<PatchSlot> slots(model.patches.size());
   auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
   // Progress: the share of the model's points in finished patches, one call at a time.
-  std::vector<std::size_t> patch_points(model.patches.size(), 0);
-  std::size_t n_owned = 0;
-  for (int o : model.owner)
-    if (o >= 0 && static_cast<std::size_t>(o) < patch_points.size()) ++patch_points[o], ++n_owned;
+  const std::size_t n_owned = prepared.n_owned;
   std::mutex progress_mutex;
   std::size_t done = 0, points_done = 0;
   auto report_progress = [&](std::size_t p) {
     if (!options.progress) return;
     std::lock_guard<std::mutex> lock(progress_mutex);
     ++done;
-    points_done += patch_points[p];
+    points_done += prepared.interior[p].size();
     Progress pr;
     pr.patches_done = done;
     pr.n_patches = slots.size();
@@ -154,11 +155,7 @@ MeshResult mesh(const Model& model, const Options& options) {
   std::vector<std::uint32_t> order(slots.size());
   for (std::uint32_t p = 0; p < order.size(); ++p) order[p] = p;
   std::vector<std::size_t> patch_size(slots.size(), 0);
-  for (std::size_t p = 0; p < slots.size(); ++p) {
-    patch_size[p] = patch_points[p];
-    for (const auto& loop : model.patches[p].loops)
-      for (const auto& r : loop.curves) patch_size[p] += model.curves[r.curve].points.size() - 1;
-  }
+  for (std::size_t p = 0; p < slots.size(); ++p) patch_size[p] = prepared.size(p);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return patch_size[a] > patch_size[b];
   });
@@ -174,7 +171,7 @@ MeshResult mesh(const Model& model, const Options& options) {
             const std::uint32_t p = order[k];
             try {
               if (cancelled()) return;
-              mesh_patch(model, p, options, slots[p]);
+              mesh_patch(prepared, p, options, slots[p]);
               report_progress(p);
             } catch (...) {
               // Never let an exception escape a task: it becomes the patch's result.
@@ -238,7 +235,7 @@ MeshResult mesh(const Model& model, const Options& options) {
       spans[p] = {slots[p].triangles.data(), n_tris[p]};
     }
     const std::vector<char> flip =
-        detail::choose_flips(model.points, detail::colour_from_loops(model, skip), spans,
+        detail::choose_flips(model.points, detail::colour_from_loops(prepared, skip), spans,
                              options.orientation, result.parts);
     detail::assign_huge(result.triangles, offset[P], {});
     detail::assign_huge(result.triangle_patch, offset[P], std::uint32_t{0});

@@ -173,19 +173,19 @@ struct Sums {
 
 namespace detail {
 
-SeamColouring colour_from_loops(const Model& model, const std::vector<char>& skip) {
-  std::vector<std::vector<std::vector<std::uint32_t>>> loops(model.patches.size());
+SeamColouring colour_from_loops(const PreparedModel& prepared, const std::vector<char>& skip) {
+  const Model& model = *prepared.model;
+  const auto& loops = prepared.loops;
   std::size_t n_uses = 0;
-  for (std::size_t p = 0; p < model.patches.size(); ++p) {
-    if (skip[p]) continue;
-    loops[p] = patch_loops(model, p);
-    for (const auto& loop : loops[p]) n_uses += loop.size();
-  }
+  for (std::size_t p = 0; p < loops.size(); ++p)
+    if (!skip[p])
+      for (const auto& loop : loops[p]) n_uses += loop.size();
   SeamFinder finder(n_uses);
   for (std::uint32_t p = 0; p < loops.size(); ++p)
-    for (const auto& loop : loops[p])
-      for (std::size_t i = 0; i < loop.size(); ++i)
-        finder.use(p, loop[i], loop[(i + 1) % loop.size()]);
+    if (!skip[p])
+      for (const auto& loop : loops[p])
+        for (std::size_t i = 0; i < loop.size(); ++i)
+          finder.use(p, loop[i], loop[(i + 1) % loop.size()]);
   std::vector<char> has_triangles(model.patches.size());
   for (std::size_t p = 0; p < has_triangles.size(); ++p) has_triangles[p] = !skip[p];
   return colour_patches(model, finder.seams(), finder.free_edges(model.patches.size()), has_triangles);

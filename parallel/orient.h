@@ -10,6 +10,8 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
 
+#include "patches/prepared_model.h"
+
 namespace sdmesh::detail {
 
 /// The connected parts of the patch graph (patches joined by seams), each
@@ -26,7 +28,7 @@ struct SeamColouring {
 /// its loops' way by construction), skipping patches with `skip[p]` set (failed, no
 /// triangles); a loop segment used once is a free edge. Throws InputError for a
 /// Moebius-like patch graph. O(loop edges + P) expected.
-SeamColouring colour_from_loops(const Model& model, const std::vector<char>& skip);
+SeamColouring colour_from_loops(const PreparedModel& prepared, const std::vector<char>& skip);
 
 /// The same for a result whose triangles are given (stitch()): seams and free
 /// edges from the triangles' edges between two curve points. O(T + P) expected.

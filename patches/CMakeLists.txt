@@ -1,5 +1,6 @@
 target_sources(sdmesh PRIVATE
   model.cpp
+  prepared_model.cpp
   plane_domain.cpp
   surface_domain.cpp
   validate.cpp

@@ -6,6 +6,7 @@
 
 #include <sdmesh/error.h>
 
+#include "core/edge_map.h"
 #include "core/plane_grid.h"
 #include "core/tolerances.h"
 
@@ -63,7 +64,8 @@ int WindingIndex::band_of(double y) const {
   return static_cast<int>(std::clamp(b, 0.0, static_cast<double>(n_bands_ - 1)));
 }
 
-PlanePatch make_plane_patch(const Model& model, std::size_t p) {
+PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
+  const Model& model = *prepared.model;
   const std::string& file = model.source.file;
   const long patch_line = line_of(model.source.patch_line, p);
   auto fail = [&](long line, const std::string& what) -> void {
@@ -72,10 +74,13 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
 
   PlanePatch out;
   PlaneProblem& prob = out.problem;
-  const auto loops = patch_loops(model, p);
-  std::vector<std::uint32_t> local_of(model.n_points(), ~std::uint32_t{0});
+  const auto& loops = prepared.loops[p];
+  std::size_t n_loop = 0;
+  for (const auto& loop : loops) n_loop += loop.size();
+  EdgeMap on_loop(n_loop);  // model index -> local index, for the loop points
+  out.global.reserve(n_loop + prepared.interior[p].size());
+  prob.points.reserve(n_loop + prepared.interior[p].size());
   auto add_point = [&](std::uint32_t g) {
-    local_of[g] = static_cast<std::uint32_t>(out.global.size());
     out.global.push_back(g);
     prob.points.push_back({model.points[g].x, model.points[g].y});
   };
@@ -83,18 +88,17 @@ PlanePatch make_plane_patch(const Model& model, std::size_t p) {
     std::vector<std::uint32_t> local;
     local.reserve(loop.size());
     for (std::uint32_t g : loop) {
-      if (local_of[g] != ~std::uint32_t{0})
+      if (on_loop.find(g) != EdgeMap::kNone)
         fail(patch_line, pt(g) + " occurs twice on the patch's loops; plane loops must be simple");
+      on_loop.insert(g, static_cast<std::uint32_t>(out.global.size()));
+      local.push_back(static_cast<std::uint32_t>(out.global.size()));
       add_point(g);
-      local.push_back(local_of[g]);
     }
     if (local.size() < 3) fail(patch_line, "a loop has fewer than 3 points");
     prob.loops.push_back(std::move(local));
   }
   const std::uint32_t n_loop_points = static_cast<std::uint32_t>(out.global.size());
-  for (std::uint32_t g = 0; g < model.n_points(); ++g) {
-    if (model.owner[g] == static_cast<int>(p)) add_point(g);
-  }
+  for (std::uint32_t g : prepared.interior[p]) add_point(g);
   const auto& P = prob.points;
   const std::uint32_t n = static_cast<std::uint32_t>(P.size());
 

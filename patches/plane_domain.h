@@ -9,6 +9,7 @@
 #include <sdmesh/model.h>
 
 #include "core/plane_mesher.h"
+#include "patches/prepared_model.h"
 
 namespace sdmesh::detail {
 
@@ -26,8 +27,8 @@ struct PlanePatch {
 /// two points coincide, a point repeats on the loops, loop segments cross or touch,
 /// a loop has no area, a hole is not inside its outer loop (or an outer loop is
 /// inside another), or an interior point is outside the domain or on its boundary.
-/// O(n log n) for well-spread inputs.
-PlanePatch make_plane_patch(const Model& model, std::size_t p);
+/// O(n log n) in the patch's n points for well-spread inputs.
+PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p);
 
 /// Exact winding-number queries against a set of segments, bucketed in
 /// horizontal bands so that a query looks at the segments near its y only.

@@ -6,28 +6,41 @@
 
 #include <sdmesh/error.h>
 
+#include "core/edge_map.h"
+
 namespace sdmesh::detail {
 
-SurfacePatch make_surface_patch(const Model& model, std::size_t p) {
+SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
+  const Model& model = *prepared.model;
   SurfacePatch out;
-  std::vector<std::uint32_t> local_of(model.n_points(), ~std::uint32_t{0});
-  auto local = [&](std::uint32_t g) {
-    if (local_of[g] == ~std::uint32_t{0}) {
-      local_of[g] = static_cast<std::uint32_t>(out.global.size());
-      out.global.push_back(g);
-      const Point3& q = model.points[g];
-      out.problem.points.push_back({q.x, q.y, q.z});
-    }
-    return local_of[g];
+  // Local indices: the loop points in the order the loops meet them (a seam run
+  // twice keeps one index), then the interior points.
+  std::size_t n_loop = 0;
+  for (const auto& loop : prepared.loops[p]) n_loop += loop.size();
+  EdgeMap local_of(n_loop);
+  out.global.reserve(n_loop + prepared.interior[p].size());
+  out.problem.points.reserve(n_loop + prepared.interior[p].size());
+  auto add = [&](std::uint32_t g) {
+    out.global.push_back(g);
+    const Point3& q = model.points[g];
+    out.problem.points.push_back({q.x, q.y, q.z});
   };
-  for (const auto& loop : patch_loops(model, p)) {
+  for (const auto& loop : prepared.loops[p]) {
     std::vector<std::uint32_t> l;
     l.reserve(loop.size());
-    for (std::uint32_t g : loop) l.push_back(local(g));
+    for (std::uint32_t g : loop) {
+      std::uint32_t v = local_of.find(g);
+      if (v == EdgeMap::kNone) {
+        v = static_cast<std::uint32_t>(out.global.size());
+        local_of.insert(g, v);
+        add(g);
+      }
+      l.push_back(v);
+    }
     out.problem.loops.push_back(std::move(l));
   }
-  for (std::uint32_t g = 0; g < model.n_points(); ++g)
-    if (model.owner[g] == static_cast<int>(p)) local(g);
+  // Interior points are never on a loop (check_model: a curve point has owner -1).
+  for (std::uint32_t g : prepared.interior[p]) add(g);
 
   // Distinct points: the mesher needs every point to be a place of its own.
   const auto& P = out.problem.points;

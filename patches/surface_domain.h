@@ -6,6 +6,7 @@
 #include <sdmesh/model.h>
 
 #include "core/surface_mesher.h"
+#include "patches/prepared_model.h"
 
 namespace sdmesh::detail {
 
@@ -17,6 +18,7 @@ struct SurfacePatch {
 
 /// Builds patch p: loop points (a seam run twice keeps one index), then interior
 /// points. Throws InputError (file, line) when two points of the patch coincide.
-SurfacePatch make_surface_patch(const Model& model, std::size_t p);
+/// O(the patch's points log them).
+SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p);
 
 }  // namespace sdmesh::detail

@@ -118,7 +118,7 @@ TEST_CASE("plane domain: a repeated point is named whether the grid or the sort 
     interior.push_back(interior[700]);  // point 4 + 2000 repeats point 4 + 700
     const Model m = test::plane_model({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, interior);
     try {
-      make_plane_patch(m, 0);
+      make_plane_patch(prepare_model(m), 0);
       FAIL("no InputError");
     } catch (const InputError& e) {
       CHECK(std::string(e.what()).find("point 2004 has the same coordinates as point 704") != std::string::npos);

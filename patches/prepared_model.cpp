@@ -1,0 +1,23 @@
+#include "patches/prepared_model.h"
+
+namespace sdmesh::detail {
+
+std::size_t PreparedModel::size(std::size_t p) const {
+  std::size_t n = interior[p].size();
+  for (const auto& loop : loops[p]) n += loop.size();
+  return n;
+}
+
+PreparedModel prepare_model(const Model& model) {
+  PreparedModel out;
+  out.model = &model;
+  const std::size_t P = model.patches.size();
+  out.loops.resize(P);
+  for (std::size_t p = 0; p < P; ++p) out.loops[p] = patch_loops(model, p);
+  out.interior = interior_points(model);
+  for (const auto& list : out.interior) out.n_owned += list.size();
+  out.plane = is_plane(model);
+  return out;
+}
+
+}  // namespace sdmesh::detail
