@@ -4,6 +4,7 @@ target_sources(sdmesh PRIVATE
   front.cpp
   plane_mesher.cpp
   surface_mesher.cpp
+  unfold.cpp
   front_recovery.cpp
   surface_checks.cpp
 )
