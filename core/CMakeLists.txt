@@ -1,7 +1,7 @@
 target_sources(sdmesh PRIVATE
   predicates.cpp
   spatial_index.cpp
-  front.cpp
+  segment_grid.cpp
   plane_mesher.cpp
   surface_mesher.cpp
   unfold.cpp

@@ -1,14 +1,23 @@
 #pragma once
-/// The advancing front of Algorithms 1-2 (paper, section 3): directed segments
-/// with the unmeshed region on their left, split into the Delaunay part S_D and
-/// the non-Delaunay part S_ND, with a uniform grid for "front segments near a
-/// triangle" queries (conditions 12-13) so that no query scans the whole front.
+/// The advancing front of Algorithms 1-3 (paper, sections 3 and 5), one for both
+/// meshers: directed segments with the unmeshed region on their left, each in
+/// the lists of its two points (so a -> b is found along a's short list and a
+/// point's segments are at hand), slots reused, lazy stacks of keys for the next
+/// segment to advance, the points' "ever on the front" marks (Sigma^i), and a
+/// grid for "segments near a box" (conditions 12-13, and the surface mesher's
+/// crossing test) de-duplicated by query stamps. What differs between the plane
+/// and the surface is a parameter: Extra, what a segment carries besides its
+/// ends (nothing in the plane; the surface's normal and triangle behind), and
+/// Grid (core/segment_grid.h: a dense 2D grid, hashed 3D cubes). Not
+/// thread-safe; one per patch.
+#include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core/edge_map.h"  // edge_key
-#include "core/grid_cell.h"
-#include "core/predicates.h"
+#include "core/huge_pages.h"
+#include "core/segment_grid.h"
 
 namespace sdmesh::detail {
 
@@ -17,111 +26,227 @@ struct Segment {
   std::uint32_t a = 0, b = 0;
 };
 
-/// The front over a fixed point array. Not thread-safe; one per patch.
-class Front {
+template <class Extra, class Grid, int kStacks = 1>
+class AdvancingFront {
  public:
-  /// points: the patch's points (kept by reference); n_hint: expected front size.
-  Front(const std::vector<Vec2>& points, std::size_t n_hint);
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
+  /// A slot: the segment a -> b, its Extra, and the next segment at a and at b.
+  struct Slot : Extra {
+    std::uint32_t a = 0, b = 0;
+    std::uint32_t next_a = kNone, next_b = kNone;
+  };
 
-  /// Adds a -> b; delaunay selects the part (S_D when true, S_ND otherwise).
-  void insert(std::uint32_t a, std::uint32_t b, bool delaunay);
+  AdvancingFront() = default;
+  /// n_points: the patch's points; n_hint: the expected front size.
+  AdvancingFront(std::size_t n_points, Grid grid, std::size_t n_hint) { reset(n_points, std::move(grid), n_hint); }
+  void reset(std::size_t n_points, Grid grid, std::size_t n_hint) {
+    grid_ = std::move(grid);
+    assign_huge(first_, n_points, kNone);
+    ever_.assign(n_points, 0);
+    slots_.clear();
+    slots_.reserve(n_hint);
+    stamp_.clear();
+    stamp_.reserve(n_hint);
+    free_.clear();
+    size_ = 0;
+  }
+
+  /// Adds a -> b with its extra, its key on stack `stack`; returns its slot. An
+  /// a -> b already there (only where a mesher's preconditions fail) leaves the
+  /// points' lists but stays in the grid, its slot never reused.
+  std::uint32_t insert(std::uint32_t a, std::uint32_t b, const Extra& extra, int stack = 0) {
+    if (const std::uint32_t old = find(a, b); old != kNone) {
+      unlink(old, a);
+      unlink(old, b);
+      --size_;
+    }
+    std::uint32_t slot;
+    if (!free_.empty()) {
+      slot = free_.back();
+      free_.pop_back();
+    } else {
+      slot = static_cast<std::uint32_t>(slots_.size());
+      slots_.emplace_back();
+      stamp_.push_back(0);
+    }
+    Slot& s = slots_[slot];
+    static_cast<Extra&>(s) = extra;
+    s.a = a, s.b = b, s.next_a = first_[a], s.next_b = first_[b];
+    first_[a] = first_[b] = slot;
+    ever_[a] = ever_[b] = 1;
+    ++size_;
+    stacks_[stack].push_back(edge_key(a, b));
+    grid_.add(slot, a, b);
+    return slot;
+  }
   /// Removes a -> b if present; returns whether it was.
-  bool erase(std::uint32_t a, std::uint32_t b);
-  /// Whether a -> b is on the front.
+  bool erase(std::uint32_t a, std::uint32_t b) {
+    const std::uint32_t slot = find(a, b);
+    if (slot == kNone) return false;
+    grid_.remove(slot, a, b);
+    unlink(slot, a);
+    unlink(slot, b);
+    --size_;
+    free_.push_back(slot);
+    return true;
+  }
+  /// The slot of a -> b, or kNone: a walk along a's list (the segments at a point
+  /// of the front, usually two; memory near the front).
+  std::uint32_t find(std::uint32_t a, std::uint32_t b) const {
+    for (std::uint32_t slot = first_[a]; slot != kNone;) {
+      const Slot& s = slots_[slot];
+      if (s.a == a) {
+        if (s.b == b) return slot;
+        slot = s.next_a;
+      } else {
+        slot = s.next_b;
+      }
+    }
+    return kNone;
+  }
+  std::uint32_t find(std::uint64_t key) const {
+    return find(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
+  }
   bool contains(std::uint32_t a, std::uint32_t b) const { return find(a, b) != kNone; }
-  /// Algorithm 2 (a): the last segment of S_ND, else the last of S_D.
-  /// Returns false when the front is empty.
-  bool next(Segment& s);
-  /// Number of front segments.
+
+  /// The next key still on the front: stack 0's last, else stack 1's, ... False
+  /// when every stack is empty.
+  bool pop(std::uint64_t& key) {
+    for (auto& stack : stacks_) {
+      while (!stack.empty()) {
+        key = stack.back();
+        stack.pop_back();
+        if (find(key) != kNone) return true;
+      }
+    }
+    return false;
+  }
+  /// Stack i, to push keys back (deferred segments).
+  std::vector<std::uint64_t>& stack(int i) { return stacks_[i]; }
+
+  Slot& operator[](std::uint32_t slot) { return slots_[slot]; }
+  const Slot& operator[](std::uint32_t slot) const { return slots_[slot]; }
+  /// Slots ever used (live or free); a live slot s has find(s.a, s.b) == s.
+  std::size_t n_slots() const { return slots_.size(); }
+  /// Segments on the front.
   std::size_t size() const { return size_; }
-  /// Every segment on the front (for error reports). O(segments ever stored).
+
+  /// Whether v was ever an end of a front segment.
+  bool ever(std::uint32_t v) const { return ever_[v] != 0; }
+  /// Marks v as met by the front (a triangle's new corner whose edges closed).
+  void mark(std::uint32_t v) { ever_[v] = 1; }
+  /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
+  bool available(std::uint32_t v) const { return !ever_[v] || first_[v] != kNone; }
+  /// Segments at v.
+  std::uint32_t n_incident(std::uint32_t v) const {
+    std::uint32_t n = 0;
+    for_each_at(v, [&](std::uint32_t) { ++n; });
+    return n;
+  }
+  /// Calls f(slot) for every segment at v, the latest first.
+  template <class F>
+  void for_each_at(std::uint32_t v, F&& f) const {
+    for (std::uint32_t slot = first_[v]; slot != kNone;) {
+      const std::uint32_t next = slots_[slot].a == v ? slots_[slot].next_a : slots_[slot].next_b;
+      f(slot);
+      slot = next;
+    }
+  }
+  void prefetch(std::uint32_t v) const { __builtin_prefetch(&first_[v], 1); }
+
+  /// Calls f(slot) once for every front segment registered in a grid cell that
+  /// meets the box [lo, hi] (a superset of those meeting the box), or, where the
+  /// grid declines the box, for every segment; stops when f returns true.
+  template <class F>
+  void for_each_near(const typename Grid::Point& lo, const typename Grid::Point& hi, F&& f) {
+    if (++query_stamp_ == 0) {
+      std::fill(stamp_.begin(), stamp_.end(), 0);
+      query_stamp_ = 1;
+    }
+    auto once = [&](std::uint32_t slot) {
+      if (stamp_[slot] == query_stamp_) return false;
+      stamp_[slot] = query_stamp_;
+      return static_cast<bool>(f(slot));
+    };
+    if (grid_.for_each_candidate(lo, hi, slots_.size(), once)) return;
+    for (std::uint32_t slot = 0; slot < slots_.size(); ++slot)
+      if (find(slots_[slot].a, slots_[slot].b) == slot && once(slot)) return;
+  }
+
+  /// Every segment on the front, in slot order. O(slots).
   std::vector<Segment> segments() const {
     std::vector<Segment> out;
-    for (std::uint32_t slot = 0; slot < segments_.size(); ++slot) {
-      const Segment& s = segments_[slot];
-      if (find(s.a, s.b) == slot) out.push_back(s);
+    for (std::uint32_t slot = 0; slot < slots_.size(); ++slot) {
+      const Slot& s = slots_[slot];
+      if (find(s.a, s.b) == slot) out.push_back({s.a, s.b});
     }
     return out;
   }
-  /// Number of front segments incident to point v (0 for unused or finished points).
-  std::uint32_t n_incident(std::uint32_t v) const { return state_[v].incident > 0 ? state_[v].incident - 1 : 0; }
-  /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
-  bool available(std::uint32_t v) const { return state_[v].incident != 1; }
 
+ private:
+  // Takes slot out of v's list.
+  void unlink(std::uint32_t slot, std::uint32_t v) {
+    std::uint32_t* at = &first_[v];
+    while (*at != slot) at = slots_[*at].a == v ? &slots_[*at].next_a : &slots_[*at].next_b;
+    *at = slots_[slot].a == v ? slots_[slot].next_a : slots_[slot].next_b;
+  }
+
+  Grid grid_;
+  std::vector<std::uint32_t> first_;  // per point: the latest segment at it
+  std::vector<std::uint8_t> ever_;    // per point: ever an end of a segment
+  std::vector<Slot> slots_;
+  std::vector<std::uint32_t> free_;
+  std::vector<std::uint32_t> stamp_;  // per slot, for de-duplicating grid queries
+  std::uint32_t query_stamp_ = 0;
+  std::size_t size_ = 0;
+  std::array<std::vector<std::uint64_t>, kStacks> stacks_;
+};
+
+/// Nothing: a plane segment carries only its ends.
+struct NoExtra {};
+
+/// The front of Algorithms 1-2 over a fixed point array: S_D and S_ND (the
+/// Delaunay and non-Delaunay parts) as two stacks, S_ND advanced first.
+class Front {
+ public:
+  /// points: the patch's points (kept by reference); n_hint: expected front size.
+  Front(const std::vector<Vec2>& points, std::size_t n_hint)
+      : front_(points.size(), SegmentGrid2(points), n_hint) {}
+
+  /// Adds a -> b; delaunay selects the part (S_D when true, S_ND otherwise).
+  void insert(std::uint32_t a, std::uint32_t b, bool delaunay) { front_.insert(a, b, NoExtra{}, delaunay ? 1 : 0); }
+  /// Removes a -> b if present; returns whether it was.
+  bool erase(std::uint32_t a, std::uint32_t b) { return front_.erase(a, b); }
+  /// Whether a -> b is on the front.
+  bool contains(std::uint32_t a, std::uint32_t b) const { return front_.contains(a, b); }
+  /// Algorithm 2 (a): the last segment of S_ND, else the last of S_D.
+  /// Returns false when the front is empty.
+  bool next(Segment& s) {
+    std::uint64_t key;
+    if (!front_.pop(key)) return false;
+    s = {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
+    return true;
+  }
+  /// Number of front segments.
+  std::size_t size() const { return front_.size(); }
+  /// Every segment on the front (for error reports). O(segments ever stored).
+  std::vector<Segment> segments() const { return front_.segments(); }
+  /// Number of front segments incident to point v (0 for unused or finished points).
+  std::uint32_t n_incident(std::uint32_t v) const { return front_.n_incident(v); }
+  /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
+  bool available(std::uint32_t v) const { return front_.available(v); }
   /// Calls f(Segment) once for every front segment registered in a grid cell that
   /// meets the box [lo, hi] (a superset of the segments meeting the box).
   template <class F>
-  void for_each_near(const Vec2& lo, const Vec2& hi, F&& f);
+  void for_each_near(const Vec2& lo, const Vec2& hi, F&& f) {
+    front_.for_each_near(lo, hi, [&](std::uint32_t slot) {
+      f(Segment{front_[slot].a, front_[slot].b});
+      return false;
+    });
+  }
 
  private:
-  // Grid column / row of a coordinate, clamped to the grid.
-  int column(double x) const { return clamped_cell((x - origin_.x) * inv_cell_, nx_); }
-  int row(double y) const { return clamped_cell((y - origin_.y) * inv_cell_, ny_); }
-  void cell_range(double x0, double y0, double x1, double y1, int& cx0, int& cy0, int& cx1,
-                  int& cy1) const {
-    cx0 = column(x0), cx1 = column(x1), cy0 = row(y0), cy1 = row(y1);
-  }
-  // Visits every cell a segment is registered in (the same set on insert and erase).
-  template <class F>
-  void for_each_cell(const Segment& s, F&& f) const;
-
-  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
-  // The slot of a -> b, or kNone: a's chain of outgoing segments (one or two long
-  // but where the front touches itself), no hashing, and the memory is a's own.
-  std::uint32_t find(std::uint32_t a, std::uint32_t b) const {
-    std::uint32_t slot = state_[a].out;
-    while (slot != kNone && segments_[slot].b != b) slot = next_out_[slot];
-    return slot;
-  }
-
-  // Per point: the first front segment leaving it, and 0 when it never was on the
-  // front, else 1 + its number of front segments.
-  struct PointState {
-    std::uint32_t out = kNone, incident = 0;
-  };
-  const std::vector<Vec2>& points_;
-  std::vector<PointState> state_;
-  std::vector<Segment> segments_;      // slots; free ones listed in free_
-  std::vector<std::uint32_t> next_out_;  // per slot: the next segment leaving its start
-  std::vector<std::uint32_t> free_;
-  std::vector<std::uint32_t> stamp_;   // per slot, for de-duplicating grid queries
-  std::uint32_t query_stamp_ = 0;
-  std::size_t size_ = 0;
-  std::vector<std::uint64_t> stack_nd_, stack_d_;  // lazy stacks of keys
-  // The grid: cells of size cell_ over [origin_, origin_ + n_ * cell_]. A cell's
-  // segments are a singly linked list of nodes (head_: first node or kNoNode),
-  // the nodes of erased segments reused (free_node_): no allocation per cell, and
-  // the few nodes in use stay in cache.
-  struct Node {
-    std::uint32_t slot, next;
-  };
-  static constexpr std::uint32_t kNoNode = ~std::uint32_t{0};
-  Vec2 origin_;
-  double inv_cell_ = 1;
-  int nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> head_;
-  std::vector<Node> nodes_;
-  std::uint32_t free_node_ = kNoNode;
+  AdvancingFront<NoExtra, SegmentGrid2, 2> front_;
 };
-
-template <class F>
-void Front::for_each_near(const Vec2& lo, const Vec2& hi, F&& f) {
-  int cx0, cy0, cx1, cy1;
-  cell_range(lo.x, lo.y, hi.x, hi.y, cx0, cy0, cx1, cy1);
-  if (++query_stamp_ == 0) {
-    std::fill(stamp_.begin(), stamp_.end(), 0);
-    query_stamp_ = 1;
-  }
-  for (int cy = cy0; cy <= cy1; ++cy) {
-    for (int cx = cx0; cx <= cx1; ++cx) {
-      for (std::uint32_t k = head_[static_cast<std::size_t>(cy) * nx_ + cx]; k != kNoNode; k = nodes_[k].next) {
-        const std::uint32_t slot = nodes_[k].slot;
-        if (stamp_[slot] == query_stamp_) continue;
-        stamp_[slot] = query_stamp_;
-        f(segments_[slot]);
-      }
-    }
-  }
-}
 
 }  // namespace sdmesh::detail

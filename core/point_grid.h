@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/edge_map.h"
+#include "core/grid_cell.h"
 #include "core/huge_pages.h"
 #include "core/vec3.h"
 #include "core/tolerances.h"
@@ -217,7 +218,7 @@ class PointGrid3 {
     return true;
   }
 
-  static constexpr std::uint64_t kClamp = 2000000;
+  static constexpr std::uint64_t kClamp = kMaxCube;
   // Bits 0, 1, 2 .. of v at bits 0, 3, 6 .. (21 bits).
   static std::uint64_t spread(std::uint64_t v) {
     v &= kMask;
@@ -228,12 +229,9 @@ class PointGrid3 {
     v = (v | v << 2) & 0x1249249249249249ULL;
     return v;
   }
-  std::uint64_t coord(double v, double o) const {
-    const double t = (v - o) / cell_;
-    return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
-  }
+  std::uint64_t coord(double v, double o) const { return cube_coord((v - o) / cell_); }
   static constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
-  static std::uint64_t pack(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return (x << 42) | (y << 21) | z; }
+  static std::uint64_t pack(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return pack_cube(x, y, z); }
   std::uint64_t key_of(const Vec3& p) const {
     return pack(coord(p.x, origin_.x), coord(p.y, origin_.y), coord(p.z, origin_.z));
   }

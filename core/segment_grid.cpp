@@ -1,6 +1,5 @@
-#include "core/front.h"
+#include "core/segment_grid.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/huge_pages.h"
@@ -8,12 +7,7 @@
 
 namespace sdmesh::detail {
 
-Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
-    : points_(points) {
-  assign_huge(state_, points.size(), PointState{});
-  segments_.reserve(n_hint);
-  next_out_.reserve(n_hint);
-  stamp_.reserve(n_hint);
+SegmentGrid2::SegmentGrid2(const std::vector<Vec2>& points) : points_(&points) {
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   if (!points.empty()) {
     x0 = x1 = points[0].x;
@@ -43,12 +37,11 @@ Front::Front(const std::vector<Vec2>& points, std::size_t n_hint)
 }
 
 template <class F>
-void Front::for_each_cell(const Segment& s, F&& f) const {
-  const Vec2& p = points_[s.a];
-  const Vec2& q = points_[s.b];
-  int cx0, cy0, cx1, cy1;
-  cell_range(std::min(p.x, q.x), std::min(p.y, q.y), std::max(p.x, q.x), std::max(p.y, q.y), cx0,
-             cy0, cx1, cy1);
+void SegmentGrid2::for_each_cell(std::uint32_t a, std::uint32_t b, F&& f) const {
+  const Vec2& p = (*points_)[a];
+  const Vec2& q = (*points_)[b];
+  const int cx0 = column(std::min(p.x, q.x)), cx1 = column(std::max(p.x, q.x));
+  const int cy0 = row(std::min(p.y, q.y)), cy1 = row(std::max(p.y, q.y));
   if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) <= 6) {
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx) f(static_cast<std::size_t>(cy) * nx_ + cx);
@@ -76,36 +69,8 @@ void Front::for_each_cell(const Segment& s, F&& f) const {
   }
 }
 
-void Front::insert(std::uint32_t a, std::uint32_t b, bool delaunay) {
-  // a -> b already there (only where the preconditions fail): the old slot leaves
-  // the chain but stays in the grid and is never freed, as when a map kept slots.
-  {
-    std::uint32_t* link = &state_[a].out;
-    while (*link != kNone && segments_[*link].b != b) link = &next_out_[*link];
-    if (*link != kNone) {
-      *link = next_out_[*link];
-      --size_;
-    }
-  }
-  std::uint32_t slot;
-  if (!free_.empty()) {
-    slot = free_.back();
-    free_.pop_back();
-    segments_[slot] = {a, b};
-  } else {
-    slot = static_cast<std::uint32_t>(segments_.size());
-    segments_.push_back({a, b});
-    next_out_.push_back(kNone);
-    stamp_.push_back(0);
-  }
-  const std::uint64_t key = edge_key(a, b);
-  next_out_[slot] = state_[a].out;
-  state_[a].out = slot;
-  ++size_;
-  state_[a].incident += state_[a].incident == 0 ? 2 : 1;
-  state_[b].incident += state_[b].incident == 0 ? 2 : 1;
-  (delaunay ? stack_d_ : stack_nd_).push_back(key);
-  for_each_cell(segments_[slot], [&](std::size_t c) {
+void SegmentGrid2::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
+  for_each_cell(a, b, [&](std::size_t c) {
     std::uint32_t k = free_node_;
     if (k != kNoNode) {
       free_node_ = nodes_[k].next;
@@ -118,16 +83,8 @@ void Front::insert(std::uint32_t a, std::uint32_t b, bool delaunay) {
   });
 }
 
-bool Front::erase(std::uint32_t a, std::uint32_t b) {
-  std::uint32_t* link = &state_[a].out;
-  while (*link != kNone && segments_[*link].b != b) link = &next_out_[*link];
-  const std::uint32_t slot = *link;
-  if (slot == kNone) return false;
-  *link = next_out_[slot];
-  --size_;
-  --state_[a].incident;
-  --state_[b].incident;
-  for_each_cell(segments_[slot], [&](std::size_t c) {
+void SegmentGrid2::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
+  for_each_cell(a, b, [&](std::size_t c) {
     std::uint32_t* link = &head_[c];
     while (nodes_[*link].slot != slot) link = &nodes_[*link].next;
     const std::uint32_t k = *link;
@@ -135,23 +92,56 @@ bool Front::erase(std::uint32_t a, std::uint32_t b) {
     nodes_[k].next = free_node_;
     free_node_ = k;
   });
-  free_.push_back(slot);
-  return true;
 }
 
-bool Front::next(Segment& s) {
-  for (auto* stack : {&stack_nd_, &stack_d_}) {
-    while (!stack->empty()) {
-      const std::uint64_t key = stack->back();
-      stack->pop_back();
-      const Segment candidate{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)};
-      if (contains(candidate.a, candidate.b)) {
-        s = candidate;
-        return true;
+double SegmentGrid3::n_cubes(const Vec3& lo, const Vec3& hi) const {
+  auto span = [&](double l, double h, double o) {
+    return static_cast<double>(index(std::max(l, h), o) - index(std::min(l, h), o) + 1);
+  };
+  return span(lo.x, hi.x, origin_.x) * span(lo.y, hi.y, origin_.y) * span(lo.z, hi.z, origin_.z);
+}
+
+void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
+  if (slot >= seg_cells_.size()) seg_cells_.resize(slot + 1);
+  SegmentCells& mine = seg_cells_[slot];
+  mine.n = 0;
+  for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) {
+    std::uint32_t id = cell_ids_.find(cube);
+    if (id == EdgeMap::kNone) {
+      if (!free_cells_.empty()) {
+        id = free_cells_.back();
+        free_cells_.pop_back();
+      } else {
+        id = static_cast<std::uint32_t>(cells_.size());
+        cells_.emplace_back();
+        cell_key_.emplace_back();
       }
+      cell_ids_.insert(cube, id);
+      cell_key_[id] = cube;
     }
+    cells_[id].push_back(slot);
+    if (mine.n < SegmentCells::kMax) mine.id[mine.n] = id;
+    ++mine.n;
+  });
+}
+
+void SegmentGrid3::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
+  auto leave = [&](std::uint32_t id) {
+    auto& list = cells_[id];
+    *std::find(list.begin(), list.end(), slot) = list.back();
+    list.pop_back();
+    if (list.empty()) {
+      cell_ids_.erase(cell_key_[id]);
+      free_cells_.push_back(id);
+    }
+  };
+  // The cubes noted on add; a segment over more of them looks them up again.
+  const SegmentCells& mine = seg_cells_[slot];
+  if (mine.n <= SegmentCells::kMax) {
+    for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
+  } else {
+    for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
   }
-  return false;
 }
 
 }  // namespace sdmesh::detail

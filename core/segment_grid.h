@@ -1,0 +1,137 @@
+#pragma once
+/// The grids that answer "front segments near a box" for the advancing front
+/// (core/front.h): what differs between the plane and the surface front. Each
+/// registers a segment (by slot) in the cells its box meets, the same cells on
+/// add and remove, and visits the slots registered in the cells a query box
+/// meets (a superset of the segments meeting the box; a slot may come twice).
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "core/edge_map.h"
+#include "core/grid_cell.h"
+#include "core/predicates.h"
+#include "core/vec3.h"
+
+namespace sdmesh::detail {
+
+/// The plane front's grid: a dense grid over the patch's box, about one cell per
+/// two points; a cell's slots are a singly linked list of nodes, the nodes of
+/// removed segments reused (no allocation per cell; the few nodes in use stay in
+/// cache).
+class SegmentGrid2 {
+ public:
+  using Point = Vec2;
+  SegmentGrid2() = default;
+  /// points: the patch's points (kept by pointer).
+  explicit SegmentGrid2(const std::vector<Vec2>& points);
+
+  void add(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
+  void remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
+  /// Calls f(slot) for the slots in the cells that meet [lo, hi] until f returns
+  /// true. Always answers (returns true): the grid is bounded.
+  template <class F>
+  bool for_each_candidate(const Vec2& lo, const Vec2& hi, std::size_t n_slots, F&& f) const;
+
+ private:
+  int column(double x) const { return clamped_cell((x - origin_.x) * inv_cell_, nx_); }
+  int row(double y) const { return clamped_cell((y - origin_.y) * inv_cell_, ny_); }
+  template <class F>
+  void for_each_cell(std::uint32_t a, std::uint32_t b, F&& f) const;
+
+  struct Node {
+    std::uint32_t slot, next;
+  };
+  static constexpr std::uint32_t kNoNode = ~std::uint32_t{0};
+  const std::vector<Vec2>* points_ = nullptr;
+  Vec2 origin_;
+  double inv_cell_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> head_;  // per cell: first node or kNoNode
+  std::vector<Node> nodes_;
+  std::uint32_t free_node_ = kNoNode;
+};
+
+template <class F>
+bool SegmentGrid2::for_each_candidate(const Vec2& lo, const Vec2& hi, std::size_t, F&& f) const {
+  const int cx0 = column(lo.x), cx1 = column(hi.x), cy0 = row(lo.y), cy1 = row(hi.y);
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx)
+      for (std::uint32_t k = head_[static_cast<std::size_t>(cy) * nx_ + cx]; k != kNoNode; k = nodes_[k].next)
+        if (f(nodes_[k].slot)) return true;
+  return true;
+}
+
+/// The surface front's grid: cubes of a given side from an origin, hashed (only
+/// the cubes near the front exist; a cube the front has left goes back to a pool
+/// with its capacity, so the map stays small and in cache).
+class SegmentGrid3 {
+ public:
+  using Point = Vec3;
+  SegmentGrid3() = default;
+  /// points: the patch's points (kept by pointer); cubes of side cell from origin.
+  SegmentGrid3(const std::vector<Vec3>& points, const Vec3& origin, double cell)
+      : points_(&points), origin_(origin), cell_(cell) {}
+
+  void add(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
+  void remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
+  /// Calls f(slot) for the slots in the cubes that meet [lo, hi] until f returns
+  /// true; declines (returns false, calling nothing) when the box is over 16
+  /// cubes wide and meets more cubes than 4 n_slots + 64 (a big ball late in a
+  /// stalled patch): the caller then tests every segment.
+  template <class F>
+  bool for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const;
+
+ private:
+  std::uint64_t index(double v, double o) const { return cube_coord((v - o) / cell_); }
+  // How many cubes for_each_cube(lo, hi) visits (as a double: it may not fit).
+  double n_cubes(const Vec3& lo, const Vec3& hi) const;
+  // Calls f(cube key) for every cube that the box lo..hi meets.
+  template <class F>
+  void for_each_cube(const Vec3& lo, const Vec3& hi, F&& f) const;
+
+  const std::vector<Vec3>* points_ = nullptr;
+  Vec3 origin_;
+  double cell_ = 1;
+  EdgeMap cell_ids_;                                // cube key -> cells_ index
+  std::vector<std::vector<std::uint32_t>> cells_;  // slots per cube in use
+  std::vector<std::uint32_t> free_cells_;          // cells_ entries of empty cubes
+  std::vector<std::uint64_t> cell_key_;            // per cells_ entry, its cube's key
+  // Per slot, the cells_ entries it is registered in (when at most kMax).
+  struct SegmentCells {
+    static constexpr std::uint32_t kMax = 4;
+    std::uint32_t n = 0;
+    std::uint32_t id[kMax];
+  };
+  std::vector<SegmentCells> seg_cells_;
+};
+
+template <class F>
+void SegmentGrid3::for_each_cube(const Vec3& lo, const Vec3& hi, F&& f) const {
+  const std::uint64_t x0 = index(std::min(lo.x, hi.x), origin_.x), x1 = index(std::max(lo.x, hi.x), origin_.x);
+  const std::uint64_t y0 = index(std::min(lo.y, hi.y), origin_.y), y1 = index(std::max(lo.y, hi.y), origin_.y);
+  const std::uint64_t z0 = index(std::min(lo.z, hi.z), origin_.z), z1 = index(std::max(lo.z, hi.z), origin_.z);
+  for (std::uint64_t x = x0; x <= x1; ++x)
+    for (std::uint64_t y = y0; y <= y1; ++y)
+      for (std::uint64_t z = z0; z <= z1; ++z) f(pack_cube(x, y, z));
+}
+
+template <class F>
+bool SegmentGrid3::for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const {
+  const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+  if (extent > 16 * cell_ && n_cubes(lo, hi) > 4 * static_cast<double>(n_slots) + 64) return false;
+  bool stop = false;
+  for_each_cube(lo, hi, [&](std::uint64_t cube) {
+    if (stop) return;
+    const std::uint32_t id = cell_ids_.find(cube);
+    if (id == EdgeMap::kNone) return;
+    for (std::uint32_t slot : cells_[id])
+      if (f(slot)) {
+        stop = true;
+        return;
+      }
+  });
+  return true;
+}
+
+}  // namespace sdmesh::detail
