@@ -8,4 +8,8 @@ target_sources(sdmesh_tests PRIVATE
   degenerate_geometry_test.cpp
   robustness_test.cpp
   surface_checks_test.cpp
+  edge_map_test.cpp
+  point_grid_test.cpp
+  spatial_index_test.cpp
+  front_test.cpp
 )
