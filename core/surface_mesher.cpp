@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/edge_map.h"
+#include "core/front.h"
 #include "core/front_recovery.h"
 #include "core/huge_pages.h"
 #include "core/point_grid.h"
@@ -43,13 +44,16 @@ inline int orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return orient2d(a, b, c);
 }
 
-// A front segment a -> b, the patch's unmeshed part on its left seen from normal.
-struct FrontSegment {
-  std::uint32_t a = 0, b = 0;
-  Vec3 normal;  // of the triangle behind it, or estimated for a boundary segment
-  std::uint32_t next_a = 0, next_b = 0;  // the next segment at a, at b (intrusive lists)
-  std::uint32_t behind = kNone;  // third corner of the triangle behind; kNone on a loop
+// What a surface front segment a -> b carries (core/front.h): the normal it sees
+// the patch's unmeshed part on its left from (of the triangle behind it, or
+// estimated for a loop segment), and that triangle's third corner (kNone on a
+// loop).
+struct SurfaceExtra {
+  Vec3 normal;
+  std::uint32_t behind = kNone;
 };
+using SurfaceFront = AdvancingFront<SurfaceExtra, SegmentGrid3>;
+using FrontSegment = SurfaceFront::Slot;
 
 // What we add for a patch folded back on itself, its layers closer than the
 // spacing (docs/algorithm3.md, Recovery): the patch's points split by the plane
@@ -102,14 +106,12 @@ class SurfaceMesher {
       : layers_(layers ? std::make_unique<Layers>(*layers) : nullptr),
         input_(&problem.points),
         on_loop_(problem.points.size(), 0),
-        ever_on_front_(problem.points.size(), 0),
         // Written before read (closed_count_ says how many): no need to clear it.
         closed_nbr_(new std::uint32_t[kInline * problem.points.size()]),
         stats_(stats),
         cancel_(cancel) {
     const std::vector<Vec3>& input = problem.points;
     advise_huge_pages(closed_nbr_.get(), kInline * input.size() * sizeof(std::uint32_t));
-    assign_huge(first_, input.size(), kNone);
     assign_huge(closed_count_, input.size(), std::uint32_t{0});
     Vec3 lo = input.empty() ? Vec3{} : input[0], hi = lo;
     for (const Vec3& p : input) {
@@ -155,8 +157,7 @@ class SurfaceMesher {
     }
     // The front grid: cubes of about three loop segments, so that the box around a
     // new triangle meets a handful of them.
-    grid_origin_ = lo;
-    grid_cell_ = std::max({3 * mean, diameter_ * kMinCell, kNoZero});
+    front_.reset(input.size(), SegmentGrid3(pts_, lo, std::max({3 * mean, diameter_ * kMinCell, kNoZero})), 64);
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
@@ -216,32 +217,32 @@ class SurfaceMesher {
     std::size_t made_at_last_pass = 0;
     for (;;) {
       std::uint64_t key;
-      if (pop(key)) {
+      if (front_.pop(key)) {
         if ((stats_.n_steps & 255) == 255 && cancel_ && cancel_->load(std::memory_order_relaxed))
           throw CancelledError();
         if (++stats_.n_steps > max_steps) {
           std::string why;
           if (recover(why)) break;
-          const FrontSegment& s = segments_[find_segment(key)];
+          const FrontSegment& s = front_[front_.find(key)];
           throw FrontError(original_[s.a], original_[s.b],
                            "work bound reached (" + std::to_string(max_steps) +
                                " front steps): the points do not look like a surface here; recovery: " + why,
                            front_left());
         }
-        const std::uint32_t slot = find_segment(key);
+        const std::uint32_t slot = front_.find(key);
         if (!step(slot, reach)) {
           ++stats_.n_deferred;
           deferred_.push_back(key);
         }
         if (triangles_.size() > max_triangles)
-          throw FrontError(original_[segments_[slot].a], original_[segments_[slot].b],
+          throw FrontError(original_[front_[slot].a], original_[front_[slot].b],
                            "more triangles than a triangulation of the points can have", front_left());
         continue;
       }
       // Keep only deferred segments still on the front.
       std::size_t k = 0;
       for (std::uint64_t d : deferred_)
-        if (find_segment(d) != kNone) deferred_[k++] = d;
+        if (front_.find(d) != kNone) deferred_[k++] = d;
       deferred_.resize(k);
       if (deferred_.empty()) break;
       // A pass without a new triangle widens the reach; past the whole patch, the
@@ -252,7 +253,7 @@ class SurfaceMesher {
           std::string why;
           if (recover(why)) break;
           if (!can_grow) {
-            const FrontSegment& s = segments_[find_segment(deferred_.front())];
+            const FrontSegment& s = front_[front_.find(deferred_.front())];
             throw FrontError(original_[s.a], original_[s.b],
                              "no point forms an acceptable triangle with this segment, and the "
                              "recovery could not fill what is left: " + why,
@@ -268,7 +269,7 @@ class SurfaceMesher {
         ++stats_.n_reach_growths;
       }
       made_at_last_pass = triangles_.size();
-      stack_.insert(stack_.end(), deferred_.rbegin(), deferred_.rend());
+      front_.stack(0).insert(front_.stack(0).end(), deferred_.rbegin(), deferred_.rend());
       deferred_.clear();
     }
     refill_lost_points();
@@ -287,14 +288,14 @@ class SurfaceMesher {
   bool recover(std::string& why) {
     StalledFront front;
     for (std::uint32_t v = 0; v < pts_.size(); ++v) {
-      if (!ever_on_front_[v]) front.unreached.push_back(v);
-      for (std::uint32_t slot = first_[v]; slot != kNone; slot = link(slot, v)) {
-        const FrontSegment& s = segments_[slot];
+      if (!front_.ever(v)) front.unreached.push_back(v);
+      front_.for_each_at(v, [&](std::uint32_t slot) {
+        const FrontSegment& s = front_[slot];
         if (s.a == v) {
           front.segments.push_back({s.a, s.b});
           front.normals.push_back(s.normal);
         }
-      }
+      });
     }
     FrontFill fill = fill_stalled_front(pts_, front);
     if (!fill.failure.empty()) {
@@ -326,7 +327,7 @@ class SurfaceMesher {
   void refill_lost_points() {
     std::vector<std::uint32_t> lost;
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
-      if (!ever_on_front_[v]) lost.push_back(v);
+      if (!front_.ever(v)) lost.push_back(v);
     if (lost.empty()) return;
     std::vector<std::vector<std::uint32_t>> at(pts_.size());
     for (std::uint32_t t = 0; t < triangles_.size(); ++t)
@@ -362,7 +363,7 @@ class SurfaceMesher {
       for (std::uint32_t t = 0; t < triangles_.size(); ++t)
         if (removed[t])
           for (std::uint32_t v : triangles_[t])
-            if (!on_boundary[v] && ever_on_front_[v]) {
+            if (!on_boundary[v] && front_.ever(v)) {
               on_boundary[v] = 1;  // listed once
               hole.unreached.push_back(v);
             }
@@ -373,7 +374,7 @@ class SurfaceMesher {
         if (!removed[t]) triangles_[kept++] = triangles_[t];
       triangles_.resize(kept);
       adopt(fill);
-      for (std::uint32_t q : lost) ever_on_front_[q] = 1;
+      for (std::uint32_t q : lost) front_.mark(q);
       return;
     }
   }
@@ -461,38 +462,14 @@ class SurfaceMesher {
     std::vector<std::array<std::uint32_t, 2>> out;
     for (std::uint32_t leaf : tree().leaf_order()) {
       const std::uint32_t v = renamed_[leaf];
-      for (std::uint32_t slot = first_[v]; slot != kNone;
-           slot = segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b) {
-        if (segments_[slot].a == v) out.push_back({original_[v], original_[segments_[slot].b]});
-      }
+      front_.for_each_at(v, [&](std::uint32_t slot) {
+        if (front_[slot].a == v) out.push_back({original_[v], original_[front_[slot].b]});
+      });
     }
     return out;
   }
 
-  bool available(std::uint32_t v) const { return !ever_on_front_[v] || first_[v] != kNone; }
-
-  // The slot of front segment a -> b, or kNone: a walk along a's short list (the
-  // segments at a point of the front, usually two), memory near the front.
-  std::uint32_t find_segment(std::uint32_t a, std::uint32_t b) const {
-    for (std::uint32_t slot = first_[a]; slot != kNone;) {
-      const FrontSegment& s = segments_[slot];
-      if (s.a == a) {
-        if (s.b == b) return slot;
-        slot = s.next_a;
-      } else {
-        slot = s.next_b;
-      }
-    }
-    return kNone;
-  }
-  std::uint32_t find_segment(std::uint64_t key) const {
-    return find_segment(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
-  }
-
-  // The link from segment slot to the next one in point v's list.
-  std::uint32_t& link(std::uint32_t slot, std::uint32_t v) {
-    return segments_[slot].a == v ? segments_[slot].next_a : segments_[slot].next_b;
-  }
+  bool available(std::uint32_t v) const { return front_.available(v); }
 
   // Section 5, Fig. 6b: the normal at a boundary segment AB is n1 = AB x AQ, Q the
   // nearest interior point, so that Q lies left of AB. Near a reflex part of a loop
@@ -637,112 +614,18 @@ class SurfaceMesher {
   }
 
   void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone) {
-    std::uint32_t slot;
-    if (!free_.empty()) {
-      slot = free_.back();
-      free_.pop_back();
-    } else {
-      slot = static_cast<std::uint32_t>(segments_.size());
-      segments_.emplace_back();
-      stamp_.push_back(0);
-      seg_cells_.emplace_back();
-    }
-    segments_[slot] = {a, b, normal, first_[a], first_[b], behind};
-    first_[a] = first_[b] = slot;
-    const std::uint64_t key = edge_key(a, b);
-    ever_on_front_[a] = ever_on_front_[b] = 1;
-    stack_.push_back(key);
-    SegmentCells& mine = seg_cells_[slot];
-    mine.n = 0;
-    for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) {
-      std::uint32_t id = cell_ids_.find(cell);
-      if (id == EdgeMap::kNone) {
-        if (!free_cells_.empty()) {
-          id = free_cells_.back();
-          free_cells_.pop_back();
-        } else {
-          id = static_cast<std::uint32_t>(cells_.size());
-          cells_.emplace_back();
-          cell_key_.emplace_back();
-        }
-        cell_ids_.insert(cell, id);
-        cell_key_[id] = cell;
-      }
-      cells_[id].push_back(slot);
-      if (mine.n < SegmentCells::kMax) mine.id[mine.n] = id;
-      ++mine.n;
-    });
-  }
-
-  // Calls f(cell key) for every grid cube that the box of segment pq (or of the
-  // box lo..hi) meets; the same cubes on insert and erase.
-  std::uint64_t cell_index(double v, double o) const {
-    const double t = (v - o) / grid_cell_;
-    return t < 0 ? 0 : (t < 2e6 ? static_cast<std::uint64_t>(static_cast<std::int64_t>(t)) : std::uint64_t{2000000});
-  }
-
-  // How many cubes for_each_cell(lo, hi) visits (as a double: it may not fit).
-  double n_cells(const Vec3& lo, const Vec3& hi) const {
-    auto span = [&](double l, double h, double o) {
-      return static_cast<double>(cell_index(std::max(l, h), o) - cell_index(std::min(l, h), o) + 1);
-    };
-    return span(lo.x, hi.x, grid_origin_.x) * span(lo.y, hi.y, grid_origin_.y) * span(lo.z, hi.z, grid_origin_.z);
-  }
-
-  template <class F>
-  void for_each_cell(const Vec3& lo, const Vec3& hi, F&& f) const {
-    auto index = [&](double v, double o) { return cell_index(v, o); };
-    const std::uint64_t x0 = index(std::min(lo.x, hi.x), grid_origin_.x), x1 = index(std::max(lo.x, hi.x), grid_origin_.x);
-    const std::uint64_t y0 = index(std::min(lo.y, hi.y), grid_origin_.y), y1 = index(std::max(lo.y, hi.y), grid_origin_.y);
-    const std::uint64_t z0 = index(std::min(lo.z, hi.z), grid_origin_.z), z1 = index(std::max(lo.z, hi.z), grid_origin_.z);
-    for (std::uint64_t x = x0; x <= x1; ++x)
-      for (std::uint64_t y = y0; y <= y1; ++y)
-        for (std::uint64_t z = z0; z <= z1; ++z) f((x << 42) | (y << 21) | z);
+    front_.insert(a, b, SurfaceExtra{normal, behind});
   }
 
   void erase(std::uint32_t a, std::uint32_t b) {
     close_edge(a, b);
-    const std::uint32_t slot = find_segment(a, b);
-    auto leave = [&](std::uint32_t id) {
-      auto& list = cells_[id];
-      *std::find(list.begin(), list.end(), slot) = list.back();
-      list.pop_back();
-      // A cube the front has left goes back to the pool (with its capacity), so the
-      // map holds only the cubes near the front and stays in cache.
-      if (list.empty()) {
-        cell_ids_.erase(cell_key_[id]);
-        free_cells_.push_back(id);
-      }
-    };
-    // The cubes noted on insert; a segment over more of them looks them up again.
-    const SegmentCells& mine = seg_cells_[slot];
-    if (mine.n <= SegmentCells::kMax) {
-      for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
-    } else {
-      for_each_cell(pts_[a], pts_[b], [&](std::uint64_t cell) { leave(cell_ids_.find(cell)); });
-    }
-    for (std::uint32_t v : {a, b}) {
-      // Unlink slot from v's short list.
-      std::uint32_t* at = &first_[v];
-      while (*at != slot) at = &link(*at, v);
-      *at = link(slot, v);
-    }
-    free_.push_back(slot);
-  }
-
-  bool pop(std::uint64_t& key) {
-    while (!stack_.empty()) {
-      key = stack_.back();
-      stack_.pop_back();
-      if (find_segment(key) != kNone) return true;
-    }
-    return false;
+    front_.erase(a, b);
   }
 
   double min_deferred_length() const {
     double m = std::numeric_limits<double>::infinity();
     for (std::uint64_t d : deferred_) {
-      const FrontSegment& s = segments_[find_segment(d)];
+      const FrontSegment& s = front_[front_.find(d)];
       m = std::min(m, norm(pts_[s.b] - pts_[s.a]));
     }
     return m;
@@ -751,7 +634,7 @@ class SurfaceMesher {
   // Whether edge ab has left the front (it has all the triangles it will get). Only
   // an edge between two points that were both on the front can have.
   bool is_closed(std::uint32_t a, std::uint32_t b) const {
-    if (!ever_on_front_[a] || !ever_on_front_[b]) return false;
+    if (!front_.ever(a) || !front_.ever(b)) return false;
     const std::uint32_t* list = &closed_nbr_[std::size_t{a} * kInline];
     for (std::uint32_t i = 0, n = std::min<std::uint32_t>(closed_count_[a], kInline); i < n; ++i)
       if (list[i] == b) return true;
@@ -773,7 +656,7 @@ class SurfaceMesher {
 
   // Algorithm 3, steps 3-8 for one segment; false when it must wait (deferred).
   bool step(std::uint32_t slot, double reach) {
-    const FrontSegment s = segments_[slot];
+    const FrontSegment s = front_[slot];
     const std::uint32_t a = s.a, b = s.b;
     const Vec3 &A = pts_[a], &B = pts_[b];
     const double len = norm(B - A);
@@ -827,7 +710,7 @@ class SurfaceMesher {
         const std::uint32_t p = cand_[best];
         if (best_t > t_r) break;  // the class may not be minimal overall
         // The front update will write p's lists: start fetching them now.
-        __builtin_prefetch(&first_[p], 1);
+        front_.prefetch(p);
         __builtin_prefetch(&closed_count_[p], 1);
         __builtin_prefetch(&closed_nbr_[std::size_t{p} * kInline], 1);
         if (acceptable(a, b, p, u3)) {
@@ -863,7 +746,7 @@ class SurfaceMesher {
     auto hidden = [&](const Vec3& q) { return side != 0 && layers_->hidden(q, side); };
     // Edges: P->A closes a front segment P->A or is new (never used, not on the front
     // the other way); likewise B->P.
-    const std::uint32_t pa = find_segment(p, a), bp = find_segment(b, p);
+    const std::uint32_t pa = front_.find(p, a), bp = front_.find(b, p);
     if (pa == kNone && (front_contains(a, p) || is_closed(a, p))) return false;
     if (bp == kNone && (front_contains(p, b) || is_closed(b, p))) return false;
     // Nor a fold (the certificate's: normals over 150 degrees apart) across an edge
@@ -872,8 +755,8 @@ class SurfaceMesher {
       const double d = dot(n, m);
       return d < 0 && d * d > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
     };
-    if (pa != kNone && folds(segments_[pa].normal)) return false;
-    if (bp != kNone && folds(segments_[bp].normal)) return false;
+    if (pa != kNone && folds(front_[pa].normal)) return false;
+    if (bp != kNone && folds(front_[bp].normal)) return false;
 
     const Vec3 nz = (1.0 / n_len) * n;
     const Vec3 ex = normalized(B - A);
@@ -913,36 +796,16 @@ class SurfaceMesher {
                   std::min({A.z, B.z, P.z}) - band};
     const Vec3 hi{std::max({A.x, B.x, P.x}) + band, std::max({A.y, B.y, P.y}) + band,
                   std::max({A.z, B.z, P.z}) + band};
-    if (++query_stamp_ == 0) {
-      std::fill(stamp_.begin(), stamp_.end(), 0);
-      query_stamp_ = 1;
-    }
+    // (A box that meets more cubes than there are segment slots, a big ball late in
+    // a stalled patch, tests every segment on the front instead.)
     bool crossing = false;
-    auto test = [&](std::uint32_t slot) {
-      if (stamp_[slot] == query_stamp_) return;
-      stamp_[slot] = query_stamp_;
-      const FrontSegment& e = segments_[slot];
-      if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return;
-      if (hidden(pts_[e.a]) && hidden(pts_[e.b])) return;
+    front_.for_each_near(lo, hi, [&](std::uint32_t slot) {
+      const FrontSegment& e = front_[slot];
+      if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return false;
+      if (hidden(pts_[e.a]) && hidden(pts_[e.b])) return false;
       const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
-      if (crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2)) crossing = true;
-    };
-    // A triangle whose box meets more cubes than there are segment slots (a big
-    // ball, late in a stalled patch) tests every segment on the front instead.
-    const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-    if (extent > 16 * grid_cell_ && n_cells(lo, hi) > 4 * segments_.size() + 64) {
-      for (std::uint32_t slot = 0; slot < segments_.size() && !crossing; ++slot)
-        if (find_segment(segments_[slot].a, segments_[slot].b) == slot) test(slot);
-      return !crossing;
-    }
-    for_each_cell(lo, hi, [&](std::uint64_t cell) {
-      if (crossing) return;
-      const std::uint32_t id = cell_ids_.find(cell);
-      if (id == EdgeMap::kNone) return;
-      for (std::uint32_t slot : cells_[id]) {
-        test(slot);
-        if (crossing) return;
-      }
+      crossing = crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2);
+      return crossing;
     });
     return !crossing;
   }
@@ -961,7 +824,7 @@ class SurfaceMesher {
   }
 
   bool front_contains(std::uint32_t a, std::uint32_t b) const {
-    return find_segment(a, b) != kNone;
+    return front_.find(a, b) != kNone;
   }
 
 
@@ -971,14 +834,14 @@ class SurfaceMesher {
     // Each edge the new triangle closes now has both its triangles: note it for the
     // repair pass when the pair breaks Definition 4 d).
     auto close = [&](std::uint32_t u, std::uint32_t v, std::uint32_t opposite) {
-      const std::uint32_t slot = find_segment(u, v);
-      const std::uint32_t other = segments_[slot].behind;
+      const std::uint32_t slot = front_.find(u, v);
+      const std::uint32_t other = front_[slot].behind;
       if (other != kNone && breaks_d(u, v, opposite, other))
         suspects_.push_back(edge_key(std::min(u, v), std::max(u, v)));
       erase(u, v);
     };
     close(a, b, p);
-    ever_on_front_[p] = 1;
+    front_.mark(p);
     if (front_contains(p, a)) close(p, a, b);
     else insert(a, p, n, b);
     if (front_contains(b, p)) close(b, p, a);
@@ -1003,36 +866,18 @@ class SurfaceMesher {
   std::vector<Vec3> pts_;  // the patch's points in the point grid's order
   std::vector<std::uint32_t> original_;  // our order -> the problem's index
   std::vector<std::uint32_t> renamed_;   // the problem's index -> ours
-  std::vector<std::uint8_t> on_loop_, ever_on_front_;
+  std::vector<std::uint8_t> on_loop_;
   std::vector<std::vector<std::uint32_t>> loops_;  // the patch's loops, in our order
-  std::vector<std::uint32_t> first_;  // per point: its first front segment, or kNone
   EdgeMap constraints_;                    // loop segments (never flipped)
   std::unique_ptr<std::uint32_t[]> closed_nbr_;  // per point, kInline ends of its closed edges
   std::vector<std::uint32_t> closed_count_;
   EdgeMap closed_overflow_;                // closed edges at points with full lists
   SurfaceStats& stats_;
   const std::atomic<bool>* cancel_;
-  std::vector<FrontSegment> segments_;
-  std::vector<std::uint32_t> free_;
-  std::vector<std::uint64_t> stack_, deferred_;
+  SurfaceFront front_;                     // the advancing front (core/front.h)
+  std::vector<std::uint64_t> deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
-  // The front grid: cubes of side grid_cell_ holding the segments whose box meets them.
-  Vec3 grid_origin_;
-  double grid_cell_ = 1;
-  EdgeMap cell_ids_;                            // packed cube coordinates -> cells_ index
-  std::vector<std::vector<std::uint32_t>> cells_;
-  std::vector<std::uint32_t> free_cells_;       // cells_ entries of empty cubes, for reuse
-  std::vector<std::uint64_t> cell_key_;         // per cells_ entry, its cube's key
-  // Per segment slot, the cells_ entries it is registered in (when at most kMax).
-  struct SegmentCells {
-    static constexpr std::uint32_t kMax = 4;
-    std::uint32_t n = 0;
-    std::uint32_t id[kMax];
-  };
-  std::vector<SegmentCells> seg_cells_;
-  std::vector<std::uint32_t> stamp_;            // per segment slot, for de-duplication
-  std::uint32_t query_stamp_ = 0;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
   double diameter_ = 0, tiny_ = 0;
   bool has_interior_ = false;
