@@ -158,7 +158,7 @@ class AdvancingFront {
   /// meets the box [lo, hi] (a superset of those meeting the box), or, where the
   /// grid declines the box, for every segment; stops when f returns true.
   template <class F>
-  void for_each_near(const typename Grid::Point& lo, const typename Grid::Point& hi, F&& f) {
+  [[gnu::always_inline]] void for_each_near(const typename Grid::Point& lo, const typename Grid::Point& hi, F&& f) {
     if (++query_stamp_ == 0) {
       std::fill(stamp_.begin(), stamp_.end(), 0);
       query_stamp_ = 1;

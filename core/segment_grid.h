@@ -53,7 +53,7 @@ class SegmentGrid2 {
 };
 
 template <class F>
-bool SegmentGrid2::for_each_candidate(const Vec2& lo, const Vec2& hi, std::size_t, F&& f) const {
+[[gnu::always_inline]] inline bool SegmentGrid2::for_each_candidate(const Vec2& lo, const Vec2& hi, std::size_t, F&& f) const {
   const int cx0 = column(lo.x), cx1 = column(hi.x), cy0 = row(lo.y), cy1 = row(hi.y);
   for (int cy = cy0; cy <= cy1; ++cy)
     for (int cx = cx0; cx <= cx1; ++cx)
@@ -107,7 +107,7 @@ class SegmentGrid3 {
 };
 
 template <class F>
-void SegmentGrid3::for_each_cube(const Vec3& lo, const Vec3& hi, F&& f) const {
+[[gnu::always_inline]] inline void SegmentGrid3::for_each_cube(const Vec3& lo, const Vec3& hi, F&& f) const {
   const std::uint64_t x0 = index(std::min(lo.x, hi.x), origin_.x), x1 = index(std::max(lo.x, hi.x), origin_.x);
   const std::uint64_t y0 = index(std::min(lo.y, hi.y), origin_.y), y1 = index(std::max(lo.y, hi.y), origin_.y);
   const std::uint64_t z0 = index(std::min(lo.z, hi.z), origin_.z), z1 = index(std::max(lo.z, hi.z), origin_.z);
@@ -117,7 +117,7 @@ void SegmentGrid3::for_each_cube(const Vec3& lo, const Vec3& hi, F&& f) const {
 }
 
 template <class F>
-bool SegmentGrid3::for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const {
+[[gnu::always_inline]] inline bool SegmentGrid3::for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const {
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (extent > 16 * cell_ && n_cubes(lo, hi) > 4 * static_cast<double>(n_slots) + 64) return false;
   bool stop = false;
