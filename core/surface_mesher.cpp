@@ -949,6 +949,13 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
                                                        const std::atomic<bool>* cancel) {
   SurfaceStats local;
   SurfaceStats& out = stats ? *stats : local;
+  // A rerun's triangles and stats, with the first run's deferrals and growths.
+  auto take = [&out](SurfaceStats& rerun, std::vector<std::array<std::uint32_t, 3>> tris) {
+    rerun.n_deferred += out.n_deferred;
+    rerun.n_reach_growths += out.n_reach_growths;
+    out = rerun;
+    return tris;
+  };
   std::string failure;
   FrontError first(0, 0, "");
   try {
@@ -976,12 +983,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
       SurfaceStats again;
       std::string why;
       std::vector<std::array<std::uint32_t, 3>> other = projected_patch(problem, again, cancel, why);
-      if (why.empty()) {
-        again.n_deferred += out.n_deferred;
-        again.n_reach_growths += out.n_reach_growths;
-        out = again;
-        return other;
-      }
+      if (why.empty()) return take(again, std::move(other));
       return triangles;
     }
     const std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
@@ -1003,12 +1005,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
       SurfaceStats flat;
       flat.n_steps = out.n_steps;
       std::vector<std::array<std::uint32_t, 3>> tris = projected_patch(problem, flat, cancel, unfold_why, &unfolded);
-      if (unfold_why.empty()) {
-        flat.n_deferred += out.n_deferred;
-        flat.n_reach_growths += out.n_reach_growths;
-        out = flat;
-        return tris;
-      }
+      if (unfold_why.empty()) return take(flat, std::move(tris));
     }
     Layers layers;
     std::string fold_why;
@@ -1034,10 +1031,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
                          why + "), nor unfold (" + unfold_why + "), nor mesh as two layers (" + fold_why + ")",
                      first.front);
   }
-  again.n_deferred += out.n_deferred;
-  again.n_reach_growths += out.n_reach_growths;
-  out = again;
-  return triangles;
+  return take(again, std::move(triangles));
 }
 
 }  // namespace sdmesh::detail
