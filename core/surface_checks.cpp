@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "core/edge_map.h"
+#include "core/tolerances.h"
 #include "core/vec3.h"
 
 namespace sdmesh::detail {
@@ -112,6 +113,83 @@ std::size_t count_d_violations(const SurfaceProblem& problem,
       if (holds(u, v, c, d) && holds(v, u, d, c)) ++bad;
     }
   return bad;
+}
+
+// What we add after the front closes: where the balls of Theorem 6 (centred in
+// the plane of the triangle behind) and those of Definition 4 d) (centred in each
+// triangle's own plane) disagree, which happens where the cloud is not smooth,
+// an interior edge can break d). Such an edge is flipped when the flip removes
+// the violation, keeps both triangles turned the same way (no fold, no overlap),
+// and creates no duplicate edge. Loop segments are constraints and never flip.
+// Bound: at most 4T flips. Returns the number of flips.
+std::size_t repair_by_flips(const std::vector<Vec3>& pts, const EdgeMap& constraints,
+                            const std::vector<std::uint32_t>& rank, std::vector<std::uint64_t> suspects,
+                            std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  const std::size_t n_tri = triangles.size();
+  EdgeMap half(3 * n_tri + 16);  // directed edge u -> v: 3 * triangle + corner
+  for (std::uint32_t t = 0; t < n_tri; ++t)
+    for (std::uint32_t k = 0; k < 3; ++k)
+      half.insert(edge_key(triangles[t][k], triangles[t][(k + 1) % 3]), 3 * t + k);
+  // An undirected edge is keyed with its end of smaller tree rank first, which
+  // decides the order the queue takes its edges in.
+  auto undirected = [&](std::uint32_t x, std::uint32_t y) {
+    return rank[x] < rank[y] ? edge_key(x, y) : edge_key(y, x);
+  };
+  std::vector<std::uint64_t> queue = std::move(suspects);
+  for (auto& key : queue) key = undirected(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
+  auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+    Vec3 centre;
+    double r2;
+    return plane_circumsphere(pts[a], pts[b], pts[c], centre, r2) &&
+           strictly_inside_sphere(pts[a], centre, r2, pts[q]);
+  };
+  std::size_t flips = 0;
+  const std::size_t max_flips = 4 * n_tri;
+  while (!queue.empty() && flips < max_flips) {
+    const std::uint64_t key = queue.back();
+    queue.pop_back();
+    const std::uint32_t u = static_cast<std::uint32_t>(key >> 32), v = static_cast<std::uint32_t>(key);
+    if (constraints.find(edge_key(std::min(u, v), std::max(u, v))) != EdgeMap::kNone) continue;
+    const std::uint32_t h1 = half.find(edge_key(u, v)), h2 = half.find(edge_key(v, u));
+    if (h1 == EdgeMap::kNone || h2 == EdgeMap::kNone) continue;
+    const std::uint32_t t1 = h1 / 3, t2 = h2 / 3;
+    const std::uint32_t c = triangles[t1][(h1 % 3 + 2) % 3];  // t1 = (u, v, c)
+    const std::uint32_t d = triangles[t2][(h2 % 3 + 2) % 3];  // t2 = (v, u, d)
+    if (c == d || !sphere_holds(u, v, c, d) || !sphere_holds(v, u, d, c)) continue;
+    if (half.find(edge_key(c, d)) != EdgeMap::kNone || half.find(edge_key(d, c)) != EdgeMap::kNone)
+      continue;
+    // New triangles (c, u, d) and (d, v, c) keep the quad's boundary directions.
+    const Vec3 n_old = normalized(cross(pts[v] - pts[u], pts[c] - pts[u])) +
+                       normalized(cross(pts[u] - pts[v], pts[d] - pts[v]));
+    const Vec3 n1 = cross(pts[u] - pts[c], pts[d] - pts[c]);
+    const Vec3 n2 = cross(pts[v] - pts[d], pts[c] - pts[d]);
+    if (!(dot(n1, n_old) > 0) || !(dot(n2, n_old) > 0) || !(dot(n1, n2) > 0)) continue;
+    // Nor may a new triangle fold (over 150 degrees) against its neighbour across
+    // the quad's sides: (c, u, d) has sides c -> u and u -> d, (d, v, c) has d -> v
+    // and v -> c; the neighbours run them the other way.
+    auto folds_across = [&](const Vec3& n, std::uint32_t x, std::uint32_t y) {
+      const std::uint32_t h = half.find(edge_key(y, x));
+      if (h == EdgeMap::kNone) return false;
+      const auto& t = triangles[h / 3];
+      const Vec3 m = cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]);
+      const double dn = dot(n, m);
+      return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
+    };
+    if (folds_across(n1, c, u) || folds_across(n1, u, d) || folds_across(n2, d, v) || folds_across(n2, v, c))
+      continue;
+    if (sphere_holds(c, u, d, v) && sphere_holds(d, v, c, u)) continue;  // no better
+    triangles[t1] = {c, u, d};
+    triangles[t2] = {d, v, c};
+    half.erase(edge_key(u, v));
+    half.erase(edge_key(v, u));
+    for (std::uint32_t t : {t1, t2})
+      for (std::uint32_t k = 0; k < 3; ++k)
+        half.insert(edge_key(triangles[t][k], triangles[t][(k + 1) % 3]), 3 * t + k);
+    for (auto [x, y] : {std::pair{c, u}, std::pair{u, d}, std::pair{d, v}, std::pair{v, c}})
+      queue.push_back(undirected(x, y));
+    ++flips;
+  }
+  return flips;
 }
 
 }  // namespace sdmesh::detail

@@ -1,12 +1,15 @@
 #pragma once
 /// What the surface mesher checks of a patch's triangles before they leave it
-/// (docs/algorithm3.md): soundness and Definition 4 d). O(T) each.
+/// (docs/algorithm3.md): soundness and Definition 4 d), O(T) each; and the repair
+/// pass that mends d) by flips.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "core/edge_map.h"
 #include "core/surface_mesher.h"
+#include "core/vec3.h"
 
 namespace sdmesh::detail {
 
@@ -20,5 +23,15 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
 /// d): each one's sphere, centred in its own plane, holds the other's far corner.
 std::size_t count_d_violations(const SurfaceProblem& problem,
                                const std::vector<std::array<std::uint32_t, 3>>& tris);
+
+/// The repair pass: flips each interior edge among suspects (edge_key(min, max))
+/// that breaks Definition 4 d) where the flip mends it, keeps both triangles
+/// turned the same way without a fold against their neighbours, and makes no
+/// duplicate edge; the edges around a flip are checked again. Loop segments
+/// (constraints, edge_key(min, max)) never flip; an edge's ends are ordered by
+/// rank (the queue's order). At most 4T flips; returns them.
+std::size_t repair_by_flips(const std::vector<Vec3>& pts, const EdgeMap& constraints,
+                            const std::vector<std::uint32_t>& rank, std::vector<std::uint64_t> suspects,
+                            std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 }  // namespace sdmesh::detail

@@ -55,48 +55,6 @@ struct SurfaceExtra {
 using SurfaceFront = AdvancingFront<SurfaceExtra, SegmentGrid3>;
 using FrontSegment = SurfaceFront::Slot;
 
-// What we add for a patch folded back on itself, its layers closer than the
-// spacing (docs/algorithm3.md, Recovery): the patch's points split by the plane
-// through their centroid normal to their best-fit plane; a triangle may have
-// corners on both sides only near the fold, the segment joining the two points
-// where the patch's loop crosses that plane, and the other layer away from the
-// fold is hidden from the acceptance tests.
-struct Layers {
-  Vec3 centre, normal, fold_a, fold_b;
-  double reach = 0;  // how far from the fold a triangle may cross the plane
-  bool near_fold(const Vec3& c) const {
-    const Vec3 u = fold_b - fold_a;
-    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
-    return norm(c - (fold_a + t * u)) <= reach;
-  }
-  double fold_distance(const Vec3& c) const {
-    const Vec3 u = fold_b - fold_a;
-    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
-    return norm(c - (fold_a + t * u));
-  }
-  // Each edge joining the two sides has an end on the fold itself (within 0.6
-  // spacings of it): the way round the fold, never straight across the gap.
-  bool allows(const Vec3& a, const Vec3& b, const Vec3& p) const {
-    auto crossing_ok = [&](const Vec3& u, const Vec3& v) {
-      if ((dot(u - centre, normal) < 0) == (dot(v - centre, normal) < 0)) return true;
-      return std::min(fold_distance(u), fold_distance(v)) <= 0.3 * reach;
-    };
-    return crossing_ok(a, b) && crossing_ok(b, p) && crossing_ok(p, a);
-  }
-  // -1 or +1: the side all three corners lie on, away from the fold; 0 otherwise.
-  int side(const Vec3& a, const Vec3& b, const Vec3& p) const {
-    const double ha = dot(a - centre, normal), hb = dot(b - centre, normal), hp = dot(p - centre, normal);
-    if (near_fold((1.0 / 3) * (a + b + p))) return 0;
-    if (ha < 0 && hb < 0 && hp < 0) return -1;
-    if (ha >= 0 && hb >= 0 && hp >= 0) return 1;
-    return 0;
-  }
-  // Whether q lies on the other layer than `side`, away from the fold.
-  bool hidden(const Vec3& q, int side) const {
-    const double h = dot(q - centre, normal);
-    return (side < 0 ? h >= 0 : h < 0) && !near_fold(q);
-  }
-};
 
 class SurfaceMesher {
  public:
@@ -379,82 +337,14 @@ class SurfaceMesher {
     }
   }
 
-  // What we add after the front closes: where the balls of Theorem 6 (centred in
-  // the plane of the triangle behind) and those of Definition 4 d) (centred in each
-  // triangle's own plane) disagree, which happens where the cloud is not smooth,
-  // an interior edge can break d). Such an edge is flipped when the flip removes
-  // the violation, keeps both triangles turned the same way (no fold, no overlap),
-  // and creates no duplicate edge. Loop segments are constraints and never flip.
-  // Bound: at most 4T flips. Returns the number of flips.
+  // The repair pass after the front closes (repair_by_flips(), core/surface_checks.h)
+  // on the edges that broke Definition 4 d) when they closed. Returns the flips.
   std::size_t repair_by_flips() {
     if (suspects_.empty()) return 0;  // the common case: nothing to mend, no work
     stats_.n_suspects += suspects_.size();
-    const std::size_t n_tri = triangles_.size();
-    EdgeMap half(3 * n_tri + 16);  // directed edge u -> v: 3 * triangle + corner
-    for (std::uint32_t t = 0; t < n_tri; ++t)
-      for (std::uint32_t k = 0; k < 3; ++k)
-        half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
-    // An undirected edge is keyed with its end of smaller tree rank first, which
-    // decides the order the queue takes its edges in.
-    const std::vector<std::uint32_t> rank = tree_rank();
-    auto undirected = [&](std::uint32_t x, std::uint32_t y) {
-      return rank[x] < rank[y] ? edge_key(x, y) : edge_key(y, x);
-    };
-    std::vector<std::uint64_t> queue = std::move(suspects_);
-    for (auto& key : queue) key = undirected(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
-    auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
-      Vec3 centre;
-      double r2;
-      return plane_circumsphere(pts_[a], pts_[b], pts_[c], centre, r2) &&
-             strictly_inside_sphere(pts_[a], centre, r2, pts_[q]);
-    };
-    std::size_t flips = 0;
-    const std::size_t max_flips = 4 * n_tri;
-    while (!queue.empty() && flips < max_flips) {
-      const std::uint64_t key = queue.back();
-      queue.pop_back();
-      const std::uint32_t u = static_cast<std::uint32_t>(key >> 32), v = static_cast<std::uint32_t>(key);
-      if (constraints_.find(edge_key(std::min(u, v), std::max(u, v))) != EdgeMap::kNone) continue;
-      const std::uint32_t h1 = half.find(edge_key(u, v)), h2 = half.find(edge_key(v, u));
-      if (h1 == EdgeMap::kNone || h2 == EdgeMap::kNone) continue;
-      const std::uint32_t t1 = h1 / 3, t2 = h2 / 3;
-      const std::uint32_t c = triangles_[t1][(h1 % 3 + 2) % 3];  // t1 = (u, v, c)
-      const std::uint32_t d = triangles_[t2][(h2 % 3 + 2) % 3];  // t2 = (v, u, d)
-      if (c == d || !sphere_holds(u, v, c, d) || !sphere_holds(v, u, d, c)) continue;
-      if (half.find(edge_key(c, d)) != EdgeMap::kNone || half.find(edge_key(d, c)) != EdgeMap::kNone)
-        continue;
-      // New triangles (c, u, d) and (d, v, c) keep the quad's boundary directions.
-      const Vec3 n_old = normalized(cross(pts_[v] - pts_[u], pts_[c] - pts_[u])) +
-                         normalized(cross(pts_[u] - pts_[v], pts_[d] - pts_[v]));
-      const Vec3 n1 = cross(pts_[u] - pts_[c], pts_[d] - pts_[c]);
-      const Vec3 n2 = cross(pts_[v] - pts_[d], pts_[c] - pts_[d]);
-      if (!(dot(n1, n_old) > 0) || !(dot(n2, n_old) > 0) || !(dot(n1, n2) > 0)) continue;
-      // Nor may a new triangle fold (over 150 degrees) against its neighbour across
-      // the quad's sides: (c, u, d) has sides c -> u and u -> d, (d, v, c) has d -> v
-      // and v -> c; the neighbours run them the other way.
-      auto folds_across = [&](const Vec3& n, std::uint32_t x, std::uint32_t y) {
-        const std::uint32_t h = half.find(edge_key(y, x));
-        if (h == EdgeMap::kNone) return false;
-        const auto& t = triangles_[h / 3];
-        const Vec3 m = cross(pts_[t[1]] - pts_[t[0]], pts_[t[2]] - pts_[t[0]]);
-        const double dn = dot(n, m);
-        return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
-      };
-      if (folds_across(n1, c, u) || folds_across(n1, u, d) || folds_across(n2, d, v) || folds_across(n2, v, c))
-        continue;
-      if (sphere_holds(c, u, d, v) && sphere_holds(d, v, c, u)) continue;  // no better
-      triangles_[t1] = {c, u, d};
-      triangles_[t2] = {d, v, c};
-      half.erase(edge_key(u, v));
-      half.erase(edge_key(v, u));
-      for (std::uint32_t t : {t1, t2})
-        for (std::uint32_t k = 0; k < 3; ++k)
-          half.insert(edge_key(triangles_[t][k], triangles_[t][(k + 1) % 3]), 3 * t + k);
-      for (auto [x, y] : {std::pair{c, u}, std::pair{u, d}, std::pair{d, v}, std::pair{v, c}})
-        queue.push_back(undirected(x, y));
-      ++flips;
-    }
-    return flips;
+    std::vector<std::uint64_t> suspects;
+    suspects.swap(suspects_);
+    return detail::repair_by_flips(pts_, constraints_, tree_rank(), std::move(suspects), triangles_);
   }
 
   // What is left of the front, in the problem's indices (for --debug-front).
@@ -888,44 +778,6 @@ class SurfaceMesher {
 
 namespace {
 
-// The layers of a folded patch (see Layers): the best-fit plane's normal through
-// the centroid; the fold joins the two points where the one loop changes side.
-bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why) {
-  if (problem.loops.size() != 1 || problem.points.size() < 4) {
-    why = "not one loop";
-    return false;
-  }
-  const auto& P = problem.points;
-  Vec3 centre;
-  for (const Vec3& p : P) centre = centre + p;
-  centre = (1.0 / static_cast<double>(P.size())) * centre;
-  double cov[3][3] = {};
-  for (const Vec3& p : P) {
-    const double d[3] = {p.x - centre.x, p.y - centre.y, p.z - centre.z};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) cov[i][j] += d[i] * d[j];
-  }
-  layers.normal = smallest_eigenvector(cov);
-  layers.centre = centre;
-  const auto& loop = problem.loops[0];
-  const std::size_t n = loop.size();
-  std::vector<std::size_t> change;
-  double length = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 &a = P[loop[i]], &b = P[loop[(i + 1) % n]];
-    length += norm(b - a);
-    if ((dot(a - centre, layers.normal) < 0) != (dot(b - centre, layers.normal) < 0)) change.push_back(i);
-  }
-  if (change.size() != 2) {
-    why = "the loop crosses the layers' plane " + std::to_string(change.size()) + " times, not twice";
-    return false;
-  }
-  auto middle = [&](std::size_t i) { return 0.5 * (P[loop[i]] + P[loop[(i + 1) % n]]); };
-  layers.fold_a = middle(change[0]);
-  layers.fold_b = middle(change[1]);
-  layers.reach = 2 * length / static_cast<double>(n);
-  return true;
-}
 
 
 // The whole patch by projection (SurfaceMesher::run_projected), or through the

@@ -252,4 +252,43 @@ std::size_t mend_folds(const std::vector<Vec3>& pts, const std::vector<Vec2>& ma
   return flips;
 }
 
+// The layers of a folded patch (see Layers): the best-fit plane's normal through
+// the centroid; the fold joins the two points where the one loop changes side.
+bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why) {
+  if (problem.loops.size() != 1 || problem.points.size() < 4) {
+    why = "not one loop";
+    return false;
+  }
+  const auto& P = problem.points;
+  Vec3 centre;
+  for (const Vec3& p : P) centre = centre + p;
+  centre = (1.0 / static_cast<double>(P.size())) * centre;
+  double cov[3][3] = {};
+  for (const Vec3& p : P) {
+    const double d[3] = {p.x - centre.x, p.y - centre.y, p.z - centre.z};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) cov[i][j] += d[i] * d[j];
+  }
+  layers.normal = smallest_eigenvector(cov);
+  layers.centre = centre;
+  const auto& loop = problem.loops[0];
+  const std::size_t n = loop.size();
+  std::vector<std::size_t> change;
+  double length = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 &a = P[loop[i]], &b = P[loop[(i + 1) % n]];
+    length += norm(b - a);
+    if ((dot(a - centre, layers.normal) < 0) != (dot(b - centre, layers.normal) < 0)) change.push_back(i);
+  }
+  if (change.size() != 2) {
+    why = "the loop crosses the layers' plane " + std::to_string(change.size()) + " times, not twice";
+    return false;
+  }
+  auto middle = [&](std::size_t i) { return 0.5 * (P[loop[i]] + P[loop[(i + 1) % n]]); };
+  layers.fold_a = middle(change[0]);
+  layers.fold_b = middle(change[1]);
+  layers.reach = 2 * length / static_cast<double>(n);
+  return true;
+}
+
 }  // namespace sdmesh::detail
