@@ -1,17 +1,11 @@
-// `sdmesh bench table1` (apps/bench_cmd.h): the paper's Table 1 beside ours.
-#include "apps/bench_cmd.h"
-
-#include <algorithm>
-#include <charconv>
-#include <chrono>
+// `sdmesh bench table1`: the paper's Table 1 (section 6) reproduced on the 3-patch
+// sphere cap, with our mesh-stage and end-to-end medians beside the paper's CPU
+// times, then the same at 10^5, 10^6 and (when asked) 10^7 points.
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <memory>
-#include <new>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -21,7 +15,9 @@
 
 #include <unistd.h>
 
-#include <sdmesh/error.h>
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
 #include <sdmesh/generate.h>
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
@@ -29,11 +25,16 @@
 #include <sdmesh/openmesh.h>
 #include <sdmesh/validate.h>
 
-#include <tbb/global_control.h>
+#include "apps/cli.h"
+#include "apps/reports.h"
+#include "tools/paper_table1.h"
+#include "tools/timing.h"
 
 namespace sdmesh::cli {
 
-const char* const kUsageBench =
+namespace {
+
+constexpr const char* kUsage =
     "  sdmesh bench table1 [--runs N] [--max-points N] [--threads N] [--out DIR]\n"
     "      The paper's Table 1: mesh the 3-patch sphere cap at its six sizes (326 ..\n"
     "      10279 triangles) and print the paper's CPU time beside our medians (mesh\n"
@@ -47,89 +48,33 @@ const char* const kUsageBench =
     "      --out DIR             write DIR/table1.json and keep scratch files there\n"
     "                            (created if needed; default: a temporary folder)\n";
 
-namespace {
-
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-/// A usage mistake: exit 2.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-template <class T>
-T parse_number(const std::string& option, const std::string& text) {
-  T value{};
-  const char* first = text.data();
-  const char* last = first + text.size();
-  const auto [end, ec] = std::from_chars(first, last, value);
-  if (text.empty() || ec != std::errc() || end != last)
-    throw UsageError("option '--" + option + "' needs a number, got '" + text + "'");
-  return value;
-}
+using tools::Clock;
+using tools::fixed;
+using tools::kPaperTable1;
+using tools::median;
+using tools::PaperTable1Entry;
+using tools::seconds_since;
 
 struct BenchArgs {
+  std::optional<std::string> runs_text, max_points_text, threads_text, out_dir_text;
   int runs = 20;
   long long max_points = 1000000;
   int threads = 1;
   std::string out_dir;
-  bool help = false;
 };
 
-BenchArgs parse_bench_args(const std::vector<std::string>& args) {
-  BenchArgs a;
-  if (args.empty()) throw UsageError("'bench' needs a benchmark name: sdmesh bench table1 (see: sdmesh bench --help)");
-  std::size_t i = 0;
-  if (args[0] == "--help" || args[0] == "-h") {
-    a.help = true;
-    return a;
-  }
-  if (args[0] != "table1") throw UsageError("unknown benchmark '" + args[0] + "' (known: table1)");
-  for (i = 1; i < args.size(); ++i) {
-    std::string name = args[i], value;
-    if (name == "--help" || name == "-h") {
-      a.help = true;
-      continue;
-    }
-    const std::size_t eq = name.find('=');
-    const bool inline_value = name.rfind("--", 0) == 0 && eq != std::string::npos;
-    if (inline_value) {
-      value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
-    if (name != "--runs" && name != "--max-points" && name != "--threads" && name != "--out")
-      throw UsageError("unknown option '" + name + "' for 'bench' (see: sdmesh bench --help)");
-    if (!inline_value) {
-      if (i + 1 >= args.size()) throw UsageError("option '" + name + "' needs a value");
-      value = args[++i];
-    }
-    const std::string bare = name.substr(2);
-    if (name == "--runs") {
-      a.runs = parse_number<int>(bare, value);
-      if (a.runs < 1) throw UsageError("option '--runs' needs N >= 1, got '" + value + "'");
-    } else if (name == "--max-points") {
-      a.max_points = parse_number<long long>(bare, value);
-      if (a.max_points < 0) throw UsageError("option '--max-points' needs N >= 0, got '" + value + "'");
-    } else if (name == "--threads") {
-      a.threads = parse_number<int>(bare, value);
-      if (a.threads < 0) throw UsageError("option '--threads' needs N >= 0, got '" + value + "'");
-    } else {
-      a.out_dir = value;
-      if (value.empty()) throw UsageError("option '--out' needs a folder");
-    }
-  }
-  return a;
+/// The numbers of the options, checked (a usage error names the option).
+void parse_numbers(BenchArgs& a) {
+  a.runs = number<int>(a.runs_text, "runs", 20);
+  if (a.runs < 1) throw tools::UsageError("option '--runs' needs N >= 1, got '" + *a.runs_text + "'");
+  a.max_points = number<long long>(a.max_points_text, "max-points", 1000000);
+  if (a.max_points < 0)
+    throw tools::UsageError("option '--max-points' needs N >= 0, got '" + *a.max_points_text + "'");
+  a.threads = number<int>(a.threads_text, "threads", 1);
+  if (a.threads < 0) throw tools::UsageError("option '--threads' needs N >= 0, got '" + *a.threads_text + "'");
+  a.out_dir = a.out_dir_text.value_or("");
+  if (a.out_dir_text && a.out_dir.empty()) throw tools::UsageError("option '--out' needs a folder");
 }
 
 /// One row of the table: a size, its medians and the check of the mesh.
@@ -216,12 +161,6 @@ Row measure(const std::string& label, double target_triangles, int runs, int thr
   return row;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
-
 std::string seconds_text(double s) {
   if (s <= 0) return "-";
   return s < 0.1 ? fixed(s * 1e3, 3) + " ms" : fixed(s, 3) + " s";
@@ -258,36 +197,34 @@ void print_table(std::ostream& out, const std::vector<Row>& rows) {
   }
 }
 
-std::string json_number(double v) {
-  std::ostringstream s;
-  s << std::setprecision(9) << v;
-  return s.str();
-}
-
 std::string rows_json(const std::vector<Row>& rows, const BenchArgs& a) {
-  std::ostringstream j;
-  j << "{\n  \"benchmark\": \"table1\",\n  \"model\": \"sphere-cap (3 patches)\",\n"
-    << "  \"threads\": " << a.threads << ",\n  \"runs\": " << a.runs << ",\n"
-    << "  \"mesh_stage\": \"sdmesh::mesh(), validate = false\",\n"
-    << "  \"end_to_end\": \"read_model(.mpc) + mesh() + stitch() + write_mesh(.msh)\",\n"
-    << "  \"paper_machine\": \"dual core Intel 2 x 2.4 GHz, 3 GB RAM\",\n  \"rows\": [\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
-    j << "    {\"label\": \"" << r.label << "\", \"paper_triangles\": " << json_number(r.paper_triangles)
-      << ", \"paper_seconds\": " << json_number(r.paper_seconds) << ", \"points\": " << r.points
-      << ", \"triangles\": " << r.triangles << ", \"runs\": " << r.runs
-      << ", \"mesh_seconds\": " << json_number(r.mesh_s) << ", \"end_to_end_seconds\": " << json_number(r.e2e_s)
-      << ", \"end_to_end_stages\": {\"read\": " << json_number(r.read_s)
-      << ", \"mesh\": " << json_number(r.e2e_mesh_s) << ", \"stitch\": " << json_number(r.stitch_s)
-      << ", \"write\": " << json_number(r.write_s) << "}"
-      << ", \"paper_over_mesh\": " << json_number(r.paper_seconds > 0 ? r.paper_seconds / r.mesh_s : 0)
-      << ", \"paper_over_end_to_end\": " << json_number(r.paper_seconds > 0 ? r.paper_seconds / r.e2e_s : 0)
-      << ", \"valid\": " << (r.valid ? "true" : "false")
-      << ", \"within_5_percent\": " << (r.within_5pct ? "true" : "false") << "}"
-      << (i + 1 < rows.size() ? ",\n" : "\n");
+  Json j;
+  j["benchmark"] = "table1";
+  j["model"] = "sphere-cap (3 patches)";
+  j["threads"] = a.threads;
+  j["runs"] = a.runs;
+  j["mesh_stage"] = "sdmesh::mesh(), validate = false";
+  j["end_to_end"] = "read_model(.mpc) + mesh() + stitch() + write_mesh(.msh)";
+  j["paper_machine"] = "dual core Intel 2 x 2.4 GHz, 3 GB RAM";
+  j["rows"] = Json::array();
+  for (const Row& r : rows) {
+    Json e;
+    e["label"] = r.label;
+    e["paper_triangles"] = r.paper_triangles;
+    e["paper_seconds"] = r.paper_seconds;
+    e["points"] = r.points;
+    e["triangles"] = r.triangles;
+    e["runs"] = r.runs;
+    e["mesh_seconds"] = r.mesh_s;
+    e["end_to_end_seconds"] = r.e2e_s;
+    e["end_to_end_stages"] = {{"read", r.read_s}, {"mesh", r.e2e_mesh_s}, {"stitch", r.stitch_s}, {"write", r.write_s}};
+    e["paper_over_mesh"] = r.paper_seconds > 0 ? r.paper_seconds / r.mesh_s : 0.0;
+    e["paper_over_end_to_end"] = r.paper_seconds > 0 ? r.paper_seconds / r.e2e_s : 0.0;
+    e["valid"] = r.valid;
+    e["within_5_percent"] = r.within_5pct;
+    j["rows"].push_back(std::move(e));
   }
-  j << "  ]\n}\n";
-  return j.str();
+  return json_text(j);
 }
 
 int bench_table1(const BenchArgs& a, std::ostream& out) {
@@ -349,31 +286,20 @@ int bench_table1(const BenchArgs& a, std::ostream& out) {
 
 }  // namespace
 
-int run_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const char* const kPrefix = "sdmesh: error: ";
-  try {
-    const BenchArgs a = parse_bench_args(args);
-    if (a.help) {
-      out << "Usage:\n" << kUsageBench;
-      return 0;
-    }
-    return bench_table1(a, out);
-  } catch (const UsageError& e) {
-    err << kPrefix << e.what() << "\n";
-    return 2;
-  } catch (const InputError& e) {
-    err << kPrefix << e.what() << "\n";
-    return 2;
-  } catch (const MeshError& e) {
-    err << kPrefix << "meshing failed: " << e.what() << "\n";
-    return 3;
-  } catch (const std::bad_alloc&) {
-    err << kPrefix << "out of memory\n";
-    return 1;
-  } catch (const std::exception& e) {
-    err << kPrefix << e.what() << "\n";
-    return 1;
-  }
+Runner add_bench(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("bench", kUsage);
+  CLI::App* table1 = sub->add_subcommand("table1", kUsage);
+  auto a = std::make_shared<BenchArgs>();
+  add_text(*table1, "--runs", a->runs_text);
+  add_text(*table1, "--max-points", a->max_points_text);
+  add_text(*table1, "--threads", a->threads_text);
+  add_text(*table1, "--out", a->out_dir_text);
+  return [a, table1](std::ostream& out, std::ostream&) {
+    if (!table1->parsed())
+      throw tools::UsageError("'bench' needs a benchmark name: sdmesh bench table1 (see: sdmesh bench --help)");
+    parse_numbers(*a);
+    return bench_table1(*a, out);
+  };
 }
 
 }  // namespace sdmesh::cli

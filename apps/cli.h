@@ -1,7 +1,23 @@
 #pragma once
-/// The sdmesh command line: argument parsing, calls into the library, printing,
-/// and the mapping of errors to exit codes. No meshing logic lives here.
+/// The sdmesh command line: what every command shares (exit codes, the one mapping
+/// of errors to them, the options the commands have in common) and the commands'
+/// entry points. main.cpp parses with CLI11 and dispatches; each cmd_*.cpp holds one
+/// command. No meshing logic lives here.
+#include <exception>
+#include <functional>
 #include <iosfwd>
+#include <optional>
+#include <string>
+
+#include <sdmesh/batch.h>
+#include <sdmesh/mesh.h>
+#include <sdmesh/model.h>
+
+#include "tools/numbers.h"
+
+namespace CLI {
+class App;
+}
 
 namespace sdmesh::cli {
 
@@ -19,5 +35,54 @@ inline constexpr int kExitMeshFailed = 3;
 /// Normal output goes to out, messages ("sdmesh: error: ...") to err. Catches every
 /// exception; no output file is left behind when the exit code is not kExitOk.
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+/// The exit code of a status: ok 0, bad_input 2, mesh_failed 3, failed and
+/// not_started 1.
+int exit_code(FileStatus status);
+
+/// The one mapping of errors to exit codes: prints "sdmesh: error: MESSAGE" for
+/// error to err and returns its code (tools::UsageError 2,
+/// everything else as describe_failure() says, an IoError counting as writing).
+int report_failure(const std::exception_ptr& error, std::ostream& err);
+
+/// A parsed command, ready to run: prints to out and err, returns the exit code.
+using Runner = std::function<int(std::ostream& out, std::ostream& err)>;
+
+/// Each adds its subcommand (options, positionals, help text as its description)
+/// to app and returns what runs it once app has parsed the command line.
+Runner add_mesh(CLI::App& app);
+Runner add_check(CLI::App& app);
+Runner add_generate(CLI::App& app);
+Runner add_demo(CLI::App& app);
+Runner add_batch(CLI::App& app);
+Runner add_bench(CLI::App& app);
+
+// Helpers the commands share (apps/options.cpp).
+
+/// Adds an option taking one value, kept as text in value (set when given; a
+/// repeated option keeps the last). Numbers are parsed from it with number(), so
+/// that every command words its errors alike. `flags` as CLI11 takes them
+/// ("-o,--output").
+void add_text(CLI::App& app, const std::string& flags, std::optional<std::string>& value);
+
+/// text parsed as a T (tools::parse_number, naming --name), or fallback when absent.
+template <class T>
+T number(const std::optional<std::string>& text, const char* name, T fallback) {
+  return text ? tools::parse_number<T>(name, *text) : fallback;
+}
+
+/// The name of an orientation mode, as --orientation takes it.
+const char* orientation_name(Orientation o);
+/// --orientation's text as a mode (absent: outward), or a usage error.
+Orientation parse_orientation(const std::optional<std::string>& text);
+/// The extension of path, lower-cased, with its dot.
+std::string lower_extension(const std::string& path);
+/// Fails early (before any long computation) when path's folder does not exist,
+/// with the IoError writing it would raise later.
+void check_output_folder(const std::string& path);
+/// read_model(path), a failure to open or read it counting as bad input (exit 2).
+Model read_input(const std::string& path);
+/// mesh(), throwing MeshError for the first patch whose report carries an error.
+MeshResult mesh_checked(const Model& model, const Options& options);
 
 }  // namespace sdmesh::cli

@@ -8,13 +8,13 @@ target_include_directories(bench_surface_mesher PRIVATE ${PROJECT_SOURCE_DIR})
 
 # The paper's Table 1 (sphere-cap at its six sizes): mesh stage and end to end.
 add_executable(bench_table1 bench_table1.cpp)
-target_link_libraries(bench_table1 PRIVATE sdmesh::sdmesh benchmark::benchmark sdmesh_warnings)
+target_link_libraries(bench_table1 PRIVATE sdmesh::sdmesh sdmesh_tools benchmark::benchmark sdmesh_warnings)
 target_include_directories(bench_table1 PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Time, peak memory and thread speed-up from 10^3 to 10^6 (10^7) points; writes
 # docs/perf_*.svg. A plain executable: each size runs in a child process.
 add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE sdmesh::sdmesh sdmesh_warnings)
+target_link_libraries(bench_scaling PRIVATE sdmesh::sdmesh sdmesh_tools sdmesh_warnings)
 target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 
 # Optional: CGAL (header-only, Debian libcgal-dev with GMP and MPFR) as the peer on
@@ -22,7 +22,7 @@ target_include_directories(bench_scaling PRIVATE ${PROJECT_SOURCE_DIR})
 find_package(CGAL QUIET)
 if(CGAL_FOUND)
   add_executable(bench_peers bench_peers.cpp)
-  target_link_libraries(bench_peers PRIVATE sdmesh::sdmesh CGAL::CGAL sdmesh_warnings)
+  target_link_libraries(bench_peers PRIVATE sdmesh::sdmesh sdmesh_tools CGAL::CGAL sdmesh_warnings)
   target_include_directories(bench_peers PRIVATE ${PROJECT_SOURCE_DIR})
   message(STATUS "bench_peers: CGAL ${CGAL_VERSION} found")
 else()

@@ -2,10 +2,9 @@
 // Helpers shared by bench_peers and bench_scaling: a balanced multipatch plane
 // model (the library has no balanced 8..64-patch generator), the figures both
 // benches print for any triangle list (holes, smallest angle), timing and
-// medians. Header-only, bench-only.
+// medians (from tools/timing.h). Header-only, bench-only.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -14,21 +13,15 @@
 
 #include <sdmesh/model.h>
 
+#include "tools/timing.h"
+
 namespace sdmesh::bench {
 
 using Triangle = std::array<std::uint32_t, 3>;
-using Clock = std::chrono::steady_clock;
-
-inline double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-inline double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
+// Timing and medians come from tools/timing.h (shared with the CLI).
+using tools::Clock;
+using tools::median;
+using tools::seconds_since;
 
 /// A g x g grid of unit square plane patches sharing their seams: about n_points
 /// points in all, a lattice of spacing h = 1/m per cell (m points per cell side)

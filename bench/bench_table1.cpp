@@ -18,7 +18,7 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/openmesh.h>
 
-#include "apps/bench_cmd.h"
+#include "tools/paper_table1.h"
 
 namespace {
 
@@ -44,7 +44,7 @@ void set_counters(benchmark::State& state, std::size_t n_tri, double paper_s) {
 }
 
 void BM_table1_mesh(benchmark::State& state) {
-  const auto& e = sdmesh::cli::kPaperTable1[state.range(0)];
+  const auto& e = sdmesh::tools::kPaperTable1[state.range(0)];
   const sdmesh::Model& m = cap_model(e.triangles);
   sdmesh::Options opt;
   opt.threads = 1;
@@ -61,7 +61,7 @@ void BM_table1_mesh(benchmark::State& state) {
 }
 
 void BM_table1_end_to_end(benchmark::State& state) {
-  const auto& e = sdmesh::cli::kPaperTable1[state.range(0)];
+  const auto& e = sdmesh::tools::kPaperTable1[state.range(0)];
   // tmpfs when there is one (as `sdmesh bench table1`): the write stage then times
   // formatting and the atomic rename, not this machine's disk.
   std::error_code shm_ec;

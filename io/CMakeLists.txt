@@ -8,5 +8,6 @@ target_sources(sdmesh PRIVATE
   write_mesh.cpp
   write_mpc.cpp
   write_svg.cpp
+  write_front_obj.cpp
   write_file_atomic.cpp
 )

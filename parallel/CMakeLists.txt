@@ -2,4 +2,5 @@ target_sources(sdmesh PRIVATE
   mesh.cpp
   orient.cpp
   stitch.cpp
+  mesh_files.cpp
 )

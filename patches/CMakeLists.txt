@@ -3,6 +3,7 @@ target_sources(sdmesh PRIVATE
   plane_domain.cpp
   surface_domain.cpp
   validate.cpp
+  validation_summary.cpp
   self_intersection.cpp
   generators.cpp
   surface_generators.cpp

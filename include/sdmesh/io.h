@@ -1,6 +1,9 @@
 #pragma once
 /// Reading models and writing meshes; the format follows the file extension.
+#include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
@@ -75,6 +78,13 @@ void write_mesh(const std::string& path, const Model& model, const MeshResult& r
 /// memory is 16 bytes per triangle besides the model. Throws IoError (cannot
 /// write), InputError (a triangle refers to a missing or non-finite point).
 void write_svg(const std::string& path, const Model& model, const MeshResult& result);
+
+/// Writes every model point as an OBJ vertex (`v x y z`, shortest round-trip form)
+/// and each directed segment of front as a line (`l a b`, 1-based, the unmeshed side
+/// on its left), atomically: what is left of a front that could not close
+/// (MeshError::front()), for a look in any viewer. Throws IoError.
+void write_front_obj(const std::string& path, const Model& model,
+                     const std::vector<std::array<std::uint32_t, 2>>& front);
 
 /// Writes a model as MPC 1 text, atomically (used by the generators).
 void write_mpc(const std::string& path, const Model& model);

@@ -80,6 +80,11 @@ struct ValidationReport {
 /// Options::orientation asked), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);
 
+/// One line naming the non-zero counts of the failed properties ("3 lost points, 1
+/// folds", and "mesh area A != domain area B" when the areas differ); "unknown
+/// problem" when report.ok(). What `sdmesh` prints after "validation failed: ".
+std::string describe_failures(const ValidationReport& report);
+
 /// The patches whose triangles mostly run their own loop segments against the
 /// loops' direction, ascending: what MeshResult::flipped_patches should be for a
 /// mesh read from a file (sdmesh check), whatever Options::orientation made it. A

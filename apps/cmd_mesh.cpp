@@ -1,0 +1,248 @@
+// `sdmesh mesh`: read, mesh, validate, write, and report.
+#include <filesystem>
+#include <memory>
+#include <ostream>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
+
+#include <sdmesh/error.h>
+#include <sdmesh/io.h>
+#include <sdmesh/version.h>
+
+#include "apps/cli.h"
+#include "apps/progress_bar.h"
+#include "apps/reports.h"
+#include "tools/timing.h"
+
+namespace sdmesh::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using tools::Clock;
+using tools::fixed;
+using tools::seconds_since;
+
+constexpr const char* kUsage =
+    "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--orientation MODE] [--report FILE.json]\n"
+    "              [--debug-front FILE.obj]\n"
+    "      Read INPUT (.mpc, .poly or .msh), mesh every patch, validate the result, then\n"
+    "      write OUTPUT (.obj, .off, .ply, .stl, .msh or .vtk) and, if asked, a JSON report.\n"
+    "      -o, --output OUTPUT   the mesh file to write (required)\n"
+    "      --threads N           worker threads for the whole command, N >= 0 (0 = all\n"
+    "                            cores; default 0)\n"
+    "      --orientation MODE    outward (default): every closed part's normals point\n"
+    "                            out (positive enclosed volume); inward: they point in;\n"
+    "                            loops: only make seams agree. In every mode the side\n"
+    "                            of a part with the larger area keeps its loops' way\n"
+    "      --report FILE.json    write timings, sizes, validation counts, what was\n"
+    "                            flipped (per connected part, and why) and where the\n"
+    "                            surface mesher departed from Algorithm 3 as JSON\n"
+    "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
+    "                            left of it as OBJ line segments over every input point\n"
+    "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
+
+struct MeshArgs {
+  std::string input;
+  std::optional<std::string> output, threads, orientation, report, debug_front;
+};
+
+struct Timings {
+  double read = 0, mesh = 0, stitch = 0, validate = 0, write = 0, total = 0;
+};
+
+const char* reason_name(FlipReason r) {
+  switch (r) {
+    case FlipReason::none: return "none";
+    case FlipReason::seams: return "seams";
+    case FlipReason::outward: return "outward";
+    case FlipReason::inward: return "inward";
+  }
+  return "none";
+}
+
+std::string report_json(const MeshArgs& a, const Model& model, const MeshResult& result, const ValidationReport& v,
+                        const Timings& t, int threads, Orientation orientation) {
+  Json j;
+  j["sdmesh_version"] = kVersion;
+  j["input"] = a.input;
+  j["output"] = *a.output;
+  j["threads"] = threads;
+  j["input_points"] = model.n_points();
+  j["patches"] = result.patches.size();
+  j["triangles"] = result.triangles.size();
+  j["orientation"] = orientation_name(orientation);
+  j["flipped_patches"] = result.flipped_patches;
+  // Per connected part: closed ones with their volume before and after the volume
+  // rule; reason says why its flipped patches were flipped.
+  j["parts"] = Json::array();
+  for (const OrientedPart& part : result.parts) {
+    Json p;
+    p["patches"] = part.patches;
+    p["closed"] = part.closed;
+    p["area"] = part.area;
+    if (part.closed) {
+      p["volume_before"] = part.volume_before;
+      p["volume_after"] = part.volume_after;
+    }
+    p["flipped"] = part.flipped;
+    p["reason"] = reason_name(part.reason);
+    j["parts"].push_back(std::move(p));
+  }
+  j["seconds"] = {{"read", t.read},         {"mesh", t.mesh},   {"stitch", t.stitch},
+                  {"validate", t.validate}, {"write", t.write}, {"total", t.total}};
+  j["min_angle_deg"] = min_angle(result);
+  j["delaunay_violations"] = delaunay_violations(result);
+  // Where the surface mesher departed from Algorithm 3, summed over the patches.
+  put_departures(j["departures"], departures(result));
+  j["validation"] = validation_json(v);
+  j["per_patch"] = Json::array();
+  for (std::size_t p = 0; p < result.patches.size(); ++p) {
+    const PatchReport& r = result.patches[p];
+    Json e;
+    e["patch"] = p;
+    e["tag"] = p < model.patches.size() ? model.patches[p].tag : 0;
+    e["points"] = r.n_points;
+    e["triangles"] = r.n_triangles;
+    e["seconds"] = r.seconds;
+    e["seconds_stitch"] = r.seconds_stitch;
+    e["min_angle_deg"] = r.min_angle_deg;
+    e["delaunay_violations"] = r.n_delaunay_violations;
+    e["euler_characteristic"] = patch_value(v.patch_euler_characteristic, p, 0L);
+    e["genus"] = patch_value(v.patch_genus, p, -1);
+    put_departures(e, departures(r));
+    j["per_patch"].push_back(std::move(e));
+  }
+  return json_text(j);
+}
+
+void print_summary(std::ostream& out, const MeshArgs& a, const Model& model, const MeshResult& result,
+                   const ValidationReport& v, const Timings& t, Orientation orientation) {
+  out << a.input << ": " << model.n_points() << " points, " << result.triangles.size() << " triangles, "
+      << "Euler characteristic " << v.euler_characteristic << ", " << v.n_free_edges << " free edges, "
+      << "min angle " << fixed(v.min_angle_deg, 2) << " deg (1st percentile " << fixed(v.angle_p01_deg, 2)
+      << "), " << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)
+      << ", stitch " << fixed(t.stitch, 3) << ", validate " << fixed(t.validate, 3) << ", write "
+      << fixed(t.write, 3) << ") -> " << *a.output;
+  const Departures d = departures(result);
+  if (d.any()) out << "; departures from Algorithm 3: " << departures_text(d);
+  out << "\n";
+  if (!result.flipped_patches.empty()) {
+    out << a.input << ": flipped " << result.flipped_patches.size() << " patch(es) (orientation "
+        << orientation_name(orientation) << "):";
+    for (const OrientedPart& part : result.parts) {
+      if (part.flipped.empty()) continue;
+      for (auto p : part.flipped) out << " " << p;
+      out << " (" << reason_name(part.reason) << ")";
+    }
+    out << "\n";
+  }
+}
+
+int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
+  const std::string& output = *a.output;
+  if (output.empty()) throw tools::UsageError("'mesh' needs an output file: -o FILE");
+  const std::string ext = lower_extension(output);
+  if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".msh" && ext != ".vtk")
+    throw tools::UsageError("output '" + output + "' must end in .obj, .off, .ply, .stl, .msh or .vtk");
+  const int threads = number<int>(a.threads, "threads", 0);
+  if (threads < 0) throw tools::UsageError("option '--threads' must be >= 0, got " + std::to_string(threads));
+  const Orientation orientation = parse_orientation(a.orientation);
+  if (a.report && a.report->empty()) throw tools::UsageError("option '--report' needs a file name");
+  if (a.report && fs::path(*a.report).lexically_normal() == fs::path(output).lexically_normal())
+    throw tools::UsageError("--report and -o name the same file '" + output + "'");
+  if (a.debug_front && lower_extension(*a.debug_front) != ".obj")
+    throw tools::UsageError("option '--debug-front' needs a file name ending in .obj");
+  check_output_folder(output);
+  if (a.report) check_output_folder(*a.report);
+  if (a.debug_front) check_output_folder(*a.debug_front);
+
+  // --threads N bounds the whole command (reading and validation run in parallel
+  // too), not only mesh().
+  std::unique_ptr<tbb::global_control> limit;
+  if (threads > 0)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<std::size_t>(threads));
+  Timings t;
+  const Clock::time_point start = Clock::now();
+  ProgressBar bar(::isatty(2) != 0);
+  bar.update("reading", 0);
+  const Model model = read_input(a.input);
+  t.read = seconds_since(start);
+
+  Options options;
+  options.threads = threads;
+  options.orientation = orientation;
+  options.validate = false;  // validate() below checks everything once, per patch too
+  const std::string n_patches = std::to_string(model.patches.size());
+  bar.update("meshing", 0, "0/" + n_patches + " patches");
+  if (bar.enabled()) {
+    options.progress = [&bar, &n_patches](const Progress& p) {
+      bar.update("meshing", p.fraction, std::to_string(p.patches_done) + "/" + n_patches + " patches");
+    };
+  }
+  Clock::time_point stage = Clock::now();
+  MeshResult result;
+  try {
+    result = mesh_checked(model, options);
+  } catch (const MeshError& e) {
+    if (a.debug_front && !e.front().empty()) write_front_obj(*a.debug_front, model, e.front());
+    throw;
+  }
+  t.stitch = result.seconds_stitch;
+  t.mesh = seconds_since(stage) - t.stitch;
+
+  bar.update("validating", 0);
+  stage = Clock::now();
+  const ValidationReport v = validate(model, result);
+  t.validate = seconds_since(stage);
+  for (std::size_t p = 0; p < result.patches.size(); ++p) {
+    result.patches[p].min_angle_deg = v.patch_min_angle_deg[p];
+    result.patches[p].n_delaunay_violations = v.patch_delaunay_violations[p];
+  }
+  if (!v.ok()) {
+    bar.finish();
+    print_validation_failure(err, a.input, v);
+    return kExitMeshFailed;
+  }
+
+  bar.update("writing", 0);
+  stage = Clock::now();
+  write_mesh(output, model, result);
+  t.write = seconds_since(stage);
+  t.total = seconds_since(start);
+  bar.finish();
+
+  if (a.report) {
+    try {
+      write_file_atomic(*a.report, report_json(a, model, result, v, t, threads, orientation));
+    } catch (...) {
+      // A failed run leaves no output behind: take the mesh back.
+      std::error_code ec;
+      fs::remove(output, ec);
+      throw;
+    }
+  }
+  print_summary(out, a, model, result, v, t, orientation);
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_mesh(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("mesh", kUsage);
+  auto a = std::make_shared<MeshArgs>();
+  sub->add_option("input", a->input)->required();
+  add_text(*sub, "-o,--output", a->output);
+  sub->get_option("--output")->required();
+  add_text(*sub, "--threads", a->threads);
+  add_text(*sub, "--orientation", a->orientation);
+  add_text(*sub, "--report", a->report);
+  add_text(*sub, "--debug-front", a->debug_front);
+  return [a](std::ostream& out, std::ostream& err) { return run_mesh(*a, out, err); };
+}
+
+}  // namespace sdmesh::cli
