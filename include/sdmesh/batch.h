@@ -65,7 +65,9 @@ struct FilesOptions {
   /// true: every input is meshed whatever the others do.
   bool keep_going = false;
   /// The options of each mesh() call; `threads` and `cancel` are set by mesh_files,
-  /// `validate` is off (validate() runs on every mesh anyway), `progress` is kept.
+  /// `validate` is off (validate() runs on every mesh anyway). `progress` is passed
+  /// on: each mesh() serializes its own calls, but inputs meshed at once may call it
+  /// at the same time.
   Options mesh;
   /// Called after each input finishes, from a worker thread, one call at a time:
   /// the job's index, its result and how many inputs have finished. Must not throw.
