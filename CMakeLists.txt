@@ -45,6 +45,8 @@ target_link_libraries(sdmesh PRIVATE $<BUILD_INTERFACE:sdmesh_warnings>)
 
 add_subdirectory(core)
 add_subdirectory(patches)
+add_subdirectory(check)
+add_subdirectory(generate)
 add_subdirectory(parallel)
 add_subdirectory(io)
 

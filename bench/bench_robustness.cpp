@@ -1,6 +1,6 @@
 // The robustness sweep of issue 11: success rate of mesh() + validate() against
 // noise amplitude, curvature and spacing ratios, over seeds, on the hard-but-valid
-// clouds of patches/hard_clouds.h. Prints a Markdown table (docs/algorithm3.md
+// clouds of generate/hard_clouds.h. Prints a Markdown table (docs/algorithm3.md
 // shows it). A success is a mesh that passes the certificate; a failure is a
 // MeshError or a failed certificate. Not a timing benchmark.
 //   bench_robustness [--seeds N] [--only TEXT]   (default 30 seeds; only the rows
@@ -16,7 +16,7 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
-#include "patches/hard_clouds.h"
+#include "generate/hard_clouds.h"
 
 using namespace sdmesh;
 

@@ -19,7 +19,7 @@
 #include "parallel/orient.h"
 #include "parallel/stitch.h"
 #include "patches/plane_domain.h"
-#include "patches/quality.h"
+#include "check/quality.h"
 #include "patches/surface_domain.h"
 
 namespace sdmesh {

@@ -10,6 +10,8 @@ target_compile_definitions(sdmesh_tests PRIVATE SDMESH_TEST_DATA="${CMAKE_CURREN
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(patches)
+add_subdirectory(check)
+add_subdirectory(generate)
 add_subdirectory(parallel)
 if(SDMESH_BUILD_CLI)
   add_subdirectory(apps)

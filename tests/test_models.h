@@ -7,7 +7,7 @@
 
 #include <sdmesh/model.h>
 
-#include "patches/splitmix.h"
+#include "generate/splitmix.h"
 
 namespace sdmesh::test {
 

@@ -1,5 +1,5 @@
 // Issue 11: Algorithm 3 never gives up on a valid cloud. Every hard-but-valid class
-// of patches/hard_clouds.h, over at least 30 seeds per shape and level, must mesh
+// of generate/hard_clouds.h, over at least 30 seeds per shape and level, must mesh
 // (no MeshError), lose no point and pass the whole certificate (manifold, one fan
 // per vertex, no intersections, boundaries, Euler characteristic per patch,
 // Definition 4 d)). The seed and the parameters are printed on failure.
@@ -12,7 +12,7 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
-#include "patches/hard_clouds.h"
+#include "generate/hard_clouds.h"
 
 using namespace sdmesh;
 using namespace sdmesh::detail;

@@ -2,6 +2,4 @@ target_sources(sdmesh_tests PRIVATE
   model_test.cpp
   prepared_model_test.cpp
   plane_domain_test.cpp
-  surface_generators_test.cpp
-  validate_test.cpp
 )

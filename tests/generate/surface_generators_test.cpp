@@ -1,4 +1,4 @@
-// The surface generators of the paper's section 6 (patches/surface_generators.cpp)
+// The surface generators of the paper's section 6 (generate/surface_generators.cpp)
 // and the SVG picture writer (io/write_svg.cpp): models pass check_model, seams are
 // shared and used once each way, points lie on the analytic surface and are well
 // spread, loops run counter-clockwise seen from the outward normal.

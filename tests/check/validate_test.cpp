@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/predicates.h"
-#include "patches/self_intersection.h"
+#include "check/self_intersection.h"
 #include "test_models.h"
 
 using namespace sdmesh;

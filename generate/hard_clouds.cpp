@@ -1,6 +1,6 @@
-// Hard but valid clouds (patches/hard_clouds.h): grids on parametric surfaces,
+// Hard but valid clouds (generate/hard_clouds.h): grids on parametric surfaces,
 // loops on their rims, and the paper's surfaces moved off their surface.
-#include "patches/hard_clouds.h"
+#include "generate/hard_clouds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/generate.h>
 
-#include "patches/splitmix.h"
+#include "generate/splitmix.h"
 
 namespace sdmesh::detail {
 namespace {

@@ -12,7 +12,7 @@
 
 #include <sdmesh/error.h>
 
-#include "patches/splitmix.h"
+#include "generate/splitmix.h"
 
 namespace sdmesh {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "core/predicates.h"
 #include "core/vec3.h"
-#include "patches/quality.h"
-#include "patches/self_intersection.h"
+#include "check/quality.h"
+#include "check/self_intersection.h"
 #include "core/tolerances.h"
 
 namespace sdmesh {

@@ -1,4 +1,4 @@
-// Exact triangle-triangle tests behind a hashed uniform grid (patches/self_intersection.h).
+// Exact triangle-triangle tests behind a hashed uniform grid (check/self_intersection.h).
 //
 // Two closed triangles in space meet exactly when an edge of one meets the other
 // (the ends of the segment they share on their planes' line lie on edges; in a
@@ -8,7 +8,7 @@
 // signs not of both strict signs), or, when segment and triangle are coplanar, in
 // a projection to the plane of two coordinates in which the triangle keeps its
 // area. Every decision is an exact orient3d or orient2d sign.
-#include "patches/self_intersection.h"
+#include "check/self_intersection.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,5 @@
+target_sources(sdmesh PRIVATE
+  validate.cpp
+  validation_summary.cpp
+  self_intersection.cpp
+)

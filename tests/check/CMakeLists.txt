@@ -1,0 +1,3 @@
+target_sources(sdmesh_tests PRIVATE
+  validate_test.cpp
+)
