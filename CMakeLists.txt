@@ -24,24 +24,43 @@ find_package(nanoflann REQUIRED)
 find_package(TBB REQUIRED)
 find_package(OpenMesh REQUIRED)
 
+# Warnings for every target we own.
+add_library(sdmesh_warnings INTERFACE)
+target_compile_options(sdmesh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SDMESH_STRICT}>:-Werror>)
+
+# The library: the objects of its modules (docs/architecture.md), one OBJECT target
+# a folder, each compiled with only the libraries it may use (below and in each
+# folder's CMakeLists.txt); cmake/layers.cmake refuses an include that crosses the
+# layers.
 add_library(sdmesh)
 add_library(sdmesh::sdmesh ALIAS sdmesh)
 target_compile_features(sdmesh PUBLIC cxx_std_17)
 target_include_directories(sdmesh
   PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-    $<INSTALL_INTERFACE:include>
-  PRIVATE
-    ${PROJECT_SOURCE_DIR})
-target_link_libraries(sdmesh PRIVATE nanoflann::nanoflann TBB::tbb Eigen3::Eigen)
+    $<INSTALL_INTERFACE:include>)
+target_link_libraries(sdmesh PRIVATE TBB::tbb)
 # include/sdmesh/openmesh.h exposes the OpenMesh mesh type, so consumers need it too.
 target_link_libraries(sdmesh PUBLIC OpenMeshCore)
 set_target_properties(sdmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Warnings for every target we own.
-add_library(sdmesh_warnings INTERFACE)
-target_compile_options(sdmesh_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SDMESH_STRICT}>:-Werror>)
-target_link_libraries(sdmesh PRIVATE $<BUILD_INTERFACE:sdmesh_warnings>)
+# What every module's objects are compiled with (the fuzz build adds its
+# instrumentation here).
+add_library(sdmesh_module INTERFACE)
+target_compile_features(sdmesh_module INTERFACE cxx_std_17)
+target_include_directories(sdmesh_module INTERFACE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR})
+target_link_libraries(sdmesh_module INTERFACE sdmesh_warnings)
+
+# sdmesh_module_library(NAME sources...): a module's OBJECT target, its objects part
+# of sdmesh.
+function(sdmesh_module_library name)
+  add_library(${name} OBJECT ${ARGN})
+  target_link_libraries(${name} PRIVATE sdmesh_module)
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_sources(sdmesh PRIVATE $<TARGET_OBJECTS:${name}>)
+endfunction()
+
+include(cmake/layers.cmake)
 
 add_subdirectory(core)
 add_subdirectory(patches)

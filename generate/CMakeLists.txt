@@ -1,4 +1,5 @@
-target_sources(sdmesh PRIVATE
+# generate: models made instead of read.
+sdmesh_module_library(sdmesh_generate
   generators.cpp
   surface_generators.cpp
   hard_clouds.cpp

@@ -1,4 +1,7 @@
-target_sources(sdmesh PRIVATE
+# io: readers and writers. TBB for the MPC reader only: it parses its records in
+# parallel chunks (reading 10^7 points is the CLI's longest stage after meshing),
+# and a loop through parallel/ would make io and parallel depend on each other.
+sdmesh_module_library(sdmesh_io
   text_scanner.cpp
   read_model.cpp
   read_mpc.cpp
@@ -11,3 +14,4 @@ target_sources(sdmesh PRIVATE
   write_front_obj.cpp
   write_file_atomic.cpp
 )
+target_link_libraries(sdmesh_io PRIVATE TBB::tbb)

@@ -1,6 +1,9 @@
-target_sources(sdmesh PRIVATE
+# parallel: patches on TBB, orientation, the OpenMesh half-edges and stitching,
+# batches of files.
+sdmesh_module_library(sdmesh_parallel
   mesh.cpp
   orient.cpp
   stitch.cpp
   mesh_files.cpp
 )
+target_link_libraries(sdmesh_parallel PRIVATE TBB::tbb OpenMeshCore)

@@ -1,4 +1,5 @@
-target_sources(sdmesh PRIVATE
+# patches: the multipatch model and the patches' domains (core's problems).
+sdmesh_module_library(sdmesh_patches
   model.cpp
   prepared_model.cpp
   loop_orientation.cpp

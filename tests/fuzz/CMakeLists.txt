@@ -6,9 +6,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(SDMESH_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-# The library is instrumented for coverage (fuzzer-no-link) and the sanitizers; every
-# executable linking it in this build then needs the sanitizer runtimes.
-target_compile_options(sdmesh PRIVATE -fsanitize=fuzzer-no-link ${SDMESH_FUZZ_SANITIZERS})
+# The library's modules are instrumented for coverage (fuzzer-no-link) and the
+# sanitizers (sdmesh_module: what every module is compiled with); every
+# executable linking the library in this build then needs the sanitizer runtimes.
+target_compile_options(sdmesh_module INTERFACE -fsanitize=fuzzer-no-link ${SDMESH_FUZZ_SANITIZERS})
 target_link_options(sdmesh INTERFACE $<BUILD_INTERFACE:-fsanitize=address,undefined>)
 
 # The target bodies, compiled once for all five executables.
