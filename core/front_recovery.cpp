@@ -415,7 +415,8 @@ FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front) {
   double twice_area = 0;
   for (const auto& s : front.segments) twice_area += map[s[0]].x * map[s[1]].y - map[s[0]].y * map[s[1]].x;
   const double flip = twice_area < 0 ? -1 : 1;
-  const std::string why = fill_mapped_region(front, whole, region_vertices(front, whole), [&](std::uint32_t g) {
+  const std::vector<std::uint32_t> vertices = region_vertices(front, whole);
+  const std::string why = fill_mapped_region(front, whole, vertices, [&](std::uint32_t g) {
     return Vec2{map[g].x, flip * map[g].y};
   }, fill.triangles);
   if (!why.empty()) {
@@ -424,7 +425,7 @@ FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front) {
     return fill;
   }
   fill.n_regions = 1;
-  fill.n_points = region_vertices(front, whole).size() + whole.unreached.size();
+  fill.n_points = vertices.size() + whole.unreached.size();
   return fill;
 }
 

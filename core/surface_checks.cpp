@@ -98,9 +98,7 @@ std::size_t count_d_violations(const SurfaceProblem& problem,
     }
   const auto& P = problem.points;
   auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
-    Vec3 centre;
-    double r2;
-    return plane_circumsphere(P[a], P[b], P[c], centre, r2) && strictly_inside_sphere(P[a], centre, r2, P[q]);
+    return sphere_holds(P[a], P[b], P[c], P[q]);
   };
   std::size_t bad = 0;
   for (std::uint32_t t = 0; t < tris.size(); ++t)
@@ -137,11 +135,8 @@ std::size_t repair_by_flips(const std::vector<Vec3>& pts, const EdgeMap& constra
   };
   std::vector<std::uint64_t> queue = std::move(suspects);
   for (auto& key : queue) key = undirected(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key));
-  auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
-    Vec3 centre;
-    double r2;
-    return plane_circumsphere(pts[a], pts[b], pts[c], centre, r2) &&
-           strictly_inside_sphere(pts[a], centre, r2, pts[q]);
+  auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+    return sphere_holds(pts[a], pts[b], pts[c], pts[q]);
   };
   std::size_t flips = 0;
   const std::size_t max_flips = 4 * n_tri;
@@ -155,7 +150,7 @@ std::size_t repair_by_flips(const std::vector<Vec3>& pts, const EdgeMap& constra
     const std::uint32_t t1 = h1 / 3, t2 = h2 / 3;
     const std::uint32_t c = triangles[t1][(h1 % 3 + 2) % 3];  // t1 = (u, v, c)
     const std::uint32_t d = triangles[t2][(h2 % 3 + 2) % 3];  // t2 = (v, u, d)
-    if (c == d || !sphere_holds(u, v, c, d) || !sphere_holds(v, u, d, c)) continue;
+    if (c == d || !holds(u, v, c, d) || !holds(v, u, d, c)) continue;
     if (half.find(edge_key(c, d)) != EdgeMap::kNone || half.find(edge_key(d, c)) != EdgeMap::kNone)
       continue;
     // New triangles (c, u, d) and (d, v, c) keep the quad's boundary directions.
@@ -171,13 +166,11 @@ std::size_t repair_by_flips(const std::vector<Vec3>& pts, const EdgeMap& constra
       const std::uint32_t h = half.find(edge_key(y, x));
       if (h == EdgeMap::kNone) return false;
       const auto& t = triangles[h / 3];
-      const Vec3 m = cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]);
-      const double dn = dot(n, m);
-      return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
+      return normals_fold(n, cross(pts[t[1]] - pts[t[0]], pts[t[2]] - pts[t[0]]));
     };
     if (folds_across(n1, c, u) || folds_across(n1, u, d) || folds_across(n2, d, v) || folds_across(n2, v, c))
       continue;
-    if (sphere_holds(c, u, d, v) && sphere_holds(d, v, c, u)) continue;  // no better
+    if (holds(c, u, d, v) && holds(d, v, c, u)) continue;  // no better
     triangles[t1] = {c, u, d};
     triangles[t2] = {d, v, c};
     half.erase(edge_key(u, v));

@@ -136,8 +136,9 @@ class SurfaceMesher {
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
       if (!on_loop_[v]) whole.unreached.push_back(v);
     FrontFill fill;
+    std::vector<Vec2> map;  // the unfolding in our order
     if (unfolded) {
-      std::vector<Vec2> map(pts_.size());
+      map.resize(pts_.size());
       for (std::uint32_t v = 0; v < pts_.size(); ++v) map[v] = (*unfolded)[original_[v]];
       fill = fill_mapped(map, whole);
     } else {
@@ -151,8 +152,6 @@ class SurfaceMesher {
     adopt(fill);
     stats_.n_flips = repair_by_flips();
     if (unfolded) {
-      std::vector<Vec2> map(pts_.size());
-      for (std::uint32_t v = 0; v < pts_.size(); ++v) map[v] = (*unfolded)[original_[v]];
       std::size_t left = 0;
       stats_.n_flips += mend_folds(pts_, map, constraints_, triangles_, left);
       if (left > 0) why = "through the unfolding, " + std::to_string(left) + " edges fold over 150 degrees";
@@ -641,12 +640,8 @@ class SurfaceMesher {
     if (bp == kNone && (front_contains(p, b) || is_closed(b, p))) return false;
     // Nor a fold (the certificate's: normals over 150 degrees apart) across an edge
     // it closes: the triangle behind P->A (or B->P) and the new one.
-    auto folds = [&](const Vec3& m) {
-      const double d = dot(n, m);
-      return d < 0 && d * d > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
-    };
-    if (pa != kNone && folds(front_[pa].normal)) return false;
-    if (bp != kNone && folds(front_[bp].normal)) return false;
+    if (pa != kNone && normals_fold(n, front_[pa].normal)) return false;
+    if (bp != kNone && normals_fold(n, front_[bp].normal)) return false;
 
     const Vec3 nz = (1.0 / n_len) * n;
     const Vec3 ex = normalized(B - A);
@@ -741,12 +736,7 @@ class SurfaceMesher {
   // Whether the triangles (u, v, c) and (v, u, d) break Definition 4 d): each one's
   // sphere, centred in its own plane, holds the other's far corner.
   bool breaks_d(std::uint32_t u, std::uint32_t v, std::uint32_t c, std::uint32_t d) const {
-    Vec3 centre;
-    double r2;
-    return plane_circumsphere(pts_[u], pts_[v], pts_[c], centre, r2) &&
-           strictly_inside_sphere(pts_[u], centre, r2, pts_[d]) &&
-           plane_circumsphere(pts_[v], pts_[u], pts_[d], centre, r2) &&
-           strictly_inside_sphere(pts_[v], centre, r2, pts_[c]);
+    return sphere_holds(pts_[u], pts_[v], pts_[c], pts_[d]) && sphere_holds(pts_[v], pts_[u], pts_[d], pts_[c]);
   }
 
   std::unique_ptr<Layers> layers_;                // see Layers; null on most patches

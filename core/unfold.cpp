@@ -117,15 +117,8 @@ std::size_t mend_folds(const std::vector<Vec3>& pts, const std::vector<Vec2>& ma
   auto normal_of = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     return cross(pts[b] - pts[a], pts[c] - pts[a]);
   };
-  auto folded = [&](const Vec3& n, const Vec3& m) {
-    const double dn = dot(n, m);
-    return dn < 0 && dn * dn > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
-  };
-  auto sphere_holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
-    Vec3 centre;
-    double r2;
-    return plane_circumsphere(pts[a], pts[b], pts[c], centre, r2) &&
-           strictly_inside_sphere(pts[a], centre, r2, pts[q]);
+  auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
+    return sphere_holds(pts[a], pts[b], pts[c], pts[q]);
   };
   // The far corner of the triangle that runs y -> x (kNone past a loop segment).
   auto across = [&](std::uint32_t x, std::uint32_t y) {
@@ -134,14 +127,14 @@ std::size_t mend_folds(const std::vector<Vec3>& pts, const std::vector<Vec2>& ma
   };
   auto folds_at = [&](std::uint32_t u, std::uint32_t v) {
     const std::uint32_t c = across(v, u), d = across(u, v);  // (u, v, c) and (v, u, d)
-    return c != kNone && d != kNone && folded(normal_of(u, v, c), normal_of(v, u, d));
+    return c != kNone && d != kNone && normals_fold(normal_of(u, v, c), normal_of(v, u, d));
   };
   // Folds plus d) violations at edge u-v (0 at a loop segment).
   auto badness = [&](std::uint32_t u, std::uint32_t v) {
     const std::uint32_t c = across(v, u), d = across(u, v);
     if (c == kNone || d == kNone) return 0;
-    return int(folded(normal_of(u, v, c), normal_of(v, u, d))) +
-           int(sphere_holds(u, v, c, d) && sphere_holds(v, u, d, c));
+    return int(normals_fold(normal_of(u, v, c), normal_of(v, u, d))) +
+           int(holds(u, v, c, d) && holds(v, u, d, c));
   };
   auto relink = [&](std::uint32_t t1, std::uint32_t t2, const std::array<std::uint32_t, 3>& a,
                     const std::array<std::uint32_t, 3>& b) {

@@ -47,4 +47,19 @@ inline bool strictly_inside_sphere(const Vec3& a, const Vec3& off, double radius
   return dot(d, d) < radius2 * (1 - kSphereMargin);
 }
 
+/// Definition 4 d)'s test: whether q lies strictly inside the sphere through a, b, c
+/// centred in their plane; false for a degenerate triangle.
+inline bool sphere_holds(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q) {
+  Vec3 off;
+  double radius2;
+  return plane_circumsphere(a, b, c, off, radius2) && strictly_inside_sphere(a, off, radius2, q);
+}
+
+/// Whether two triangles with normals n and m (of any length) fold against each
+/// other: the normals more than 150 degrees apart (kFoldCos, as validate() counts).
+inline bool normals_fold(const Vec3& n, const Vec3& m) {
+  const double d = dot(n, m);
+  return d < 0 && d * d > kFoldCos * kFoldCos * dot(n, n) * dot(m, m);
+}
+
 }  // namespace sdmesh::detail
