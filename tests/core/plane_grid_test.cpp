@@ -14,24 +14,14 @@
 #include "core/plane_grid.h"
 #include "core/spatial_index.h"
 #include "patches/plane_domain.h"
+#include "brute_force.h"
 #include "test_models.h"
 
 using namespace sdmesh;
 using namespace sdmesh::detail;
+using namespace sdmesh::test;
 
 namespace {
-
-// The points q with (c.x-q.x)^2 + (c.y-q.y)^2 < r^2, by looking at every point.
-std::vector<std::uint32_t> brute(const std::vector<Vec2>& pts, const Vec2& c, double r) {
-  std::vector<std::uint32_t> out;
-  for (std::uint32_t i = 0; i < pts.size(); ++i) {
-    const double dx = c.x - pts[i].x, dy = c.y - pts[i].y;
-    double d2 = dx * dx;
-    d2 += dy * dy;
-    if (d2 < r * r) out.push_back(i);
-  }
-  return out;
-}
 
 // Queries around the points at radii from far below to far above the spacing,
 // each compared with the brute-force set and the k-d tree's set.
@@ -63,7 +53,7 @@ void check_queries(const std::string& name, std::vector<Vec2> given, std::uint64
     tree.radius_query(c, r_exact, from_tree);
     std::sort(got.begin(), got.end());
     std::sort(from_tree.begin(), from_tree.end());
-    REQUIRE(got == brute(pts, c, r_exact));
+    REQUIRE(got == brute_ball(pts, c, r_exact));
     // The tree prunes by its boxes in floating point: never more than the test.
     REQUIRE(std::includes(got.begin(), got.end(), from_tree.begin(), from_tree.end()));
   }

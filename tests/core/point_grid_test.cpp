@@ -21,46 +21,14 @@
 #include "core/plane_grid.h"
 #include "core/point_grid.h"
 #include "core/spatial_index.h"
+#include "brute_force.h"
 #include "test_models.h"
 
 using namespace sdmesh;
 using namespace sdmesh::detail;
+using namespace sdmesh::test;
 
 namespace {
-
-// The distance test of the grids and the k-d tree, summed in the same order.
-double dist2(const Vec3& c, const Vec3& q) {
-  const double dx = c.x - q.x, dy = c.y - q.y, dz = c.z - q.z;
-  double d2 = dx * dx;
-  d2 += dy * dy;
-  d2 += dz * dz;
-  return d2;
-}
-
-std::vector<std::uint32_t> brute_ball(const std::vector<Vec3>& pts, const Vec3& c, double r) {
-  std::vector<std::uint32_t> out;
-  for (std::uint32_t i = 0; i < pts.size(); ++i)
-    if (dist2(c, pts[i]) < r * r) out.push_back(i);
-  return out;
-}
-
-// A radius r with r * r equal to the squared distance d2 where one exists near
-// sqrt(d2) (so that a point lies exactly on the boundary of the strict test).
-double exact_radius(double d2) {
-  double r = std::sqrt(d2);
-  for (int i = 0; i < 4 && r * r != d2; ++i) r = r * r < d2 ? std::nextafter(r, 2 * r + 1) : std::nextafter(r, 0.0);
-  return r;
-}
-
-bool is_permutation_of_n(const std::vector<std::uint32_t>& p, std::size_t n) {
-  if (p.size() != n) return false;
-  std::vector<bool> seen(n, false);
-  for (const std::uint32_t i : p) {
-    if (i >= n || seen[i]) return false;
-    seen[i] = true;
-  }
-  return true;
-}
 
 // The cube coordinate of v along one axis, clamped to [0, 2e6] (the header's rule).
 std::uint64_t cube_coord(double v, double o, double cell) {
@@ -362,17 +330,6 @@ TEST_CASE("point grid: one point, two points, and k of zero", "[core][grid]") {
 
 namespace {
 
-std::vector<std::uint32_t> brute_disk(const std::vector<Vec2>& pts, const Vec2& c, double r) {
-  std::vector<std::uint32_t> out;
-  for (std::uint32_t i = 0; i < pts.size(); ++i) {
-    const double dx = c.x - pts[i].x, dy = c.y - pts[i].y;
-    double d2 = dx * dx;
-    d2 += dy * dy;
-    if (d2 < r * r) out.push_back(i);
-  }
-  return out;
-}
-
 // build(): a permutation; cells partition the points, each cell's points in their
 // given order; disk queries exactly the brute-force set.
 void check_plane(const std::string& name, const std::vector<Vec2>& given, std::uint64_t seed) {
@@ -415,7 +372,7 @@ void check_plane(const std::string& name, const std::vector<Vec2>& given, std::u
     std::vector<std::uint32_t> out;
     grid.radius_query(c, r, out);
     std::sort(out.begin(), out.end());
-    REQUIRE(out == brute_disk(pts, c, r));
+    REQUIRE(out == brute_ball(pts, c, r));
   }
 }
 

@@ -17,54 +17,17 @@
 #include <vector>
 
 #include "core/spatial_index.h"
+#include "brute_force.h"
 #include "test_models.h"
 
 using namespace sdmesh;
 using namespace sdmesh::detail;
+using namespace sdmesh::test;
 
 namespace {
 
-double dist2(const Vec2& c, const Vec2& q) {
-  const double dx = c.x - q.x, dy = c.y - q.y;
-  double d2 = dx * dx;
-  d2 += dy * dy;
-  return d2;
-}
-double dist2(const Vec3& c, const Vec3& q) {
-  const double dx = c.x - q.x, dy = c.y - q.y, dz = c.z - q.z;
-  double d2 = dx * dx;
-  d2 += dy * dy;
-  d2 += dz * dz;
-  return d2;
-}
 double extent(const Vec2& c) { return std::abs(c.x) + std::abs(c.y); }
 double extent(const Vec3& c) { return std::abs(c.x) + std::abs(c.y) + std::abs(c.z); }
-
-template <class P>
-std::vector<std::uint32_t> brute(const std::vector<P>& pts, const P& c, double r) {
-  std::vector<std::uint32_t> out;
-  for (std::uint32_t i = 0; i < pts.size(); ++i)
-    if (dist2(c, pts[i]) < r * r) out.push_back(i);
-  return out;
-}
-
-// A radius r with r * r equal to the squared distance d2 where one exists near
-// sqrt(d2) (so that a point lies exactly on the boundary of the strict test).
-double exact_radius(double d2) {
-  double r = std::sqrt(d2);
-  for (int i = 0; i < 4 && r * r != d2; ++i) r = r * r < d2 ? std::nextafter(r, 2 * r + 1) : std::nextafter(r, 0.0);
-  return r;
-}
-
-bool is_permutation_of_n(const std::vector<std::uint32_t>& p, std::size_t n) {
-  if (p.size() != n) return false;
-  std::vector<bool> seen(n, false);
-  for (const std::uint32_t i : p) {
-    if (i >= n || seen[i]) return false;
-    seen[i] = true;
-  }
-  return true;
-}
 
 // The radius query's promise for one centre and radius.
 template <class Index, class P>
@@ -76,9 +39,9 @@ void check_radius(const Index& index, const std::vector<P>& pts, const P& c, dou
   out.erase(out.begin());
   std::sort(out.begin(), out.end());
   REQUIRE(std::adjacent_find(out.begin(), out.end()) == out.end());
-  const std::vector<std::uint32_t> outer = brute(pts, c, r);
+  const std::vector<std::uint32_t> outer = brute_ball(pts, c, r);
   const double inner_r = std::max(0.0, r - 1e-9 * (r + extent(c)));
-  const std::vector<std::uint32_t> inner = brute(pts, c, inner_r);
+  const std::vector<std::uint32_t> inner = brute_ball(pts, c, inner_r);
   REQUIRE(std::includes(outer.begin(), outer.end(), out.begin(), out.end()));
   REQUIRE(std::includes(out.begin(), out.end(), inner.begin(), inner.end()));
 }
