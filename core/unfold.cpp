@@ -9,6 +9,27 @@
 namespace sdmesh::detail {
 namespace {
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
+
+Vec3 centroid(const std::vector<Vec3>& P) {
+  Vec3 centre;
+  for (const Vec3& p : P) centre = centre + p;
+  return (1.0 / static_cast<double>(P.size())) * centre;
+}
+
+// The unit normal of the plane that fits P best about mean_of(i) for point i: the
+// eigenvector of the smallest eigenvalue of their covariance.
+template <class Mean>
+Vec3 covariance_normal(const std::vector<Vec3>& P, Mean mean_of) {
+  double cov[3][3] = {};
+  for (std::uint32_t i = 0; i < P.size(); ++i) {
+    const Vec3 d = P[i] - mean_of(i);
+    const double e[3] = {d.x, d.y, d.z};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) cov[r][c] += e[r] * e[c];
+  }
+  return smallest_eigenvector(cov);
+}
+
 }  // namespace
 
 // The unfolding of a patch folded back on itself once (docs/algorithm3.md, Folds):
@@ -27,20 +48,8 @@ bool unfold(const SurfaceProblem& problem, std::vector<Vec2>& map, std::string& 
     why = "not one loop";
     return false;
   }
-  auto covariance_normal = [&](auto mean_of) {
-    double cov[3][3] = {};
-    for (std::uint32_t i = 0; i < P.size(); ++i) {
-      const Vec3 d = P[i] - mean_of(i);
-      const double e[3] = {d.x, d.y, d.z};
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) cov[r][c] += e[r] * e[c];
-    }
-    return smallest_eigenvector(cov);
-  };
-  Vec3 centre;
-  for (const Vec3& p : P) centre = centre + p;
-  centre = (1.0 / static_cast<double>(P.size())) * centre;
-  Vec3 n = covariance_normal([&](std::uint32_t) { return centre; });
+  Vec3 centre = centroid(P);
+  Vec3 n = covariance_normal(P, [&](std::uint32_t) { return centre; });
   for (int round = 0; round < 3; ++round) {
     Vec3 mean[2];
     std::size_t count[2] = {0, 0};
@@ -54,7 +63,7 @@ bool unfold(const SurfaceProblem& problem, std::vector<Vec2>& map, std::string& 
       return false;
     }
     for (int side = 0; side < 2; ++side) mean[side] = (1.0 / static_cast<double>(count[side])) * mean[side];
-    const Vec3 m = covariance_normal([&](std::uint32_t i) { return mean[dot(P[i] - centre, n) >= 0]; });
+    const Vec3 m = covariance_normal(P, [&](std::uint32_t i) { return mean[dot(P[i] - centre, n) >= 0]; });
     n = dot(m, n) < 0 ? -1.0 * m : m;
     centre = 0.5 * (mean[0] + mean[1]);
   }
@@ -253,16 +262,8 @@ bool find_layers(const SurfaceProblem& problem, Layers& layers, std::string& why
     return false;
   }
   const auto& P = problem.points;
-  Vec3 centre;
-  for (const Vec3& p : P) centre = centre + p;
-  centre = (1.0 / static_cast<double>(P.size())) * centre;
-  double cov[3][3] = {};
-  for (const Vec3& p : P) {
-    const double d[3] = {p.x - centre.x, p.y - centre.y, p.z - centre.z};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) cov[i][j] += d[i] * d[j];
-  }
-  layers.normal = smallest_eigenvector(cov);
+  const Vec3 centre = centroid(P);
+  layers.normal = covariance_normal(P, [&](std::uint32_t) { return centre; });
   layers.centre = centre;
   const auto& loop = problem.loops[0];
   const std::size_t n = loop.size();

@@ -39,16 +39,12 @@ std::size_t mend_folds(const std::vector<Vec3>& pts, const std::vector<Vec2>& ma
 struct Layers {
   Vec3 centre, normal, fold_a, fold_b;
   double reach = 0;  // how far from the fold a triangle may cross the plane
-  bool near_fold(const Vec3& c) const {
-    const Vec3 u = fold_b - fold_a;
-    const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
-    return norm(c - (fold_a + t * u)) <= reach;
-  }
   double fold_distance(const Vec3& c) const {
     const Vec3 u = fold_b - fold_a;
     const double t = std::clamp(dot(c - fold_a, u) / std::max(dot(u, u), kNoZero), 0.0, 1.0);
     return norm(c - (fold_a + t * u));
   }
+  bool near_fold(const Vec3& c) const { return fold_distance(c) <= reach; }
   // Each edge joining the two sides has an end on the fold itself (within 0.6
   // spacings of it): the way round the fold, never straight across the gap.
   bool allows(const Vec3& a, const Vec3& b, const Vec3& p) const {
