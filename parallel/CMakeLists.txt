@@ -2,6 +2,8 @@
 # batches of files.
 sdmesh_module_library(sdmesh_parallel
   mesh.cpp
+  mesh_patch.cpp
+  half_edges.cpp
   orient.cpp
   stitch.cpp
   mesh_files.cpp

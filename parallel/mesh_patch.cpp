@@ -1,0 +1,169 @@
+// One patch meshed on its own (mesh_patch), and the patches of a model on the
+// caller's arena (mesh_patches); see parallel/mesh_patch.h.
+#include "parallel/mesh_patch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <sdmesh/error.h>
+
+#include "check/quality.h"
+#include "core/plane_mesher.h"
+#include "core/surface_mesher.h"
+#include "patches/plane_domain.h"
+#include "patches/surface_domain.h"
+
+namespace sdmesh::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The error of a front that could not close, in model indices.
+MeshError front_error(std::size_t p, const FrontError& e, const std::vector<std::uint32_t>& global, double x,
+                      double y, double z) {
+  std::vector<std::array<std::uint32_t, 2>> front;
+  front.reserve(e.front.size());
+  for (const auto& s : e.front) front.push_back({global[s[0]], global[s[1]]});
+  const std::size_t n_left = front.size();
+  return MeshError(static_cast<int>(p),
+                   "front could not close at segment " + std::to_string(global[e.a]) + "-" +
+                       std::to_string(global[e.b]) + " near (" + std::to_string(x) + ", " +
+                       std::to_string(y) + ", " + std::to_string(z) + "): " + e.what() + " (" +
+                       std::to_string(n_left) + " front segments left)",
+                   std::move(front));
+}
+
+// What the two algorithms differ in, each returning the patch's triangles over its
+// local points, as its loops run, and the local -> model map.
+Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
+                    std::vector<std::uint32_t>& global) {
+  PlanePatch patch = make_plane_patch(prepared, p);
+  Triangles local;
+  try {
+    local = mesh_plane(patch.problem, nullptr, options.cancel);
+  } catch (const FrontError& e) {
+    const auto& A = patch.problem.points[e.a];
+    throw front_error(p, e, patch.global, A.x, A.y, 0.0);
+  }
+  if (options.validate) {  // the plane figures: the surface ones are validate()'s
+    report.min_angle_deg = min_angle_deg(patch.problem.points, local);
+    report.n_delaunay_violations = count_delaunay_violations(patch.problem.points, local);
+  }
+  if (patch.reversed)  // loops clockwise: the patch normal is -z
+    for (auto& t : local) std::swap(t[1], t[2]);
+  global = std::move(patch.global);
+  return local;
+}
+
+Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
+                      std::vector<std::uint32_t>& global) {
+  SurfacePatch patch = make_surface_patch(prepared, p);
+  Triangles local;
+  SurfaceStats stats;
+  try {
+    local = mesh_surface(patch.problem, &stats, options.cancel);
+  } catch (const FrontError& e) {
+    const auto& A = patch.problem.points[e.a];
+    throw front_error(p, e, patch.global, A.x, A.y, A.z);
+  }
+  report.n_repair_flips = stats.n_flips;
+  report.n_deferred = stats.n_deferred;
+  report.n_reach_growths = stats.n_reach_growths;
+  report.n_recovered_regions = stats.n_recovered_regions;
+  report.n_recovered_points = stats.n_recovered_points;
+  global = std::move(patch.global);
+  return local;
+}
+
+}  // namespace
+
+void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot) {
+  const auto t0 = Clock::now();
+  std::vector<std::uint32_t> global;
+  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global)
+                                         : run_surface(prepared, p, options, slot.report, global);
+  // Nothing lost: every point of the patch is a vertex of its triangles.
+  std::vector<char> used(global.size(), 0);
+  for (const auto& t : local)
+    for (auto v : t) used[v] = 1;
+  for (std::size_t i = 0; i < used.size(); ++i)
+    if (!used[i])
+      throw MeshError(static_cast<int>(p), "point " + std::to_string(global[i]) + " was not reached by the front");
+  slot.report.n_points = global.size();
+  slot.triangles.reserve(local.size());
+  for (const auto& t : local) slot.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
+  slot.report.n_triangles = slot.triangles.size();
+  slot.report.seconds = seconds_since(t0);
+  if (!options.stitch) return;
+  // The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
+  const auto t1 = Clock::now();
+  slot.topology = patch_topology(local, std::move(global), prepared.model->points);
+  slot.report.seconds_stitch = seconds_since(t1);
+}
+
+std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::vector<std::uint32_t>& which,
+                                    const Options& options) {
+  std::vector<PatchMesh> slots(prepared.n_patches());
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
+  // Progress: the share of the model's points in finished patches, one call at a time.
+  std::mutex progress_mutex;
+  std::size_t done = 0, points_done = 0;
+  const auto report_progress = [&](std::size_t p) {
+    if (!options.progress) return;
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    points_done += prepared.interior[p].size();
+    Progress pr;
+    pr.patches_done = done;
+    pr.n_patches = which.size();
+    pr.fraction = prepared.n_owned ? static_cast<double>(points_done) / prepared.n_owned
+                                   : static_cast<double>(done) / which.size();
+    options.progress(pr);
+  };
+  // Largest patch first (points, then index: deterministic), handed out one at a
+  // time from a shared counter, so that the last patch to start is a small one
+  // (longest-processing-time-first list scheduling). Each patch writes its own
+  // slot, so the order of completion never shows in the result.
+  std::vector<std::uint32_t> order = which;
+  std::sort(order.begin(), order.end());
+  std::vector<std::size_t> patch_size(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) patch_size[k] = prepared.size(order[k]);
+  std::vector<std::size_t> rank(order.size());
+  for (std::size_t k = 0; k < rank.size(); ++k) rank[k] = k;
+  std::stable_sort(rank.begin(), rank.end(), [&](std::size_t a, std::size_t b) { return patch_size[a] > patch_size[b]; });
+  std::atomic<std::size_t> next{0};
+  const std::size_t n_workers =
+      std::min<std::size_t>(order.size(), static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, n_workers, 1),
+      [&](const tbb::blocked_range<std::size_t>&) {
+        for (std::size_t k; (k = next.fetch_add(1)) < rank.size();) {
+          const std::uint32_t p = order[rank[k]];
+          try {
+            if (cancelled()) return;
+            mesh_patch(prepared, p, options, slots[p]);
+            report_progress(p);
+          } catch (...) {
+            // Never let an exception escape a task: it becomes the patch's result.
+            slots[p].error = std::current_exception();
+          }
+        }
+      },
+      tbb::simple_partitioner());
+  return slots;
+}
+
+}  // namespace sdmesh::detail
