@@ -8,7 +8,15 @@ sdmesh_module_library(sdmesh_io
   read_poly.cpp
   read_msh.cpp
   read_mesh.cpp
+  read_obj.cpp
+  read_off.cpp
   write_mesh.cpp
+  write_obj.cpp
+  write_off.cpp
+  write_ply.cpp
+  write_stl.cpp
+  write_vtk.cpp
+  write_msh.cpp
   write_mpc.cpp
   write_svg.cpp
   write_front_obj.cpp

@@ -1,0 +1,61 @@
+#pragma once
+/// The triangle-mesh writers, one file a format (io/write_<format>.cpp), and what
+/// they share; write_mesh() (io/write_mesh.cpp) checks the result and picks one by
+/// the file's extension. Vertex i is model point i in every format but STL.
+#include <array>
+#include <cstdint>
+#include <cstddef>
+
+#include <sdmesh/io.h>
+#include <sdmesh/mesh.h>
+#include <sdmesh/model.h>
+
+#include "io/write_file_atomic.h"
+
+namespace sdmesh::detail {
+
+using MeshWriter = void (*)(TextWriter& out, const Model& model, const MeshResult& result);
+
+void write_obj(TextWriter& out, const Model& model, const MeshResult& result);  ///< Wavefront .obj
+void write_off(TextWriter& out, const Model& model, const MeshResult& result);  ///< .off
+void write_ply(TextWriter& out, const Model& model, const MeshResult& result);  ///< ASCII .ply, patch tag per face
+void write_stl(TextWriter& out, const Model& model, const MeshResult& result);  ///< ASCII .stl
+void write_vtk(TextWriter& out, const Model& model, const MeshResult& result);  ///< legacy ASCII .vtk, patch_tag cell data
+void write_msh(TextWriter& out, const Model& model, const MeshResult& result);  ///< Gmsh .msh 4.1 ASCII
+
+// "x y z", shortest round-trip doubles.
+inline void put_xyz(TextWriter& out, const Point3& p) {
+  out.put_double(p.x);
+  out.put(' ');
+  out.put_double(p.y);
+  out.put(' ');
+  out.put_double(p.z);
+}
+
+inline void put_point(TextWriter& out, const Point3& p) {
+  put_xyz(out, p);
+  out.put('\n');
+}
+
+// "a b c" of a triangle, numbered from first.
+inline void put_indices(TextWriter& out, const std::array<std::uint32_t, 3>& t, long long first) {
+  out.put_integer(t[0] + first);
+  out.put(' ');
+  out.put_integer(t[1] + first);
+  out.put(' ');
+  out.put_integer(t[2] + first);
+}
+
+inline void put_triangle(TextWriter& out, const std::array<std::uint32_t, 3>& t, long long first) {
+  put_indices(out, t, first);
+  out.put('\n');
+}
+
+inline long long count(std::size_t n) { return static_cast<long long>(n); }
+
+/// The tag of triangle t's patch.
+inline int tag_of(const Model& model, const MeshResult& result, std::size_t t) {
+  return model.patches[result.triangle_patch[t]].tag;
+}
+
+}  // namespace sdmesh::detail

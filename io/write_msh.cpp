@@ -1,0 +1,210 @@
+// Gmsh .msh 4.1 (ASCII): one surface entity per patch, one curve entity per model
+// curve, a physical group per patch tag; nodes numbered as the model's points.
+#include "io/mesh_writers.h"
+
+#include <algorithm>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sdmesh::detail {
+
+void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
+  const std::size_t n = model.points.size();
+  const std::size_t m = result.triangles.size();
+  const std::size_t n_curves = model.curves.size();
+  // One surface entity per patch (at least one, to hold the nodes), one curve
+  // entity per model curve.
+  const std::size_t n_entities = std::max<std::size_t>(1, model.patches.size());
+
+  // Physical groups: one per distinct patch tag; its number is the tag itself when
+  // every tag is positive, else 1, 2, ... in increasing tag order.
+  std::map<int, int> physical;
+  for (const Patch& p : model.patches) physical.emplace(p.tag, 0);
+  const bool tags_positive = physical.empty() || physical.begin()->first > 0;
+  int next = 1;
+  for (auto& [tag, number] : physical) number = tags_positive ? tag : next++;
+
+  // Triangles grouped by patch (stable), element tags 1..M in that order.
+  std::vector<std::vector<std::size_t>> by_patch(n_entities);
+  for (std::size_t t = 0; t < m; ++t) by_patch[result.triangle_patch[t]].push_back(t);
+
+  // Nodes are classified as the model says: a curve point on the first curve
+  // through it (entity dim 1), an interior point on its patch's surface (dim 2);
+  // a point on neither (not a valid model) on surface 1.
+  std::vector<std::vector<std::uint32_t>> surface_nodes(n_entities), curve_nodes(n_curves);
+  std::vector<char> placed(n, 0);
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    for (std::uint32_t v : model.curves[c].points) {
+      if (v < n && !placed[v]) {
+        placed[v] = 1;
+        curve_nodes[c].push_back(v);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (placed[i]) continue;
+    const int o = i < model.owner.size() ? model.owner[i] : -1;
+    surface_nodes[o >= 0 && static_cast<std::size_t>(o) < n_entities ? o : 0].push_back(
+        static_cast<std::uint32_t>(i));
+  }
+  std::vector<char> flipped(n_entities, 0);
+  for (auto p : result.flipped_patches)
+    if (p < n_entities) flipped[p] = 1;
+
+  // Every curve entity is in the 1D physical group 1, "curves" (readers such as
+  // meshio want a physical tag on every element block).
+  out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n");
+  out.put_integer(count(physical.size() + (n_curves > 0 ? 1 : 0)));
+  out.put('\n');
+  if (n_curves > 0) out.put("1 1 \"curves\"\n");
+  for (const auto& [tag, number] : physical) {
+    out.put("2 ");
+    out.put_integer(number);
+    out.put(" \"patch_");
+    out.put_integer(tag);
+    out.put("\"\n");
+  }
+  out.put("$EndPhysicalNames\n$Entities\n0 ");
+  out.put_integer(count(n_curves));
+  out.put(' ');
+  out.put_integer(count(n_entities));
+  out.put(" 0\n");
+  auto put_box = [&](const auto& for_each_point) {
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    bool any = false;
+    for_each_point([&](std::uint32_t v) {
+      const Point3& q = model.points[v];
+      const double c[3] = {q.x, q.y, q.z};
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = any ? std::min(lo[k], c[k]) : c[k];
+        hi[k] = any ? std::max(hi[k], c[k]) : c[k];
+      }
+      any = true;
+    });
+    for (double c : {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]}) {
+      out.put(' ');
+      out.put_double(c);
+    }
+  };
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    out.put_integer(count(c + 1));
+    put_box([&](auto&& add) {
+      for (std::uint32_t v : model.curves[c].points) add(v);
+    });
+    out.put(" 1 1 0\n");  // physical group 1 ("curves"), no bounding points
+  }
+  for (std::size_t p = 0; p < n_entities; ++p) {
+    out.put_integer(count(p + 1));
+    put_box([&](auto&& add) {
+      for (std::size_t t : by_patch[p])
+        for (std::uint32_t v : result.triangles[t]) add(v);
+      for (std::uint32_t v : surface_nodes[p]) add(v);
+    });
+    if (p < model.patches.size()) {
+      out.put(" 1 ");
+      out.put_integer(physical.at(model.patches[p].tag));
+      // Bounding curves, signed, loop after loop, running the way the patch's
+      // triangles do (a flipped patch's loops backwards): reading the file back
+      // gives the same, consistently oriented model.
+      std::vector<long long> bounding;
+      for (const Loop& loop : model.patches[p].loops) {
+        const std::size_t first = bounding.size();
+        for (const CurveRef& r : loop.curves) {
+          const long long tag = static_cast<long long>(r.curve) + 1;
+          bounding.push_back(r.reversed != (flipped[p] != 0) ? -tag : tag);
+        }
+        if (flipped[p]) std::reverse(bounding.begin() + static_cast<long>(first), bounding.end());
+      }
+      out.put(' ');
+      out.put_integer(count(bounding.size()));
+      for (long long b : bounding) {
+        out.put(' ');
+        out.put_integer(b);
+      }
+      out.put('\n');
+    } else {
+      out.put(" 0 0\n");
+    }
+  }
+  out.put("$EndEntities\n$Nodes\n");
+  std::size_t node_blocks = 0;
+  for (const auto& b : curve_nodes) node_blocks += b.empty() ? 0 : 1;
+  for (const auto& b : surface_nodes) node_blocks += b.empty() ? 0 : 1;
+  out.put_integer(count(node_blocks));
+  out.put(' ');
+  out.put_integer(count(n));
+  out.put(n == 0 ? " 0 0\n" : " 1 ");
+  if (n != 0) {
+    out.put_integer(count(n));
+    out.put('\n');
+  }
+  auto put_node_block = [&](int dim, std::size_t entity, const std::vector<std::uint32_t>& block) {
+    if (block.empty()) return;
+    out.put_integer(dim);
+    out.put(' ');
+    out.put_integer(count(entity));
+    out.put(" 0 ");
+    out.put_integer(count(block.size()));
+    out.put('\n');
+    for (std::uint32_t v : block) {
+      out.put_integer(static_cast<long long>(v) + 1);
+      out.put('\n');
+    }
+    for (std::uint32_t v : block) put_point(out, model.points[v]);
+  };
+  for (std::size_t c = 0; c < n_curves; ++c) put_node_block(1, c + 1, curve_nodes[c]);
+  for (std::size_t p = 0; p < n_entities; ++p) put_node_block(2, p + 1, surface_nodes[p]);
+  out.put("$EndNodes\n$Elements\n");
+  std::size_t n_lines = 0;
+  std::size_t element_blocks = 0;
+  for (const auto& b : by_patch) element_blocks += b.empty() ? 0 : 1;
+  for (const Curve& c : model.curves) {
+    if (c.points.size() >= 2) ++element_blocks;
+    n_lines += c.points.size() >= 2 ? c.points.size() - 1 : 0;
+  }
+  const std::size_t n_elements = m + n_lines;
+  out.put_integer(count(element_blocks));
+  out.put(' ');
+  out.put_integer(count(n_elements));
+  out.put(n_elements == 0 ? " 0 0\n" : " 1 ");
+  if (n_elements != 0) {
+    out.put_integer(count(n_elements));
+    out.put('\n');
+  }
+  long long element = 1;
+  for (std::size_t p = 0; p < n_entities; ++p) {
+    if (by_patch[p].empty()) continue;
+    out.put("2 ");
+    out.put_integer(count(p + 1));
+    out.put(" 2 ");
+    out.put_integer(count(by_patch[p].size()));
+    out.put('\n');
+    for (std::size_t t : by_patch[p]) {
+      out.put_integer(element++);
+      out.put(' ');
+      put_triangle(out, result.triangles[t], 1);
+    }
+  }
+  // Each curve's segments in order (line elements, type 1), tags after the triangles.
+  for (std::size_t c = 0; c < n_curves; ++c) {
+    const auto& pts = model.curves[c].points;
+    if (pts.size() < 2) continue;
+    out.put("1 ");
+    out.put_integer(count(c + 1));
+    out.put(" 1 ");
+    out.put_integer(count(pts.size() - 1));
+    out.put('\n');
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+      out.put_integer(element++);
+      out.put(' ');
+      out.put_integer(static_cast<long long>(pts[i]) + 1);
+      out.put(' ');
+      out.put_integer(static_cast<long long>(pts[i + 1]) + 1);
+      out.put('\n');
+    }
+  }
+  out.put("$EndElements\n");
+}
+
+}  // namespace sdmesh::detail
