@@ -3,7 +3,6 @@ target_sources(sdmesh_tests PRIVATE
   plane_mesher_test.cpp
   plane_grid_test.cpp
   surface_mesher_test.cpp
-  mesh_api_test.cpp
   bounded_work_test.cpp
   degenerate_geometry_test.cpp
   robustness_test.cpp

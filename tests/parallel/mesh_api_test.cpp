@@ -1,4 +1,6 @@
-// The embedding API: progress, cancellation, several host threads at once.
+// The embedding API: progress, cancellation, several host threads at once; the two
+// stages of mesh() on subsets of patches (what a front-end that spreads patches over
+// processes does).
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -9,6 +11,11 @@
 #include <sdmesh/generate.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
+
+#include "parallel/mesh_patch.h"
+#include "parallel/stitch.h"
+#include "patches/prepared_model.h"
+#include "trimesh_checks.h"
 
 using namespace sdmesh;
 
@@ -74,4 +81,34 @@ TEST_CASE("several host threads may call mesh() at once and get the same results
     threads.emplace_back([&, i] { out[i] = mesh(i % 2 ? b : a); });
   for (auto& t : threads) t.join();
   for (int i = 0; i < 4; ++i) CHECK(out[i].triangles == (i % 2 ? rb : ra).triangles);
+}
+
+TEST_CASE("patches meshed in disjoint subsets and assembled give mesh()'s result", "[api]") {
+  for (const Model& model : {generate_cylinder_cuboid(0.2), generate_torus(0.3)}) {
+    Options options;
+    options.threads = 2;
+    const MeshResult whole = mesh(model, options);
+    const detail::PreparedModel prepared = detail::prepare_model(model);
+    const std::size_t P = model.patches.size();
+    REQUIRE(P >= 2);
+    // Odd patches first, then even ones, as two ranks would; each run fills only its own slots.
+    std::vector<std::uint32_t> odd, even;
+    for (std::uint32_t p = 0; p < P; ++p) (p % 2 ? odd : even).push_back(p);
+    std::vector<detail::PatchMesh> a = detail::mesh_patches(prepared, odd, options);
+    std::vector<detail::PatchMesh> b = detail::mesh_patches(prepared, even, options);
+    REQUIRE(a.size() == P);
+    std::vector<detail::PatchMesh> slots(P);
+    for (std::uint32_t p = 0; p < P; ++p) {
+      CHECK((p % 2 ? b[p] : a[p]).triangles.empty());
+      slots[p] = std::move(p % 2 ? a[p] : b[p]);
+      REQUIRE(!slots[p].error);
+    }
+    const MeshResult joined = detail::assemble_patches(prepared, std::move(slots), options);
+    CHECK(joined.triangles == whole.triangles);
+    CHECK(joined.triangle_patch == whole.triangle_patch);
+    CHECK(joined.flipped_patches == whole.flipped_patches);
+    REQUIRE(joined.mesh);
+    CHECK(joined.mesh->n_faces() == whole.triangles.size());
+    CHECK(joined.mesh->n_vertices() == model.n_points());
+  }
 }
