@@ -6,6 +6,8 @@ sdmesh_module_library(sdmesh_core
   segment_grid.cpp
   plane_mesher.cpp
   surface_mesher.cpp
+  surface_attempts.cpp
+  loop_normals.cpp
   unfold.cpp
   front_recovery.cpp
   surface_checks.cpp

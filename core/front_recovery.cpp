@@ -429,4 +429,58 @@ FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front) {
   return fill;
 }
 
+FrontFill refill_lost_points(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& lost,
+                             const std::vector<std::uint8_t>& meshed, const NearestPoints& nearest,
+                             std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  std::vector<std::vector<std::uint32_t>> at(points.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    for (std::uint32_t v : triangles[t]) at[v].push_back(t);
+  for (std::size_t k : {12, 32}) {
+    std::vector<char> removed(triangles.size(), 0);
+    std::vector<std::uint32_t> near;
+    for (std::uint32_t q : lost) {
+      nearest(points[q], k, near, [&](std::uint32_t v) { return at[v].empty(); });
+      for (std::uint32_t v : near)
+        for (std::uint32_t t : at[v]) removed[t] = 1;
+    }
+    // The hole's boundary: edges of removed triangles whose twin stays.
+    EdgeMap gone(3 * triangles.size() + 16);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+      if (removed[t])
+        for (int c = 0; c < 3; ++c) gone.insert(edge_key(triangles[t][c], triangles[t][(c + 1) % 3]), t);
+    StalledFront hole;
+    for (std::uint32_t t = 0; t < triangles.size(); ++t) {
+      if (!removed[t]) continue;
+      const auto& tri = triangles[t];
+      const Vec3 normal = cross(points[tri[1]] - points[tri[0]], points[tri[2]] - points[tri[0]]);
+      for (int c = 0; c < 3; ++c) {
+        if (gone.find(edge_key(tri[(c + 1) % 3], tri[c])) != EdgeMap::kNone) continue;
+        hole.segments.push_back({tri[c], tri[(c + 1) % 3]});
+        hole.normals.push_back(normal);
+      }
+    }
+    // Inside the hole: the lost points, and meshed points all of whose triangles went.
+    std::vector<char> on_boundary(points.size(), 0);
+    for (const auto& s : hole.segments) on_boundary[s[0]] = on_boundary[s[1]] = 1;
+    hole.unreached = lost;
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+      if (removed[t])
+        for (std::uint32_t v : triangles[t])
+          if (!on_boundary[v] && meshed[v]) {
+            on_boundary[v] = 1;  // listed once
+            hole.unreached.push_back(v);
+          }
+    FrontFill fill = fill_stalled_front(points, hole);
+    if (!fill.failure.empty()) continue;
+    std::size_t kept = 0;
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+      if (!removed[t]) triangles[kept++] = triangles[t];
+    triangles.resize(kept);
+    return fill;
+  }
+  FrontFill none;
+  none.failure = "the holes around the lost points could not be filled";
+  return none;
+}
+
 }  // namespace sdmesh::detail

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/nearest_points.h"
 #include "core/predicates.h"
 #include "core/vec3.h"
 
@@ -50,5 +51,16 @@ FrontFill fill_stalled_front(const std::vector<Vec3>& points, const StalledFront
 /// folded patch): the same one-to-one checks and Algorithm 2 as above, the map
 /// mirrored first where the loops turn clockwise in it. map is indexed by point.
 FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front);
+
+/// Where a front closed over points it never reached (`lost`; noise can put a point
+/// just outside every band test): the triangles at each lost point's nearest meshed
+/// points (12, then 32 of them) are taken out and the hole, with the lost points
+/// and any meshed point all of whose triangles went inside, filled like a stalled
+/// front. meshed: per point, whether the front reached it. On success the removed
+/// triangles are gone from `triangles` and the fill is returned (its triangles for
+/// the caller to add); else a fill whose failure says so, triangles unchanged.
+FrontFill refill_lost_points(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& lost,
+                             const std::vector<std::uint8_t>& meshed, const NearestPoints& nearest,
+                             std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 }  // namespace sdmesh::detail

@@ -2,6 +2,9 @@
 /// Exact geometric predicates on doubles (robustness: a fast floating-point
 /// filter, then exact expansion arithmetic, then big-integer arithmetic when
 /// exponents are too far apart for expansions). Exact for every finite input.
+#include <cmath>
+
+#include "core/tolerances.h"
 #include "core/vec3.h"
 
 namespace sdmesh::detail {
@@ -13,6 +16,19 @@ struct Vec2 {
 
 /// Sign of det[b-a, c-a]: +1 when a, b, c turn counter-clockwise, -1 clockwise, 0 collinear.
 int orient2d(const Vec2& a, const Vec2& b, const Vec2& c);
+
+/// orient2d with its floating-point stage inline, for the hot loops: the sign of the
+/// rounded determinant where it is certain (twice the error bound that orient2d
+/// itself uses), else orient2d; so always the exact sign.
+inline int orient2d_inline(const Vec2& a, const Vec2& b, const Vec2& c) {
+  const double left = (b.x - a.x) * (c.y - a.y);
+  const double right = (b.y - a.y) * (c.x - a.x);
+  const double det = left - right;
+  const double bound = kFilterUlps * (std::abs(left) + std::abs(right)) + 0x1p-1000;
+  if (det > bound) return 1;
+  if (-det > bound) return -1;
+  return orient2d(a, b, c);
+}
 
 /// Sign of the incircle determinant: +1 when d lies strictly inside the circle
 /// through a, b, c (given counter-clockwise), -1 strictly outside, 0 on it.

@@ -1,15 +1,19 @@
 #include "core/surface_mesher.h"
+#include "core/surface_front.h"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 
+#include "core/closed_edges.h"
 #include "core/edge_map.h"
 #include "core/front.h"
 #include "core/front_recovery.h"
 #include "core/huge_pages.h"
+#include "core/loop_normals.h"
 #include "core/point_grid.h"
 #include "core/surface_checks.h"
 #include "core/unfold.h"
@@ -28,21 +32,7 @@ constexpr double kRecoveryReach = 16.0;
 // core/tolerances.h.
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
-constexpr std::uint32_t kInline = 10;  // closed edges kept per point before overflowing
 constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mean loop segments
-
-// orient2d (core/predicates.h) with its floating-point stage inline: the sign of the
-// rounded determinant where it is certain (twice the error bound that orient2d
-// itself uses), else orient2d; so always the exact sign.
-inline int orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  const double left = (b.x - a.x) * (c.y - a.y);
-  const double right = (b.y - a.y) * (c.x - a.x);
-  const double det = left - right;
-  const double bound = kFilterUlps * (std::abs(left) + std::abs(right)) + 0x1p-1000;
-  if (det > bound) return 1;
-  if (-det > bound) return -1;
-  return orient2d(a, b, c);
-}
 
 // What a surface front segment a -> b carries (core/front.h): the normal it sees
 // the patch's unmeshed part on its left from (of the triangle behind it, or
@@ -55,22 +45,17 @@ struct SurfaceExtra {
 using SurfaceFront = AdvancingFront<SurfaceExtra, SegmentGrid3>;
 using FrontSegment = SurfaceFront::Slot;
 
-
 class SurfaceMesher {
  public:
-
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel,
                 const Layers* layers = nullptr)
       : layers_(layers ? std::make_unique<Layers>(*layers) : nullptr),
         input_(&problem.points),
         on_loop_(problem.points.size(), 0),
-        // Written before read (closed_count_ says how many): no need to clear it.
-        closed_nbr_(new std::uint32_t[kInline * problem.points.size()]),
+        closed_(problem.points.size()),
         stats_(stats),
         cancel_(cancel) {
     const std::vector<Vec3>& input = problem.points;
-    advise_huge_pages(closed_nbr_.get(), kInline * input.size() * sizeof(std::uint32_t));
-    assign_huge(closed_count_, input.size(), std::uint32_t{0});
     Vec3 lo = input.empty() ? Vec3{} : input[0], hi = lo;
     for (const Vec3& p : input) {
       lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
@@ -116,8 +101,9 @@ class SurfaceMesher {
     // The front grid: cubes of about three loop segments, so that the box around a
     // new triangle meets a handful of them.
     front_.reset(input.size(), SegmentGrid3(pts_, lo, std::max({3 * mean, diameter_ * kMinCell, kNoZero})), 64);
+    const LoopNormalInput normal_input{pts_, on_loop_, has_interior_, layers_.get(), nearest_points()};
     for (const auto& loop : loops) {
-      const std::vector<Vec3> normals = loop_normals(loop);
+      const std::vector<Vec3> normals = loop_normals(normal_input, loop);
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
   }
@@ -160,7 +146,6 @@ class SurfaceMesher {
       for (auto& v : t) v = original_[v];
     return std::move(triangles_);
   }
-
 
   std::vector<std::array<std::uint32_t, 3>> run() {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
@@ -276,64 +261,19 @@ class SurfaceMesher {
   }
 
   // What we add where the front closed over a point it never reached (noise can put
-  // a point just outside every band test): the triangles around each such point
-  // (those at its nearest meshed points) are taken out and the hole, with the lost
-  // point inside, is filled like a stalled front (fill_stalled_front), its edges
-  // then checked by the repair pass. Nothing changes when the fill fails (the
-  // caller then sees the lost point).
+  // a point just outside every band test): refill_lost_points(), core/front_recovery.h.
+  // Nothing changes when the fill fails (the caller then sees the lost point).
   void refill_lost_points() {
     std::vector<std::uint32_t> lost;
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
       if (!front_.ever(v)) lost.push_back(v);
     if (lost.empty()) return;
-    std::vector<std::vector<std::uint32_t>> at(pts_.size());
-    for (std::uint32_t t = 0; t < triangles_.size(); ++t)
-      for (std::uint32_t v : triangles_[t]) at[v].push_back(t);
-    for (std::size_t k : {12, 32}) {
-      std::vector<char> removed(triangles_.size(), 0);
-      std::vector<std::uint32_t> near;
-      for (std::uint32_t q : lost) {
-        nearest(pts_[q], k, near, [&](std::uint32_t v) { return at[v].empty(); });
-        for (std::uint32_t v : near)
-          for (std::uint32_t t : at[v]) removed[t] = 1;
-      }
-      // The hole's boundary: edges of removed triangles whose twin stays.
-      EdgeMap gone(3 * triangles_.size() + 16);
-      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
-        if (removed[t])
-          for (int c = 0; c < 3; ++c) gone.insert(edge_key(triangles_[t][c], triangles_[t][(c + 1) % 3]), t);
-      StalledFront hole;
-      for (std::uint32_t t = 0; t < triangles_.size(); ++t) {
-        if (!removed[t]) continue;
-        const auto& tri = triangles_[t];
-        const Vec3 normal = cross(pts_[tri[1]] - pts_[tri[0]], pts_[tri[2]] - pts_[tri[0]]);
-        for (int c = 0; c < 3; ++c) {
-          if (gone.find(edge_key(tri[(c + 1) % 3], tri[c])) != EdgeMap::kNone) continue;
-          hole.segments.push_back({tri[c], tri[(c + 1) % 3]});
-          hole.normals.push_back(normal);
-        }
-      }
-      // Inside the hole: the lost points, and meshed points all of whose triangles went.
-      std::vector<char> on_boundary(pts_.size(), 0);
-      for (const auto& s : hole.segments) on_boundary[s[0]] = on_boundary[s[1]] = 1;
-      hole.unreached = lost;
-      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
-        if (removed[t])
-          for (std::uint32_t v : triangles_[t])
-            if (!on_boundary[v] && front_.ever(v)) {
-              on_boundary[v] = 1;  // listed once
-              hole.unreached.push_back(v);
-            }
-      FrontFill fill = fill_stalled_front(pts_, hole);
-      if (!fill.failure.empty()) continue;
-      std::size_t kept = 0;
-      for (std::uint32_t t = 0; t < triangles_.size(); ++t)
-        if (!removed[t]) triangles_[kept++] = triangles_[t];
-      triangles_.resize(kept);
-      adopt(fill);
-      for (std::uint32_t q : lost) front_.mark(q);
-      return;
-    }
+    std::vector<std::uint8_t> meshed(pts_.size());
+    for (std::uint32_t v = 0; v < pts_.size(); ++v) meshed[v] = front_.ever(v);
+    const FrontFill fill = detail::refill_lost_points(pts_, lost, meshed, nearest_points(), triangles_);
+    if (!fill.failure.empty()) return;
+    adopt(fill);
+    for (std::uint32_t q : lost) front_.mark(q);
   }
 
   // The repair pass after the front closes (repair_by_flips(), core/surface_checks.h)
@@ -360,112 +300,6 @@ class SurfaceMesher {
 
   bool available(std::uint32_t v) const { return front_.available(v); }
 
-  // Section 5, Fig. 6b: the normal at a boundary segment AB is n1 = AB x AQ, Q the
-  // nearest interior point, so that Q lies left of AB. Near a reflex part of a loop
-  // the nearest interior point can lie right of the line AB, so the normals of one
-  // loop are then made to agree along the loop (consecutive ones point the same
-  // way), and the loop as a whole keeps the sign most of its segments chose. Only
-  // "sure" normals take part (Q's foot on AB, Q within a few |AB|); a segment
-  // without such a Q (a reflex corner, noise: Q far off, n1 pointing anywhere,
-  // which would turn the rest of the chain) takes the mean of the nearest sure
-  // normals before and after it along the loop.
-  std::vector<Vec3> loop_normals(const std::vector<std::uint32_t>& loop) {
-    const std::size_t n = loop.size();
-    std::vector<Vec3> normal(n);
-    Vec3 newell;
-    for (std::size_t i = 0; i < n; ++i) newell = newell + cross(pts_[loop[i]], pts_[loop[(i + 1) % n]]);
-    std::vector<double> weight(n);
-    std::vector<char> sure(n, 0);
-    for (std::size_t i = 0; i < n; ++i)
-      normal[i] = boundary_normal(loop[i], loop[(i + 1) % n], newell, weight[i], sure[i]);
-    std::vector<std::size_t> chain;
-    for (std::size_t i = 0; i < n; ++i)
-      if (sure[i]) chain.push_back(i);
-    const bool all = chain.empty();
-    if (all) {
-      chain.resize(n);
-      for (std::size_t i = 0; i < n; ++i) chain[i] = i;
-    }
-    const std::size_t k = chain.size();
-    std::vector<int> sign(k, 1);
-    for (std::size_t j = 1; j < k; ++j)
-      sign[j] = dot(normal[chain[j]], normal[chain[j - 1]]) * sign[j - 1] >= 0 ? 1 : -1;
-    // Each segment votes for its own sign, the closer its point Q the stronger.
-    double votes = 0;
-    for (std::size_t j = 0; j < k; ++j) votes += sign[j] * weight[chain[j]];
-    const int flip = votes >= 0 ? 1 : -1;
-    for (std::size_t j = 0; j < k; ++j) normal[chain[j]] = static_cast<double>(sign[j] * flip) * normal[chain[j]];
-    if (all) return normal;
-    // The others: the mean of the sure normals before and after (cyclic).
-    std::vector<std::size_t> before(n), after(n);
-    for (std::size_t j = 0; j < k; ++j) {
-      const std::size_t from = chain[j], to = chain[(j + 1) % k];
-      for (std::size_t i = (from + 1) % n;; i = (i + 1) % n) {
-        before[i] = from;
-        after[i] = to;
-        if (i == to) break;
-      }
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (sure[i]) continue;
-      const Vec3 mean = normalized(normal[before[i]] + normal[after[i]]);
-      normal[i] = norm(mean) > 0 ? mean : normal[before[i]];
-    }
-    return normal;
-  }
-
-  // n1 = AB x AQ for the nearest interior point Q; a patch without interior points
-  // uses the loop's own turn (Newell's normal), which is right for an outer loop.
-  Vec3 boundary_normal(std::uint32_t a, std::uint32_t b, const Vec3& newell, double& weight, char& sure) {
-    weight = 1;
-    sure = 0;
-    const Vec3 &A = pts_[a], &B = pts_[b];
-    const Vec3 u = B - A;
-    std::vector<std::uint32_t> near;
-    if (has_interior_) {
-      // Prefer the interior point nearest the segment among those whose foot lies
-      // on the segment: the domain side is right there, across no boundary. Failing
-      // that (after widening the search), the interior point nearest the segment.
-      for (std::size_t k = 16;; k *= 4) {
-        // On a folded patch, the other layer's points are no interior points of
-        // this segment's side.
-        const int side = layers_ ? layers_->side(A, B, B) : 0;
-        auto other = [&](std::uint32_t q) { return side != 0 && layers_->hidden(pts_[q], side); };
-        nearest(0.5 * (A + B), k, near, [&](std::uint32_t q) { return q == a || q == b || on_loop_[q] || other(q); });
-        const bool last = k >= 1024 || near.size() >= pts_.size();
-        double best = std::numeric_limits<double>::infinity();
-        Vec3 best_n;
-        bool best_on = false;
-        for (std::uint32_t q : near) {
-          if (q == a || q == b || on_loop_[q] || other(q)) continue;
-          const Vec3 d = pts_[q] - A;
-          const double t = dot(d, u) / dot(u, u);
-          const bool on = t > 0 && t < 1;
-          if (!last && !on) continue;
-          const Vec3 n = cross(u, d);
-          const double dist = norm(d - std::clamp(t, 0.0, 1.0) * u);
-          if (norm(n) > kCollinearSine * dot(u, u) && dist < best) best = dist, best_n = n, best_on = on;
-        }
-        if (best < std::numeric_limits<double>::infinity()) {
-          weight = 1 / best;
-          // Sure: the foot on AB, and Q no further from AB than a few |AB| (farther,
-          // it may lie across a narrow part of the patch).
-          sure = best_on && best < 4 * norm(u);
-          return normalized(best_n);
-        }
-        if (last) break;
-      }
-    }
-    nearest(0.5 * (A + B), 16, near, [&](std::uint32_t q) { return q == a || q == b; });
-    for (std::uint32_t q : near) {
-      if (q == a || q == b) continue;
-      Vec3 n = cross(u, pts_[q] - A);
-      if (norm(n) <= kCollinearSine * dot(u, u)) continue;
-      return normalized(dot(n, newell) < 0 ? -1.0 * n : n);
-    }
-    return normalized(newell);
-  }
-
   // The k-d tree over the input's points, built on first use: for the balls too big
   // for the point grid, the nearest points where the grid finds ties, and the
   // order the repair pass and --debug-front follow.
@@ -482,6 +316,12 @@ class SurfaceMesher {
     if (!tree_ && grid_.nearest(centre, k, out, ignored)) return;
     tree().nearest(centre, k, out);
     for (auto& q : out) q = renamed_[q];
+  }
+
+  // nearest() as a NearestPoints, for the cold parts outside this class.
+  NearestPoints nearest_points() const {
+    return [this](const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out,
+                  const std::function<bool(std::uint32_t)>& ignored) { nearest(centre, k, out, ignored); };
   }
 
   // Appends the points closer than radius to centre: from the point grid, or for a
@@ -507,7 +347,7 @@ class SurfaceMesher {
   }
 
   void erase(std::uint32_t a, std::uint32_t b) {
-    close_edge(a, b);
+    closed_.insert(a, b);
     front_.erase(a, b);
   }
 
@@ -523,24 +363,7 @@ class SurfaceMesher {
   // Whether edge ab has left the front (it has all the triangles it will get). Only
   // an edge between two points that were both on the front can have.
   bool is_closed(std::uint32_t a, std::uint32_t b) const {
-    if (!front_.ever(a) || !front_.ever(b)) return false;
-    const std::uint32_t* list = &closed_nbr_[std::size_t{a} * kInline];
-    for (std::uint32_t i = 0, n = std::min<std::uint32_t>(closed_count_[a], kInline); i < n; ++i)
-      if (list[i] == b) return true;
-    if (closed_count_[a] <= kInline && closed_count_[b] <= kInline) return false;
-    return closed_overflow_.find(edge_key(std::min(a, b), std::max(a, b))) != EdgeMap::kNone;
-  }
-
-  // Records that edge ab left the front: in each end's short list, or beside them
-  // when a list is full (a point with many edges).
-  void close_edge(std::uint32_t a, std::uint32_t b) {
-    bool overflow = false;
-    for (auto [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
-      if (closed_count_[u] < kInline) closed_nbr_[std::size_t{u} * kInline + closed_count_[u]] = v;
-      else overflow = true;
-      ++closed_count_[u];
-    }
-    if (overflow) closed_overflow_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+    return front_.ever(a) && front_.ever(b) && closed_.contains(a, b);
   }
 
   // Algorithm 3, steps 3-8 for one segment; false when it must wait (deferred).
@@ -600,8 +423,7 @@ class SurfaceMesher {
         if (best_t > t_r) break;  // the class may not be minimal overall
         // The front update will write p's lists: start fetching them now.
         front_.prefetch(p);
-        __builtin_prefetch(&closed_count_[p], 1);
-        __builtin_prefetch(&closed_nbr_[std::size_t{p} * kInline], 1);
+        closed_.prefetch(p);
         if (acceptable(a, b, p, u3)) {
           if (singular) ++stats_.n_singular;
           add_triangle(a, b, p);
@@ -663,7 +485,7 @@ class SurfaceMesher {
     auto left_or_on = [&](const Vec2& u, const Vec2& v, const Vec2& q) {
       const double dx = v.x - u.x, dy = v.y - u.y;
       const double c = dx * (q.y - u.y) - dy * (q.x - u.x);
-      return c >= 0 || c * c <= margin * margin * (dx * dx + dy * dy) || orient(u, v, q) >= 0;
+      return c >= 0 || c * c <= margin * margin * (dx * dx + dy * dy) || orient2d_inline(u, v, q) >= 0;
     };
     // No available point in the closed triangle (other than its corners). The
     // height across AB first: most points of the ball lie outside that band.
@@ -702,16 +524,15 @@ class SurfaceMesher {
     if (std::max(E.x, F.x) < std::min(U.x, V.x) || std::min(E.x, F.x) > std::max(U.x, V.x) ||
         std::max(E.y, F.y) < std::min(U.y, V.y) || std::min(E.y, F.y) > std::max(U.y, V.y))
       return false;
-    const int s1 = orient(U, V, E), s2 = orient(U, V, F);
+    const int s1 = orient2d_inline(U, V, E), s2 = orient2d_inline(U, V, F);
     if (s1 * s2 > 0) return false;
-    const int s3 = orient(E, F, U), s4 = orient(E, F, V);
+    const int s3 = orient2d_inline(E, F, U), s4 = orient2d_inline(E, F, V);
     return s3 * s4 <= 0 && !(s1 == 0 && s2 == 0);
   }
 
   bool front_contains(std::uint32_t a, std::uint32_t b) const {
     return front_.find(a, b) != kNone;
   }
-
 
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
     triangles_.push_back({a, b, p});
@@ -749,9 +570,7 @@ class SurfaceMesher {
   std::vector<std::uint8_t> on_loop_;
   std::vector<std::vector<std::uint32_t>> loops_;  // the patch's loops, in our order
   EdgeMap constraints_;                    // loop segments (never flipped)
-  std::unique_ptr<std::uint32_t[]> closed_nbr_;  // per point, kInline ends of its closed edges
-  std::vector<std::uint32_t> closed_count_;
-  EdgeMap closed_overflow_;                // closed edges at points with full lists
+  ClosedEdges closed_;                     // edges that left the front
   SurfaceStats& stats_;
   const std::atomic<bool>* cancel_;
   SurfaceFront front_;                     // the advancing front (core/front.h)
@@ -765,115 +584,17 @@ class SurfaceMesher {
 
 }  // namespace
 
-
-namespace {
-
-
-
-// The whole patch by projection (SurfaceMesher::run_projected), or through the
-// unfolding where one is given, kept only when it is sound and passes Definition
-// 4 d) after the repair pass; else why says why.
-std::vector<std::array<std::uint32_t, 3>> projected_patch(const SurfaceProblem& problem, SurfaceStats& stats,
-                                                          const std::atomic<bool>* cancel, std::string& why,
-                                                          const std::vector<Vec2>* unfolded = nullptr) {
-  SurfaceMesher mesher(problem, stats, cancel);
-  std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run_projected(why, unfolded);
-  if (why.empty()) why = unsound(problem, triangles);
-  const std::size_t bad = why.empty() ? count_d_violations(problem, triangles) : 0;
-  if (bad > 0) why = "in the projection, Definition 4 d) fails at " + std::to_string(bad) + " edges after repair";
-  return triangles;
+std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
+                                                    const std::atomic<bool>* cancel, const Layers* layers) {
+  SurfaceMesher mesher(problem, stats, cancel, layers);
+  return mesher.run();
 }
 
-}  // namespace
-
-std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
-                                                       SurfaceStats* stats,
-                                                       const std::atomic<bool>* cancel) {
-  SurfaceStats local;
-  SurfaceStats& out = stats ? *stats : local;
-  // A rerun's triangles and stats, with the first run's deferrals and growths.
-  auto take = [&out](SurfaceStats& rerun, std::vector<std::array<std::uint32_t, 3>> tris) {
-    rerun.n_deferred += out.n_deferred;
-    rerun.n_reach_growths += out.n_reach_growths;
-    out = rerun;
-    return tris;
-  };
-  std::string failure;
-  FrontError first(0, 0, "");
-  try {
-    SurfaceMesher mesher(problem, out, cancel);
-    std::vector<std::array<std::uint32_t, 3>> triangles = mesher.run();
-    // A front that closed over a point it never reached, or closed into more than
-    // one fan at a point, failed like a stalled one.
-    // A run that never departed from the paper (no deferral, no repair, no
-    // recovery) keeps the front's invariants throughout; the O(T) check is for the
-    // others.
-    const bool departed = out.n_deferred > 0 || out.n_suspects > 0 || out.n_reach_growths > 0 ||
-                          out.n_recovered_regions > 0 || out.n_rejected > 0;
-    std::string wrong = departed ? unsound(problem, triangles) : std::string();
-    // Where the recovery filled a region, its triangles must also pass Definition 4
-    // d) after the repair pass (a cloud far from any surface may not).
-    std::size_t bad = 0;
-    if (wrong.empty() && out.n_suspects > 0) bad = count_d_violations(problem, triangles);
-    if (wrong.empty() && bad > 0 && out.n_recovered_regions > 0)
-      wrong = "breaks Definition 4 d) at " + std::to_string(bad) + " edges after the recovery";
-    if (wrong.empty() && bad == 0) return triangles;
-    if (wrong.empty()) {
-      // The front closed soundly but the repair pass left edges breaking d): the
-      // whole patch by projection where that does better, else the front's mesh
-      // (the certificate then reports the edges).
-      SurfaceStats again;
-      std::string why;
-      std::vector<std::array<std::uint32_t, 3>> other = projected_patch(problem, again, cancel, why);
-      if (why.empty()) return take(again, std::move(other));
-      return triangles;
-    }
-    const std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
-    first = FrontError(v, problem.loops.empty() ? v : problem.loops[0][1], "the closed front " + wrong);
-  } catch (const FrontError& e) {
-    first = e;
-  }
-  // The front failed: the whole patch by projection, where it lies flat enough.
-  SurfaceStats again;
-  again.n_steps = out.n_steps;
-  std::string why;
-  std::vector<std::array<std::uint32_t, 3>> triangles = projected_patch(problem, again, cancel, why);
-  if (!why.empty()) {
-    // A fold: the patch unfolded around it, where its single loop crosses the
-    // layers' mid-plane twice; else the front run on the two layers.
-    std::vector<Vec2> unfolded;
-    std::string unfold_why;
-    if (unfold(problem, unfolded, unfold_why)) {
-      SurfaceStats flat;
-      flat.n_steps = out.n_steps;
-      std::vector<std::array<std::uint32_t, 3>> tris = projected_patch(problem, flat, cancel, unfold_why, &unfolded);
-      if (unfold_why.empty()) return take(flat, std::move(tris));
-    }
-    Layers layers;
-    std::string fold_why;
-    if (find_layers(problem, layers, fold_why)) {
-      SurfaceStats folded;
-      try {
-        SurfaceMesher layered(problem, folded, cancel, &layers);
-        std::vector<std::array<std::uint32_t, 3>> tris = layered.run();
-        fold_why = unsound(problem, tris);
-        if (fold_why.empty() && count_d_violations(problem, tris) > 0) fold_why = "Definition 4 d) fails";
-        if (fold_why.empty()) {
-          folded.n_recovered_regions += 1;
-          folded.n_recovered_points += problem.points.size();
-          out = folded;
-          return tris;
-        }
-      } catch (const FrontError& e) {
-        fold_why = e.what();
-      }
-    }
-    throw FrontError(first.a, first.b,
-                     std::string(first.what()) + "; nor does the patch project one-to-one onto a plane (" +
-                         why + "), nor unfold (" + unfold_why + "), nor mesh as two layers (" + fold_why + ")",
-                     first.front);
-  }
-  return take(again, std::move(triangles));
+std::vector<std::array<std::uint32_t, 3>> run_projected(const SurfaceProblem& problem, SurfaceStats& stats,
+                                                        const std::atomic<bool>* cancel, std::string& why,
+                                                        const std::vector<Vec2>* unfolded) {
+  SurfaceMesher mesher(problem, stats, cancel);
+  return mesher.run_projected(why, unfolded);
 }
 
 }  // namespace sdmesh::detail

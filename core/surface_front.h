@@ -1,0 +1,28 @@
+#pragma once
+/// The surface mesher's two runs over one patch (core/surface_mesher.cpp), for the
+/// attempts of mesh_surface() (core/surface_attempts.cpp).
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/surface_mesher.h"
+#include "core/unfold.h"
+
+namespace sdmesh::detail {
+
+/// Algorithm 3's front over the patch, then the refill of lost points and the
+/// repair pass; layers (may be null) keeps a folded patch's two layers apart.
+/// Throws FrontError where the front cannot close and the recovery cannot fill it.
+std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
+                                                    const std::atomic<bool>* cancel, const Layers* layers = nullptr);
+
+/// The whole patch by Algorithm 2 in its projection onto its best-fit plane (or in
+/// `unfolded`, the patch's points mapped into a plane by unfold()), every point
+/// used and the loops kept, then the repair pass. why: empty on success.
+std::vector<std::array<std::uint32_t, 3>> run_projected(const SurfaceProblem& problem, SurfaceStats& stats,
+                                                        const std::atomic<bool>* cancel, std::string& why,
+                                                        const std::vector<Vec2>* unfolded = nullptr);
+
+}  // namespace sdmesh::detail
