@@ -13,7 +13,7 @@
 // medians, and ratios measured in one run.
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
+#include "bench/bench_counters.h"
 
 #include <algorithm>
 #include <chrono>
@@ -25,11 +25,7 @@
 
 namespace {
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
+using sdmesh::bench::peak_rss_mb;
 
 // b appended to a (indices shifted), moved by dz so that the bodies are apart.
 sdmesh::Model concatenate(sdmesh::Model a, const sdmesh::Model& b, double dz) {

@@ -2,7 +2,7 @@
 // Counters: triangles per second (of the timed stage) and the process's peak RSS.
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
+#include "bench/bench_counters.h"
 
 #include <cmath>
 #include <map>
@@ -24,11 +24,7 @@ const sdmesh::Model& model_of_size(std::int64_t n) {
   return it->second;
 }
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
+using sdmesh::bench::peak_rss_mb;
 
 // Times Algorithm 2 alone on a prepared patch (the mesh stage of the targets).
 void time_mesh_plane(benchmark::State& state, const sdmesh::Model& m) {
@@ -39,11 +35,7 @@ void time_mesh_plane(benchmark::State& state, const sdmesh::Model& m) {
     n_tri = tris.size();
     benchmark::DoNotOptimize(tris.data());
   }
-  state.counters["points"] = static_cast<double>(m.n_points());
-  state.counters["triangles"] = static_cast<double>(n_tri);
-  state.counters["tri_per_s"] =
-      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["peak_rss_MB"] = peak_rss_mb();
+  sdmesh::bench::mesh_counters(state, m.n_points(), n_tri);
 }
 
 void BM_mesh_plane(benchmark::State& state) { time_mesh_plane(state, model_of_size(state.range(0))); }
@@ -68,10 +60,7 @@ void BM_mesh_api(benchmark::State& state) {
     n_tri = r.triangles.size();
     benchmark::DoNotOptimize(r.triangles.data());
   }
-  state.counters["points"] = static_cast<double>(m.n_points());
-  state.counters["tri_per_s"] =
-      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["peak_rss_MB"] = peak_rss_mb();
+  sdmesh::bench::mesh_counters(state, m.n_points(), n_tri, /*triangles=*/false);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // and the process's peak RSS.
 #include <benchmark/benchmark.h>
 
-#include <sys/resource.h>
+#include "bench/bench_counters.h"
 
 #include <cmath>
 
@@ -15,11 +15,7 @@
 
 namespace {
 
-double peak_rss_mb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;
-}
+using sdmesh::bench::peak_rss_mb;
 
 // Times Algorithm 3 alone on every patch of the model, patches prepared beforehand.
 void time_mesh_surface(benchmark::State& state, const sdmesh::Model& m) {
@@ -36,11 +32,7 @@ void time_mesh_surface(benchmark::State& state, const sdmesh::Model& m) {
       benchmark::DoNotOptimize(tris.data());
     }
   }
-  state.counters["points"] = static_cast<double>(m.n_points());
-  state.counters["triangles"] = static_cast<double>(n_tri);
-  state.counters["tri_per_s"] =
-      benchmark::Counter(static_cast<double>(n_tri), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["peak_rss_MB"] = peak_rss_mb();
+  sdmesh::bench::mesh_counters(state, m.n_points(), n_tri);
 }
 
 // sphere-cap (3 patches) with about range(0) points (2n triangles).

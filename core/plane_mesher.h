@@ -8,25 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "core/patch_problem.h"
 #include "core/predicates.h"
 
 namespace sdmesh::detail {
 
-/// A plane domain in local indices: loops (outer counter-clockwise, holes
-/// clockwise, closing point not repeated) over points; points on no loop are
-/// interior points.
-struct PlaneProblem {
-  std::vector<Vec2> points;
-  std::vector<std::vector<std::uint32_t>> loops;
-};
+/// A plane domain (core/patch_problem.h): the outer loop counter-clockwise, holes
+/// clockwise.
+using PlaneProblem = PatchProblem<Vec2>;
 
-/// Counters of one run, for reports and tests.
-struct PlaneStats {
-  std::size_t n_steps = 0;            ///< front steps (segments taken from the front)
-  std::size_t n_singular = 0;         ///< steps whose minimal class had several points
-  std::size_t n_rejected = 0;         ///< candidates refused by conditions 12-13
-  std::size_t n_radius_growths = 0;   ///< times r was doubled
-};
+/// Counters of one run (conditions 12-13 refuse candidates; r is doubled).
+using PlaneStats = FrontStats;
 
 /// Thrown when the front cannot close (only for inputs that break the
 /// preconditions checked by patches/plane_domain). Carries the stuck segment.

@@ -11,19 +11,12 @@
 
 namespace sdmesh::detail {
 
-/// A patch in local indices: loops run with the patch on their left, seen from the
-/// side the surface normal points to; points on no loop are interior points.
-struct SurfaceProblem {
-  std::vector<Vec3> points;
-  std::vector<std::vector<std::uint32_t>> loops;
-};
+/// A patch (core/patch_problem.h): loops run with the patch on their left, seen
+/// from the side the surface normal points to.
+using SurfaceProblem = PatchProblem<Vec3>;
 
-/// Counters of one run, for reports and tests.
-struct SurfaceStats {
-  std::size_t n_steps = 0;           ///< front steps
-  std::size_t n_singular = 0;        ///< steps whose minimal class had several points
-  std::size_t n_rejected = 0;        ///< candidates refused by the acceptance tests
-  std::size_t n_radius_growths = 0;  ///< times R was doubled
+/// Counters of one run: the front's, and how far it departed from the paper.
+struct SurfaceStats : FrontStats {
   std::size_t n_deferred = 0;        ///< segments put aside to retry later
   std::size_t n_flips = 0;           ///< edges flipped to repair Definition 4 d)
   std::size_t n_reach_growths = 0;   ///< passes over the deferred segments that widened the reach

@@ -285,26 +285,22 @@ class MshParser {
   }
 
   Model run() {
-    bool have_entities = false, have_nodes = false, have_elements = false;
+    // The three sections, each once, each after the one before it.
+    static constexpr const char* kName[3] = {"$Entities", "$Nodes", "$Elements"};
+    static constexpr const char* kEarly[3] = {nullptr, "$Nodes before $Entities (node blocks refer to entities)",
+                                              "$Elements before $Nodes (elements refer to nodes)"};
+    static constexpr void (MshParser::*kRead[3])() = {&MshParser::read_entities, &MshParser::read_nodes,
+                                                      &MshParser::read_elements};
+    bool have[3] = {false, false, false};
     while (!s_.at_end()) {
       const std::string_view t = s_.keyword("a section");
-      if (t == "$Entities") {
-        if (have_entities) s_.fail(s_.last(), "a second $Entities section");
-        s_.set_section("$Entities");
-        read_entities();
-        have_entities = true;
-      } else if (t == "$Nodes") {
-        if (!have_entities) s_.fail(s_.last(), "$Nodes before $Entities (node blocks refer to entities)");
-        if (have_nodes) s_.fail(s_.last(), "a second $Nodes section");
-        s_.set_section("$Nodes");
-        read_nodes();
-        have_nodes = true;
-      } else if (t == "$Elements") {
-        if (!have_nodes) s_.fail(s_.last(), "$Elements before $Nodes (elements refer to nodes)");
-        if (have_elements) s_.fail(s_.last(), "a second $Elements section");
-        s_.set_section("$Elements");
-        read_elements();
-        have_elements = true;
+      const int k = t == kName[0] ? 0 : t == kName[1] ? 1 : t == kName[2] ? 2 : -1;
+      if (k >= 0) {
+        if (k > 0 && !have[k - 1]) s_.fail(s_.last(), kEarly[k]);
+        if (have[k]) s_.fail(s_.last(), std::string("a second ") + kName[k] + " section");
+        s_.set_section(kName[k]);
+        (this->*kRead[k])();
+        have[k] = true;
       } else if (!t.empty() && t[0] == '$' && t.substr(0, 4) != "$End") {
         s_.set_section("an unknown section");
         s_.skip_section(t);
@@ -312,10 +308,8 @@ class MshParser {
         s_.fail(s_.last(), "expected a section such as $Entities, found " + TextScanner::quote(t));
       }
     }
-    if (!have_entities || !have_nodes || !have_elements) {
-      s_.fail(s_.last(), std::string("missing section ") +
-                             (!have_entities ? "$Entities" : !have_nodes ? "$Nodes" : "$Elements"));
-    }
+    for (int k = 0; k < 3; ++k)
+      if (!have[k]) s_.fail(s_.last(), std::string("missing section ") + kName[k]);
     build_curves();
     build_patches();
     return std::move(model_);
@@ -365,6 +359,15 @@ class MshParser {
     return std::binary_search(degenerate_.begin(), degenerate_.end(), curve);
   }
 
+  // An entity's tag (and where it stands), refused when its dimension has it already.
+  template <class Index>
+  int declare(const Index& index, const char* kind, long& where) {
+    const int tag = read_tag((std::string("a ") + kind + " entity tag").c_str());
+    where = s_.last();
+    if (index.count(tag)) s_.fail(where, std::string(kind) + " entity " + std::to_string(tag) + " is declared twice");
+    return tag;
+  }
+
   void read_entities() {
     const unsigned long long n_points = read_count("a point entity count", 5, 36);
     const unsigned long long n_curves = read_count("a curve entity count", 9, 68);
@@ -374,9 +377,8 @@ class MshParser {
       s_.fail("the entity counts are more than the rest of the file can hold");
     }
     for (unsigned long long i = 0; i < n_points; ++i) {
-      const int tag = read_tag("a point entity tag");
-      const long where = s_.last();
-      if (points_.count(tag)) s_.fail(where, "point entity " + std::to_string(tag) + " is declared twice");
+      long where = 0;
+      const int tag = declare(points_, "point", where);
       for (int k = 0; k < 3; ++k) s_.real("a point entity coordinate");
       read_physicals(0);
       points_[tag] = PointEntity{};
@@ -384,11 +386,7 @@ class MshParser {
     curves_.reserve(static_cast<std::size_t>(n_curves));
     for (unsigned long long i = 0; i < n_curves; ++i) {
       CurveEntity c;
-      c.tag = read_tag("a curve entity tag");
-      c.where = s_.last();
-      if (curve_index_.count(c.tag)) {
-        s_.fail(c.where, "curve entity " + std::to_string(c.tag) + " is declared twice");
-      }
+      c.tag = declare(curve_index_, "curve", c.where);
       skip_bbox();
       read_physicals(0);
       c.bounding_points = read_bounding("a bounding point count", "a bounding point tag");
@@ -405,11 +403,7 @@ class MshParser {
     surfaces_.reserve(static_cast<std::size_t>(n_surfaces));
     for (unsigned long long i = 0; i < n_surfaces; ++i) {
       SurfaceEntity f;
-      f.tag = read_tag("a surface entity tag");
-      f.where = s_.last();
-      if (surface_index_.count(f.tag)) {
-        s_.fail(f.where, "surface entity " + std::to_string(f.tag) + " is declared twice");
-      }
+      f.tag = declare(surface_index_, "surface", f.where);
       skip_bbox();
       f.patch_tag = read_physicals(f.tag);
       f.bounding_curves = read_bounding("a bounding curve count", "a bounding curve tag");
@@ -432,22 +426,43 @@ class MshParser {
     s_.expect("$EndEntities");
   }
 
+  // A $Nodes or $Elements header: <blocks> <items> <min tag> <max tag>. Returns the
+  // block count; n, where: the item count and where it stands.
+  unsigned long long read_counts(const std::string& item, std::size_t min_tokens, std::size_t min_bytes,
+                                 unsigned long long& n, long& where) {
+    const std::string an = item == "element" ? "an " : "a ";
+    const unsigned long long n_blocks = read_count((an + item + " block count").c_str(), 4, 20);
+    n = read_count((an + item + " count").c_str(), min_tokens, min_bytes);
+    where = s_.last();
+    s_.size(("the minimum " + item + " tag").c_str());
+    s_.size(("the maximum " + item + " tag").c_str());
+    return n_blocks;
+  }
+
+  // A node or element block's entity: its dimension (0 to 3; where: where it
+  // stands) and tag.
+  int read_block_entity(const std::string& item, unsigned long long b, unsigned long long n_blocks, long long& dim,
+                        long& where) {
+    const std::string an = item == "element" ? "an " : "a ";
+    dim = s_.integer((an + item + " block entity dimension").c_str());
+    where = s_.last();
+    if (dim < 0 || dim > 3) fail_block_dimension(where, dim, item.c_str(), b, n_blocks);
+    return read_tag((an + item + " block entity tag").c_str());
+  }
+
   void read_nodes() {
-    const unsigned long long n_blocks = read_count("a node block count", 4, 20);
-    const unsigned long long n_nodes = read_count("a node count", 4, 32);
-    const long count_where = s_.last();
-    s_.size("the minimum node tag");
-    s_.size("the maximum node tag");
+    long count_where = 0;
+    unsigned long long n_nodes = 0;
+    const unsigned long long n_blocks = read_counts("node", 4, 32, n_nodes, count_where);
     model_.points.reserve(static_cast<std::size_t>(n_nodes));
     model_.owner.reserve(static_cast<std::size_t>(n_nodes));
     model_.source.point_line.reserve(static_cast<std::size_t>(n_nodes));
     unsigned long long total = 0;
     std::vector<unsigned long long> tags;
     for (unsigned long long b = 0; b < n_blocks; ++b) {
-      const long long dim = s_.integer("a node block entity dimension");
-      const long dim_where = s_.last();
-      if (dim < 0 || dim > 3) fail_block_dimension(dim_where, dim, "node", b, n_blocks);
-      const int tag = read_tag("a node block entity tag");
+      long long dim = 0;
+      long dim_where = 0;
+      const int tag = read_block_entity("node", b, n_blocks, dim, dim_where);
       const long long parametric = s_.integer("a node block parametric flag");
       if (parametric != 0 && parametric != 1) s_.fail("the parametric flag must be 0 or 1");
       const unsigned long long n = read_count("a node block size", 4, 32);
@@ -549,17 +564,14 @@ class MshParser {
   }
 
   void read_elements() {
-    const unsigned long long n_blocks = read_count("an element block count", 4, 20);
-    const unsigned long long n_elements = read_count("an element count", 2, 16);
-    const long count_where = s_.last();
-    s_.size("the minimum element tag");
-    s_.size("the maximum element tag");
+    long count_where = 0;
+    unsigned long long n_elements = 0;
+    const unsigned long long n_blocks = read_counts("element", 2, 16, n_elements, count_where);
     unsigned long long total = 0;
     for (unsigned long long b = 0; b < n_blocks; ++b) {
-      const long long dim = s_.integer("an element block entity dimension");
-      const long where = s_.last();
-      if (dim < 0 || dim > 3) fail_block_dimension(where, dim, "element", b, n_blocks);
-      const int tag = read_tag("an element block entity tag");
+      long long dim = 0;
+      long where = 0;
+      const int tag = read_block_entity("element", b, n_blocks, dim, where);
       const long long type = s_.integer("an element type");
       const int per = nodes_per_element(type);
       if (per == 0) s_.fail("unsupported element type " + std::to_string(type));

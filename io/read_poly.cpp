@@ -381,17 +381,20 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     long line = 0;
     long long number = 0;
   };
+  // <i> <x> <y> of a hole or a region.
+  auto read_marked = [&s](Marked& m, const char* number_what) {
+    m.number = s.read_integer(number_what);
+    m.line = s.line();
+    m.x = s.read_double("a coordinate");
+    m.y = s.read_double("a coordinate");
+  };
   const std::size_t n_holes = read_count(s, "the number of holes", "number of holes");
   std::vector<Marked> holes;
   holes.reserve(reservable(s, n_holes, 3));
   s.set_section("holes", n_holes);
   for (std::size_t h = 0; h < n_holes; ++h) {
     s.set_records_read(h);
-    Marked& hole = holes.emplace_back();
-    hole.number = s.read_integer("a hole number");
-    hole.line = s.line();
-    hole.x = s.read_double("a coordinate");
-    hole.y = s.read_double("a coordinate");
+    read_marked(holes.emplace_back(), "a hole number");
   }
   s.clear_section();
 
@@ -405,10 +408,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     for (std::size_t r = 0; r < n_regions; ++r) {
       s.set_records_read(r);
       Marked& region = regions.emplace_back();
-      region.number = s.read_integer("a region number");
-      region.line = s.line();
-      region.x = s.read_double("a coordinate");
-      region.y = s.read_double("a coordinate");
+      read_marked(region, "a region number");
       region.attribute = s.read_double("a regional attribute");
       const long attribute_line = s.line();
       // Triangle lets the area constraint be left out; it has no use here.

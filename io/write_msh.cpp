@@ -8,6 +8,22 @@
 #include <vector>
 
 namespace sdmesh::detail {
+namespace {
+
+// A $Nodes or $Elements header: <blocks> <items> <min tag> <max tag>, the tags
+// 1 .. items ("0 0" when there are none).
+void put_counts(TextWriter& out, std::size_t blocks, std::size_t items) {
+  out.put_integer(count(blocks));
+  out.put(' ');
+  out.put_integer(count(items));
+  out.put(items == 0 ? " 0 0\n" : " 1 ");
+  if (items != 0) {
+    out.put_integer(count(items));
+    out.put('\n');
+  }
+}
+
+}  // namespace
 
 void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
   const std::size_t n = model.points.size();
@@ -131,14 +147,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
   std::size_t node_blocks = 0;
   for (const auto& b : curve_nodes) node_blocks += b.empty() ? 0 : 1;
   for (const auto& b : surface_nodes) node_blocks += b.empty() ? 0 : 1;
-  out.put_integer(count(node_blocks));
-  out.put(' ');
-  out.put_integer(count(n));
-  out.put(n == 0 ? " 0 0\n" : " 1 ");
-  if (n != 0) {
-    out.put_integer(count(n));
-    out.put('\n');
-  }
+  put_counts(out, node_blocks, n);
   auto put_node_block = [&](int dim, std::size_t entity, const std::vector<std::uint32_t>& block) {
     if (block.empty()) return;
     out.put_integer(dim);
@@ -164,14 +173,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
     n_lines += c.points.size() >= 2 ? c.points.size() - 1 : 0;
   }
   const std::size_t n_elements = m + n_lines;
-  out.put_integer(count(element_blocks));
-  out.put(' ');
-  out.put_integer(count(n_elements));
-  out.put(n_elements == 0 ? " 0 0\n" : " 1 ");
-  if (n_elements != 0) {
-    out.put_integer(count(n_elements));
-    out.put('\n');
-  }
+  put_counts(out, element_blocks, n_elements);
   long long element = 1;
   for (std::size_t p = 0; p < n_entities; ++p) {
     if (by_patch[p].empty()) continue;

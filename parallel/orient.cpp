@@ -224,21 +224,26 @@ std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColo
   // First pass: areas (translation-invariant) and the boxes of closed parts (min
   // and max are exact, so the merge order does not matter); an open part needs no
   // volume, so open models take one pass.
+  // The corners of each triangle of block k, in order.
+  auto for_corners = [&](const Block& k, const auto& f) {
+    for (std::size_t i = k.first; i < k.last; ++i) {
+      const auto& t = triangles[k.patch].data[i];
+      f(points[t[0]], points[t[1]], points[t[2]]);
+    }
+  };
   std::vector<Box> box(blocks.size());
   std::vector<Sums> block_sums(blocks.size());
   for_blocks([&](const Block& k, std::size_t b) {
     const bool closed = colouring.closed[colouring.part[k.patch]] != 0;
     double area2 = 0;
-    for (std::size_t i = k.first; i < k.last; ++i) {
-      const auto& t = triangles[k.patch].data[i];
-      const Point3 &A = points[t[0]], &B = points[t[1]], &C = points[t[2]];
+    for_corners(k, [&](const Point3& A, const Point3& B, const Point3& C) {
       const double u[3] = {B.x - A.x, B.y - A.y, B.z - A.z};
       const double w[3] = {C.x - A.x, C.y - A.y, C.z - A.z};
       const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
                            u[0] * w[1] - u[1] * w[0]};
       area2 += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       if (closed) box[b].add(A), box[b].add(B), box[b].add(C);
-    }
+    });
     block_sums[b].area2 = area2;
   });
   // Each closed part's reference point: its bounding box's centre.
@@ -253,15 +258,13 @@ std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColo
     if (!colouring.closed[part]) return;
     const Point3& r = centre[part];
     double volume6 = 0;
-    for (std::size_t i = k.first; i < k.last; ++i) {
-      const auto& t = triangles[k.patch].data[i];
-      const Point3 &A = points[t[0]], &B = points[t[1]], &C = points[t[2]];
+    for_corners(k, [&](const Point3& A, const Point3& B, const Point3& C) {
       const double a[3] = {A.x - r.x, A.y - r.y, A.z - r.z};
       const double u[3] = {B.x - r.x, B.y - r.y, B.z - r.z};
       const double w[3] = {C.x - r.x, C.y - r.y, C.z - r.z};
       volume6 += a[0] * (u[1] * w[2] - u[2] * w[1]) + a[1] * (u[2] * w[0] - u[0] * w[2]) +
                  a[2] * (u[0] * w[1] - u[1] * w[0]);
-    }
+    });
     block_sums[b].volume6 = volume6;
   });
   // Per patch, the blocks in order.

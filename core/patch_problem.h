@@ -1,0 +1,25 @@
+#pragma once
+/// What both meshers take and count: a patch in local indices (its points, and its
+/// loops over them, closing point not repeated; points on no loop are interior
+/// points), and the counters every front run keeps.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sdmesh::detail {
+
+template <class Point>
+struct PatchProblem {
+  std::vector<Point> points;
+  std::vector<std::vector<std::uint32_t>> loops;
+};
+
+/// Counters of one front run, for reports and tests.
+struct FrontStats {
+  std::size_t n_steps = 0;           ///< front steps (segments taken from the front)
+  std::size_t n_singular = 0;        ///< steps whose minimal class had several points
+  std::size_t n_rejected = 0;        ///< candidates refused by the acceptance tests
+  std::size_t n_radius_growths = 0;  ///< times the search radius was doubled
+};
+
+}  // namespace sdmesh::detail
