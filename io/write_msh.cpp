@@ -1,5 +1,7 @@
 // Gmsh .msh 4.1 (ASCII): one surface entity per patch, one curve entity per model
-// curve, a physical group per patch tag; nodes numbered as the model's points.
+// curve, a physical group per patch tag; one volume entity per closed part of the
+// result (MeshResult::parts), bounded by its patches' surfaces, so that Gmsh's 3D
+// mesher fills the file as written; nodes numbered as the model's points.
 #include "io/mesh_writers.h"
 
 #include <algorithm>
@@ -64,6 +66,11 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
     surface_nodes[o >= 0 && static_cast<std::size_t>(o) < n_entities ? o : 0].push_back(
         static_cast<std::uint32_t>(i));
   }
+  // The closed parts, each a volume entity (tag k + 1, physical group k + 1 of
+  // dimension 3, "volume_<k+1>") bounded by its patches' surfaces.
+  std::vector<const OrientedPart*> shells;
+  for (const OrientedPart& part : result.parts)
+    if (part.closed && !part.patches.empty()) shells.push_back(&part);
   std::vector<char> flipped(n_entities, 0);
   for (auto p : result.flipped_patches)
     if (p < n_entities) flipped[p] = 1;
@@ -71,7 +78,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
   // Every curve entity is in the 1D physical group 1, "curves" (readers such as
   // meshio want a physical tag on every element block).
   out.put("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n");
-  out.put_integer(count(physical.size() + (n_curves > 0 ? 1 : 0)));
+  out.put_integer(count(physical.size() + (n_curves > 0 ? 1 : 0) + shells.size()));
   out.put('\n');
   if (n_curves > 0) out.put("1 1 \"curves\"\n");
   for (const auto& [tag, number] : physical) {
@@ -81,11 +88,20 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
     out.put_integer(tag);
     out.put("\"\n");
   }
+  for (std::size_t k = 0; k < shells.size(); ++k) {
+    out.put("3 ");
+    out.put_integer(count(k + 1));
+    out.put(" \"volume_");
+    out.put_integer(count(k + 1));
+    out.put("\"\n");
+  }
   out.put("$EndPhysicalNames\n$Entities\n0 ");
   out.put_integer(count(n_curves));
   out.put(' ');
   out.put_integer(count(n_entities));
-  out.put(" 0\n");
+  out.put(' ');
+  out.put_integer(count(shells.size()));
+  out.put('\n');
   auto put_box = [&](const auto& for_each_point) {
     double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
     bool any = false;
@@ -142,6 +158,28 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
     } else {
       out.put(" 0 0\n");
     }
+  }
+  // Volumes: each surface signed + where its triangles face out of the volume (the
+  // part's volume as written is positive), - where they face in.
+  for (std::size_t k = 0; k < shells.size(); ++k) {
+    const OrientedPart& part = *shells[k];
+    out.put_integer(count(k + 1));
+    put_box([&](auto&& add) {
+      for (std::uint32_t p : part.patches)
+        if (p < n_entities)
+          for (std::size_t t : by_patch[p])
+            for (std::uint32_t v : result.triangles[t]) add(v);
+    });
+    out.put(" 1 ");
+    out.put_integer(count(k + 1));
+    out.put(' ');
+    out.put_integer(count(part.patches.size()));
+    const long long sign = part.volume_after < 0 ? -1 : 1;
+    for (std::uint32_t p : part.patches) {
+      out.put(' ');
+      out.put_integer(sign * (static_cast<long long>(p) + 1));
+    }
+    out.put('\n');
   }
   out.put("$EndEntities\n$Nodes\n");
   std::size_t node_blocks = 0;

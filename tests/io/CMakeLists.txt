@@ -6,6 +6,7 @@ target_sources(sdmesh_tests PRIVATE
   write_mesh_test.cpp
   roundtrip_test.cpp
   cad_msh_test.cpp
+  volume_fill_test.cpp
 )
 # Replays the fuzz corpora (tests/fuzz) through the fuzz targets' own bodies.
 target_sources(sdmesh_tests PRIVATE
