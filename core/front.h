@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/edge_map.h"  // edge_key
+#include "core/grid_cell.h"  // reuse_or_grow
 #include "core/huge_pages.h"
 #include "core/segment_grid.h"
 
@@ -60,15 +61,11 @@ class AdvancingFront {
       unlink(old, b);
       --size_;
     }
-    std::uint32_t slot;
-    if (!free_.empty()) {
-      slot = free_.back();
-      free_.pop_back();
-    } else {
-      slot = static_cast<std::uint32_t>(slots_.size());
+    const std::uint32_t slot = reuse_or_grow(free_, [&] {
       slots_.emplace_back();
       stamp_.push_back(0);
-    }
+      return static_cast<std::uint32_t>(slots_.size() - 1);
+    });
     Slot& s = slots_[slot];
     static_cast<Extra&>(s) = extra;
     s.a = a, s.b = b, s.next_a = first_[a], s.next_b = first_[b];

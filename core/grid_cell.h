@@ -4,6 +4,7 @@
 /// hashed cubes of the 3D grids (point grid, point_grid.h; the surface front's
 /// segment grid).
 #include <cstdint>
+#include <vector>
 
 namespace sdmesh::detail {
 
@@ -25,6 +26,16 @@ inline std::uint64_t cube_coord(double t) {
 /// The hash key of cube (x, y, z): 21 bits each.
 inline std::uint64_t pack_cube(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
   return (x << 42) | (y << 21) | z;
+}
+
+/// A slot of a pool with a free list: the last one freed, or when none, a new one
+/// that grow() appends and returns the index of.
+template <class Grow>
+inline std::uint32_t reuse_or_grow(std::vector<std::uint32_t>& free, Grow&& grow) {
+  if (free.empty()) return grow();
+  const std::uint32_t slot = free.back();
+  free.pop_back();
+  return slot;
 }
 
 }  // namespace sdmesh::detail

@@ -108,14 +108,11 @@ void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) {
     std::uint32_t id = cell_ids_.find(cube);
     if (id == EdgeMap::kNone) {
-      if (!free_cells_.empty()) {
-        id = free_cells_.back();
-        free_cells_.pop_back();
-      } else {
-        id = static_cast<std::uint32_t>(cells_.size());
+      id = reuse_or_grow(free_cells_, [&] {
         cells_.emplace_back();
         cell_key_.emplace_back();
-      }
+        return static_cast<std::uint32_t>(cells_.size() - 1);
+      });
       cell_ids_.insert(cube, id);
       cell_key_[id] = cube;
     }
