@@ -78,6 +78,7 @@ void print_check_table(std::ostream& out, const Model& model, const ValidationRe
   count("points lost", v.n_lost_points);
   count("badly oriented", v.n_bad_orientation, plane ? "not counter-clockwise" : "checked in the plane only");
   count("missing boundary", v.n_missing_boundary, "loop segments that are no edge");
+  count("missing embedded", v.n_missing_constraints, "embedded segments that are no edge inside");
   count("non-manifold edges", v.n_nonmanifold_edges);
   count("open interior edges", v.n_open_interior_edges);
   count("Delaunay violations", v.n_delaunay_violations, plane ? "exact incircle" : "Definition 4 d)");

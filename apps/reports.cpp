@@ -62,6 +62,7 @@ Json validation_json(const ValidationReport& v) {
   j["lost_points"] = v.n_lost_points;
   j["bad_orientation"] = v.n_bad_orientation;
   j["missing_boundary"] = v.n_missing_boundary;
+  j["missing_constraints"] = v.n_missing_constraints;
   j["nonmanifold_edges"] = v.n_nonmanifold_edges;
   j["open_interior_edges"] = v.n_open_interior_edges;
   j["delaunay_violations"] = v.n_delaunay_violations;

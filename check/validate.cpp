@@ -206,6 +206,14 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       }
     }
   }
+  // Constraints inside patches (embedded curves): edges the mesh must contain, with
+  // a triangle on each side; no Delaunay test across them.
+  std::vector<std::uint64_t> constraints;
+  for (std::size_t p = 0; p < model.patches.size(); ++p)
+    for (const auto& c : embedded_segments(model, p)) constraints.push_back(detail::edge_key(c[0], c[1]));
+  std::sort(constraints.begin(), constraints.end());
+  constraints.erase(std::unique(constraints.begin(), constraints.end()), constraints.end());
+  std::vector<char> constraint_met(constraints.size(), 0);
   std::sort(segments.begin(), segments.end());
   {
     std::size_t n = 0;
@@ -274,6 +282,10 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     const std::uint64_t key = (std::uint64_t{e.lo} << 32) | e.hi;
     auto bit = std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(key, false));
     const bool on_boundary = bit != boundary.end() && bit->first == key;
+    const auto cit = std::lower_bound(constraints.begin(), constraints.end(), key);
+    const bool constraint = cit != constraints.end() && *cit == key;
+    if (constraint && j - i == 2 && uses[i].forward != uses[i + 1].forward)
+      constraint_met[static_cast<std::size_t>(cit - constraints.begin())] = 1;
     const std::string name = std::to_string(e.lo) + "-" + std::to_string(e.hi);
     ++n_edges;
     // Per patch: its edges, and whether each has the triangles of that patch its
@@ -301,9 +313,10 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
         ++rep.n_open_interior_edges;
         note("edge " + name + " has one triangle but is not a loop segment in that direction");
       }
-    } else if (on_boundary) {
-      // A seam between patches (or within one): a constraint, like a boundary
-      // segment in the plane, so the Delaunay tests do not apply across it.
+    } else if (on_boundary || constraint) {
+      // A seam between patches (or within one), or a curve embedded in a patch: a
+      // constraint, like a boundary segment in the plane, so the Delaunay tests do
+      // not apply across it.
     } else if (plane) {
       if (detail::breaks_local_delaunay(P, tris[uses[i].tri], uses[i + 1].opposite)) {
         ++rep.n_delaunay_violations;
@@ -343,6 +356,12 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
       ++rep.n_missing_boundary;
       note("loop segment " + std::to_string(lo) + "-" + std::to_string(hi) + " is not an edge");
     }
+  }
+  for (std::size_t k = 0; k < constraints.size(); ++k) {
+    if (constraint_met[k]) continue;
+    ++rep.n_missing_constraints;
+    note("embedded segment " + std::to_string(constraints[k] >> 32) + "-" +
+         std::to_string(constraints[k] & 0xffffffffu) + " is not an edge with a triangle on each side");
   }
   std::size_t n_vertices = 0;
   for (char u : used) n_vertices += u ? 1 : 0;

@@ -19,6 +19,7 @@ std::string describe_failures(const ValidationReport& v) {
       {v.n_lost_points, "lost points"},
       {v.n_bad_orientation, "badly oriented triangles"},
       {v.n_missing_boundary, "missing boundary segments"},
+      {v.n_missing_constraints, "missing embedded segments"},
       {v.n_nonmanifold_edges, "non-manifold edges"},
       {v.n_open_interior_edges, "open interior edges"},
       {v.n_delaunay_violations, "Delaunay violations"},

@@ -2,6 +2,7 @@
 /// What both meshers take and count: a patch in local indices (its points, and its
 /// loops over them, closing point not repeated; points on no loop are interior
 /// points), and the counters every front run keeps.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -12,6 +13,10 @@ template <class Point>
 struct PatchProblem {
   std::vector<Point> points;
   std::vector<std::vector<std::uint32_t>> loops;
+  /// Segments inside the domain that the mesh must contain as edges (constraints:
+  /// open or closed chains, meeting at points of any degree); the front runs along
+  /// both sides of each. Plane patches only.
+  std::vector<std::array<std::uint32_t, 2>> constraints;
 };
 
 /// Counters of one front run, for reports and tests.

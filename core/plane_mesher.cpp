@@ -59,6 +59,12 @@ class PlaneMesher {
         front_.insert(a, b, /*delaunay=*/false);  // (4): S_ND^0 = S
       }
     }
+    // A constraint inside the domain is a front segment each way: the front runs
+    // along both of its sides, and no triangle crosses it (conditions 12-13).
+    for (const auto& c : problem.constraints) {
+      front_.insert(renamed[c[0]], renamed[c[1]], /*delaunay=*/false);
+      front_.insert(renamed[c[1]], renamed[c[0]], /*delaunay=*/false);
+    }
   }
 
   // The points in the grid's cell order (original: new -> given), or as given when

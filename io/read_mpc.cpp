@@ -22,7 +22,7 @@ namespace {
 using detail::TextScanner;
 
 bool is_section_keyword(std::string_view t) {
-  return t == "points" || t == "curves" || t == "patches";
+  return t == "points" || t == "curves" || t == "patches" || t == "embedded";
 }
 
 bool looks_numeric(std::string_view t) {
@@ -273,11 +273,35 @@ Model read_mpc_string(const std::string& text, const std::string& name) {
       }
     }
   }
+  // Optional: embedded E, then E records `p n c1 .. cn` (0-based patch, n 1-based
+  // curve numbers: curves inside patch p that its mesh must contain as edges).
+  const char* last = "patches";
+  std::size_t n_last = n_patches;
+  if (!s.at_end() && s.peek() == "embedded") {
+    const std::size_t n_embedded = read_section_header(s, "embedded", "patches", n_patches, INT_MAX);
+    for (std::size_t e = 0; e < n_embedded; ++e) {
+      s.set_records_read(e);
+      check_record_start(s, "embedded", e, n_embedded);
+      const long long p = s.read_integer("a patch index");
+      if (p < 0 || p >= static_cast<long long>(n_patches))
+        s.fail("patch index " + std::to_string(p) + " is out of range [0, " + std::to_string(n_patches) + ")");
+      const std::size_t n_refs = read_inner_count(s, "a curve count", "curve count", 1,
+                                                  "an embedded record needs at least 1 curve");
+      for (std::size_t k = 0; k < n_refs; ++k) {
+        const long long c = s.read_integer("a curve number");
+        if (c < 1 || c > static_cast<long long>(n_curves))
+          s.fail("curve number " + std::to_string(c) + " is out of range [1, " + std::to_string(n_curves) +
+                 "] (embedded curves are 1-based and unsigned)");
+        model.patches[static_cast<std::size_t>(p)].embedded.push_back(static_cast<std::uint32_t>(c - 1));
+      }
+    }
+    last = "embedded";
+    n_last = n_embedded;
+  }
   s.clear_section();
   if (!s.at_end()) {
-    s.fail(s.peek_line(), "unexpected text " + TextScanner::quote(s.peek()) +
-                              " after the last record (section 'patches' declares " +
-                              std::to_string(n_patches) + " records)");
+    s.fail(s.peek_line(), "unexpected text " + TextScanner::quote(s.peek()) + " after the last record (section '" +
+                              last + "' declares " + std::to_string(n_last) + " records)");
   }
 
   // Owners can only be checked once the number of patches is known.

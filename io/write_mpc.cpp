@@ -62,6 +62,27 @@ void write_mpc(const std::string& path, const Model& model) {
     }
     out.put('\n');
   }
+  // The curves embedded in patches, only when there are any (MPC 1 readers that
+  // predate the section read such files as before).
+  std::size_t n_embedded = 0;
+  for (const Patch& p : model.patches) n_embedded += p.embedded.empty() ? 0 : 1;
+  if (n_embedded > 0) {
+    out.put("embedded ");
+    out.put_integer(static_cast<long long>(n_embedded));
+    out.put('\n');
+    for (std::size_t p = 0; p < model.patches.size(); ++p) {
+      const auto& e = model.patches[p].embedded;
+      if (e.empty()) continue;
+      out.put_integer(static_cast<long long>(p));
+      out.put(' ');
+      out.put_integer(static_cast<long long>(e.size()));
+      for (std::uint32_t c : e) {
+        out.put(' ');
+        out.put_integer(static_cast<long long>(c) + 1);
+      }
+      out.put('\n');
+    }
+  }
   out.flush();
   file.commit();
 }

@@ -64,6 +64,15 @@ std::vector<std::vector<std::uint32_t>> patch_loops(const Model& model, std::siz
   return loops;
 }
 
+std::vector<std::array<std::uint32_t, 2>> embedded_segments(const Model& model, std::size_t p) {
+  std::vector<std::array<std::uint32_t, 2>> out;
+  for (std::uint32_t c : model.patches[p].embedded) {
+    const auto& pts = model.curves[c].points;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i) out.push_back({pts[i], pts[i + 1]});
+  }
+  return out;
+}
+
 std::vector<std::vector<std::uint32_t>> interior_points(const Model& model) {
   std::vector<std::vector<std::uint32_t>> result(model.patches.size());
   const std::size_t n = std::min(model.points.size(), model.owner.size());
@@ -220,6 +229,29 @@ void check_model(const Model& model) {
                                          std::to_string(n_loop_points) +
                                          " point(s); a loop needs at least 3");
       }
+    }
+  }
+
+  // Embedded curves: in range, bounding no patch, embedded once.
+  std::vector<int> embedded_in(n_curves, -1);
+  for (std::size_t p = 0; p < n_patches; ++p) {
+    const long line = line_at(src.patch_line, p);
+    for (std::uint32_t c : model.patches[p].embedded) {
+      const std::string name = "curve " + std::to_string(std::size_t{c} + 1);
+      if (c >= n_curves) {
+        throw InputError(file, line, "patch " + std::to_string(p) + " embeds " + name + ", out of range (" +
+                                         std::to_string(n_curves) + " curves)");
+      }
+      if (n_uses[c] > 0) {
+        throw InputError(file, line, "patch " + std::to_string(p) + " embeds " + name +
+                                         ", which bounds a patch; an embedded curve lies inside one "
+                                         "patch and bounds none");
+      }
+      if (embedded_in[c] >= 0) {
+        throw InputError(file, line, name + " is embedded twice (in patch " + std::to_string(embedded_in[c]) +
+                                         " and patch " + std::to_string(p) + "); a curve lies inside one patch");
+      }
+      embedded_in[c] = static_cast<int>(p);
     }
   }
 

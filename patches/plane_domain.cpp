@@ -77,7 +77,8 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   const auto& loops = prepared.loops[p];
   std::size_t n_loop = 0;
   for (const auto& loop : loops) n_loop += loop.size();
-  EdgeMap on_loop(n_loop);  // model index -> local index, for the loop points
+  const auto& embedded = prepared.embedded[p];
+  EdgeMap on_loop(n_loop + 2 * embedded.size());  // model index -> local index, loop and curve points
   out.global.reserve(n_loop + prepared.interior[p].size());
   prob.points.reserve(n_loop + prepared.interior[p].size());
   auto add_point = [&](std::uint32_t g) {
@@ -98,6 +99,22 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
     prob.loops.push_back(std::move(local));
   }
   const std::uint32_t n_loop_points = static_cast<std::uint32_t>(out.global.size());
+  // The embedded curves' points (once each, where chains meet or close), then the
+  // constraints in local indices.
+  for (const auto& c : embedded) {
+    std::array<std::uint32_t, 2> local{};
+    for (int k = 0; k < 2; ++k) {
+      std::uint32_t at = on_loop.find(c[k]);
+      if (at == EdgeMap::kNone) {
+        at = static_cast<std::uint32_t>(out.global.size());
+        on_loop.insert(c[k], at);
+        add_point(c[k]);
+      }
+      local[k] = at;
+    }
+    prob.constraints.push_back(local);
+  }
+  const std::uint32_t n_curve_points = static_cast<std::uint32_t>(out.global.size());
   for (std::uint32_t g : prepared.interior[p]) add_point(g);
   const auto& P = prob.points;
   const std::uint32_t n = static_cast<std::uint32_t>(P.size());
@@ -152,17 +169,22 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   }
 
   // No two loop segments cross or touch, except consecutive ones at their shared
-  // point (and those must not fold back onto each other). Grid of segment boxes.
+  // point (and those must not fold back onto each other); a constraint crosses or
+  // touches no segment but at a shared end point (and does not run along a segment
+  // from it), and passes through no point. Grid of segment boxes.
   {
+    const std::size_t n_segs = segs.size();
+    std::vector<std::array<std::uint32_t, 2>> all = segs;
+    all.insert(all.end(), prob.constraints.begin(), prob.constraints.end());
     double x0 = P[0].x, x1 = P[0].x, y0 = P[0].y, y1 = P[0].y, total = 0;
-    for (const auto& s : segs) {
+    for (const auto& s : all) {
       for (std::uint32_t v : s) {
         x0 = std::min(x0, P[v].x), x1 = std::max(x1, P[v].x);
         y0 = std::min(y0, P[v].y), y1 = std::max(y1, P[v].y);
       }
       total += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
     }
-    const double cell = std::max({2 * total / segs.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
+    const double cell = std::max({2 * total / all.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
                                   kNoZero});
     const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)) + 1);
     const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)) + 1);
@@ -170,10 +192,21 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
     auto cx = [&](double x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); };
     auto cy = [&](double y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); };
     auto touches = [&](std::uint32_t i, std::uint32_t j) {
-      const auto &s = segs[i], &t = segs[j];
+      const auto &s = all[i], &t = all[j];
       const Vec2 &a = P[s[0]], &b = P[s[1]], &c = P[t[0]], &d = P[t[1]];
+      if (i >= n_segs || j >= n_segs) {
+        // A constraint: sharing an end point (either way round) is fine unless the
+        // two run along each other from it.
+        for (int k = 0; k < 2; ++k)
+          for (int m = 0; m < 2; ++m)
+            if (s[k] == t[m]) {
+              if (s[1 - k] == t[1 - m]) return true;  // the same segment twice
+              const Vec2 &shared = P[s[k]], &u = P[s[1 - k]], &v = P[t[1 - m]];
+              return orient2d(shared, u, v) == 0 && dot_sign(shared, u, shared, v) > 0;
+            }
+      }
       const bool adjacent = s[1] == t[0] || s[0] == t[1];
-      if (adjacent) {
+      if (adjacent && i < n_segs && j < n_segs) {
         // Shared point: only a fold-back (collinear, turning back) is an overlap.
         const Vec2& shared = s[1] == t[0] ? b : a;
         const Vec2& sa = s[1] == t[0] ? a : b;
@@ -190,9 +223,9 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
       };
       return on(a, b, c, o1) || on(a, b, d, o2) || on(c, d, a, o3) || on(c, d, b, o4);
     };
-    std::vector<std::uint32_t> last_checked(segs.size(), ~std::uint32_t{0});
-    for (std::uint32_t i = 0; i < segs.size(); ++i) {
-      const Vec2 &a = P[segs[i][0]], &b = P[segs[i][1]];
+    std::vector<std::uint32_t> last_checked(all.size(), ~std::uint32_t{0});
+    for (std::uint32_t i = 0; i < all.size(); ++i) {
+      const Vec2 &a = P[all[i][0]], &b = P[all[i][1]];
       const int gx0 = cx(std::min(a.x, b.x)), gx1 = cx(std::max(a.x, b.x));
       const int gy0 = cy(std::min(a.y, b.y)), gy1 = cy(std::max(a.y, b.y));
       for (int gy = gy0; gy <= gy1; ++gy) {
@@ -202,16 +235,35 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
             if (last_checked[j] == i) continue;
             last_checked[j] = i;
             if (touches(i, j)) {
-              const auto &s = segs[i], &t = segs[j];
-              fail(patch_line, "loop segments " + std::to_string(out.global[s[0]]) + "-" +
-                                   std::to_string(out.global[s[1]]) + " and " +
-                                   std::to_string(out.global[t[0]]) + "-" +
-                                   std::to_string(out.global[t[1]]) +
-                                   " intersect; loops must be simple and disjoint");
+              const auto &s = all[i], &t = all[j];
+              const auto name = [&](std::uint32_t k, const std::array<std::uint32_t, 2>& e) {
+                return std::string(k < n_segs ? "loop segment " : "embedded segment ") +
+                       std::to_string(out.global[e[0]]) + "-" + std::to_string(out.global[e[1]]);
+              };
+              if (i < n_segs && j < n_segs)
+                fail(patch_line, "loop segments " + std::to_string(out.global[s[0]]) + "-" +
+                                     std::to_string(out.global[s[1]]) + " and " + std::to_string(out.global[t[0]]) +
+                                     "-" + std::to_string(out.global[t[1]]) +
+                                     " intersect; loops must be simple and disjoint");
+              fail(patch_line, name(j, t) + " and " + name(i, s) +
+                                   " intersect; segments may meet only at their end points");
             }
           }
           cellv.push_back(i);
         }
+      }
+    }
+    // No interior point on a constraint (its end points are curve points).
+    for (std::uint32_t q = n_curve_points; q < n && n_segs < all.size(); ++q) {
+      for (std::uint32_t j : grid[static_cast<std::size_t>(cy(P[q].y)) * nx + cx(P[q].x)]) {
+        if (j < n_segs) continue;
+        const Vec2 &a = P[all[j][0]], &b = P[all[j][1]];
+        if (orient2d(a, b, P[q]) == 0 && std::min(a.x, b.x) <= P[q].x && P[q].x <= std::max(a.x, b.x) &&
+            std::min(a.y, b.y) <= P[q].y && P[q].y <= std::max(a.y, b.y))
+          throw InputError(file, line_of(model.source.point_line, out.global[q]),
+                           "embedded segment " + std::to_string(out.global[all[j][0]]) + "-" +
+                               std::to_string(out.global[all[j][1]]) + " passes through " + pt(out.global[q]) +
+                               "; put the point on the curve (owner -1) or move it");
       }
     }
   }
@@ -256,7 +308,7 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   }
   out.area = total_area;
 
-  // Interior points strictly inside the domain.
+  // Interior and embedded-curve points strictly inside the domain.
   for (std::uint32_t i = n_loop_points; i < n; ++i) {
     bool on = false;
     const int w = winding.winding(P[i], on, [](std::uint32_t) { return false; });

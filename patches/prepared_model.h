@@ -5,6 +5,7 @@
 /// one pass, O(points + loop segments). A patch's domain then costs O(its own
 /// points), not O(the model's), and a front-end that meshes some patches only
 /// (the MPI ranks) needs only theirs.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,6 +20,8 @@ struct PreparedModel {
   std::vector<std::vector<std::vector<std::uint32_t>>> loops;
   /// Per patch: the points it owns, in input order (interior_points()).
   std::vector<std::vector<std::uint32_t>> interior;
+  /// Per patch: the segments of its embedded curves (embedded_segments()).
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> embedded;
   bool plane = false;       ///< every z is 0 (is_plane())
   std::size_t n_owned = 0;  ///< points owned by a patch
 

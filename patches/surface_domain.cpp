@@ -12,6 +12,12 @@ namespace sdmesh::detail {
 
 SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
   const Model& model = *prepared.model;
+  if (!prepared.embedded[p].empty())
+    throw InputError(model.source.file,
+                     p < model.source.patch_line.size() ? model.source.patch_line[p] : 0,
+                     "patch " + std::to_string(p) +
+                         " is a surface patch with embedded curves; Algorithm 3 does not take "
+                         "constraints inside a patch yet (plane patches do)");
   SurfacePatch out;
   // Local indices: the loop points in the order the loops meet them (a seam run
   // twice keeps one index), then the interior points.

@@ -1,6 +1,7 @@
 #pragma once
 /// The multipatch model: points, boundary curves shared between patches, and
 /// patches bounded by loops of those curves (see docs/formats.md, MPC 1).
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ struct Loop {
 struct Patch {
   int tag = 0;  ///< user tag, carried to the output
   std::vector<Loop> loops;
+  /// Curves embedded in the patch (0-based curve indices): constraints inside it,
+  /// open or closed, crossing nothing, that its mesh must contain as edges (cracks,
+  /// interfaces, load lines); not holes. Their points are curve points (owner -1)
+  /// of this patch. A curve is embedded in one patch at most and bounds none.
+  /// Plane patches only for now (a surface patch with one is an InputError).
+  std::vector<std::uint32_t> embedded;
 };
 
 /// Where each record came from, for error messages (all lines 1-based, 0 = unknown).
@@ -59,6 +66,10 @@ struct Model {
 /// The loops of patch p as cyclic point sequences (closing point not repeated),
 /// each oriented as the patch uses it. Precondition: check_model() passed.
 std::vector<std::vector<std::uint32_t>> patch_loops(const Model& model, std::size_t p);
+
+/// The segments of the curves embedded in patch p (Patch::embedded), as point
+/// pairs in curve order. Precondition: check_model() passed.
+std::vector<std::array<std::uint32_t, 2>> embedded_segments(const Model& model, std::size_t p);
 
 /// The interior points (owner == p) of every patch, in input order.
 std::vector<std::vector<std::uint32_t>> interior_points(const Model& model);

@@ -14,6 +14,10 @@ struct ValidationReport {
   std::size_t n_lost_points = 0;          ///< input points in no triangle
   std::size_t n_bad_orientation = 0;      ///< triangles not strictly counter-clockwise (plane)
   std::size_t n_missing_boundary = 0;     ///< loop segments that are not a triangle edge, rightly oriented
+  /// Segments of curves embedded in patches (Patch::embedded) that are not an edge
+  /// with a triangle on each side. Across them no Delaunay test applies (constrained
+  /// Delaunay: an edge is locally Delaunay or a constraint).
+  std::size_t n_missing_constraints = 0;
   std::size_t n_nonmanifold_edges = 0;    ///< edges used more than twice, or twice the same way
   std::size_t n_open_interior_edges = 0;  ///< edges used once that are not loop segments
   /// Interior edges failing the Delaunay test: in the plane the exact incircle test;
@@ -60,7 +64,7 @@ struct ValidationReport {
 
   bool area_matches() const;
   bool ok() const {
-    return n_lost_points == 0 && n_bad_orientation == 0 && n_missing_boundary == 0 &&
+    return n_lost_points == 0 && n_bad_orientation == 0 && n_missing_boundary == 0 && n_missing_constraints == 0 &&
            n_nonmanifold_edges == 0 && n_open_interior_edges == 0 &&
            n_delaunay_violations == 0 && n_degenerate == 0 && n_folds == 0 &&
            n_nonmanifold_vertices == 0 && n_intersections == 0 && n_foreign_triangles == 0 &&

@@ -1,0 +1,182 @@
+// Constraints inside a plane domain (issue 15, item 1): curves embedded in a patch
+// (open chains ending inside, chains meeting at points of any degree, closed chains
+// that are not holes) come out as edges with a triangle on each side, every other
+// interior edge is locally Delaunay (the constrained Delaunay triangulation, by the
+// Lee-Lin lemma), the triangle count is the Euler count of the domain, nothing is
+// lost; the certificate misses no constraint; bad constraints are InputErrors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <sdmesh/error.h>
+#include <sdmesh/io.h>
+#include <sdmesh/mesh.h>
+#include <sdmesh/validate.h>
+
+#include "generate/splitmix.h"
+#include "temp_dir.h"
+
+using namespace sdmesh;
+
+namespace {
+
+// A w x w square (4 corners, 2 points a side between them), the given constraint
+// chains (each a list of points, closed when its ends coincide), and interior
+// points on a jittered grid kept at least `gap` from every chain.
+Model square_with_chains(double w, const std::vector<std::vector<Point3>>& chains, int grid, double gap,
+                         std::uint64_t seed) {
+  Model m;
+  m.source.file = "chains";
+  const std::vector<Point3> boundary = {{0, 0, 0}, {w / 3, 0, 0}, {2 * w / 3, 0, 0}, {w, 0, 0},
+                                        {w, w / 3, 0}, {w, 2 * w / 3, 0}, {w, w, 0}, {2 * w / 3, w, 0},
+                                        {w / 3, w, 0}, {0, w, 0}, {0, 2 * w / 3, 0}, {0, w / 3, 0}};
+  Curve loop;
+  for (const Point3& p : boundary) {
+    loop.points.push_back(static_cast<std::uint32_t>(m.points.size()));
+    m.points.push_back(p);
+    m.owner.push_back(-1);
+  }
+  loop.points.push_back(0);
+  m.curves.push_back(loop);
+  Patch patch;
+  patch.loops.push_back(Loop{{CurveRef{0, false}}});
+  // Chain points, shared where chains meet (same coordinates, one point).
+  auto index_of = [&](const Point3& q) {
+    for (std::uint32_t i = 0; i < m.points.size(); ++i)
+      if (m.points[i].x == q.x && m.points[i].y == q.y) return i;
+    m.points.push_back(q);
+    m.owner.push_back(-1);
+    return static_cast<std::uint32_t>(m.points.size() - 1);
+  };
+  for (const auto& chain : chains) {
+    Curve c;
+    for (const Point3& q : chain) c.points.push_back(index_of(q));
+    patch.embedded.push_back(static_cast<std::uint32_t>(m.curves.size()));
+    m.curves.push_back(c);
+  }
+  m.patches.push_back(patch);
+  // Distance from q to segment ab.
+  auto dist = [](const Point3& q, const Point3& a, const Point3& b) {
+    const double ux = b.x - a.x, uy = b.y - a.y;
+    const double t = std::max(0.0, std::min(1.0, ((q.x - a.x) * ux + (q.y - a.y) * uy) / (ux * ux + uy * uy)));
+    return std::hypot(q.x - a.x - t * ux, q.y - a.y - t * uy);
+  };
+  detail::SplitMix64 rng(seed);
+  const double h = w / grid;
+  for (int i = 1; i < grid; ++i)
+    for (int j = 1; j < grid; ++j) {
+      const Point3 q{(i + 0.3 * rng.symmetric()) * h, (j + 0.3 * rng.symmetric()) * h, 0};
+      bool near = false;
+      for (const auto& chain : chains)
+        for (std::size_t k = 0; k + 1 < chain.size() && !near; ++k) near = dist(q, chain[k], chain[k + 1]) < gap;
+      if (near) continue;
+      m.points.push_back(q);
+      m.owner.push_back(0);
+    }
+  return m;
+}
+
+// Edges with a triangle each way.
+std::set<std::pair<std::uint32_t, std::uint32_t>> inner_edges(const MeshResult& r) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> directed, both;
+  for (const auto& t : r.triangles)
+    for (int k = 0; k < 3; ++k) directed.insert({t[k], t[(k + 1) % 3]});
+  for (const auto& [a, b] : directed)
+    if (directed.count({b, a})) both.insert({std::min(a, b), std::max(a, b)});
+  return both;
+}
+
+const std::vector<std::vector<Point3>> kChains = {
+    {{1, 1, 0}, {2, 1.3, 0}, {3, 1, 0}},                       // a crack, both ends inside
+    {{2, 3.2, 0}, {2, 2.4, 0}},                                // a Y: three chains at (2, 2.4)
+    {{2, 2.4, 0}, {1.3, 2, 0}},
+    {{2, 2.4, 0}, {2.9, 2.1, 0}},
+    {{0.5, 3.1, 0}, {1.1, 3.6, 0}, {0.4, 3.7, 0}, {0.5, 3.1, 0}},  // closed, not a hole
+    {{3.3, 3.3, 0}, {4, 4, 0}},                                // from a boundary corner inward
+};
+
+}  // namespace
+
+TEST_CASE("curves embedded in a plane patch are edges of its constrained Delaunay triangulation",
+          "[embedded][plane]") {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    for (int grid : {6, 13, 29}) {
+      INFO("seed " << seed << ", grid " << grid);
+      const Model m = square_with_chains(4, kChains, grid, 0.02, seed);
+      const MeshResult r = mesh(m);
+      const ValidationReport v = validate(m, r);
+      CHECK(v.ok());
+      CHECK(v.n_missing_constraints == 0);
+      CHECK(v.n_delaunay_violations == 0);
+      CHECK(v.n_lost_points == 0);
+      // Euler: a polygon with n points, b of them on its boundary, has 2n - b - 2 triangles.
+      CHECK(r.triangles.size() == 2 * m.n_points() - 12 - 2);
+      const auto edges = inner_edges(r);
+      for (const auto& c : m.curves)
+        if (&c != &m.curves[0])
+          for (std::size_t k = 0; k + 1 < c.points.size(); ++k)
+            CHECK(edges.count({std::min(c.points[k], c.points[k + 1]), std::max(c.points[k], c.points[k + 1])}));
+    }
+  }
+}
+
+TEST_CASE("the certificate misses no constraint: the unconstrained mesh fails it", "[embedded][plane][validate]") {
+  // Points just either side of the crack: the Delaunay triangulation joins them
+  // across it, so without the constraint the crack's segments are no edges.
+  Model m = square_with_chains(4, {{{1, 2, 0}, {3, 2, 0}}}, 8, 0.0, 5);
+  for (double x : {1.5, 2.0, 2.5})
+    for (double y : {1.97, 2.03}) {
+      m.points.push_back({x, y, 0});
+      m.owner.push_back(0);
+    }
+  Model free = m;
+  free.patches[0].embedded.clear();
+  const MeshResult unconstrained = mesh(free);
+  const ValidationReport v = validate(m, unconstrained);
+  CHECK(v.n_missing_constraints == 1);
+  CHECK(!v.ok());
+  CHECK(describe_failures(v).find("1 missing embedded segments") != std::string::npos);
+  const MeshResult constrained = mesh(m);
+  CHECK(validate(m, constrained).ok());
+}
+
+TEST_CASE("embedded curves survive MPC write and read", "[embedded][io][mpc]") {
+  const Model m = square_with_chains(4, kChains, 6, 0.05, 3);
+  test::TempDir dir;
+  write_mpc(dir.at("m.mpc"), m);
+  const Model back = read_model(dir.at("m.mpc"));
+  REQUIRE(back.patches.size() == 1);
+  CHECK(back.patches[0].embedded == m.patches[0].embedded);
+  CHECK(mesh(back).triangles == mesh(m).triangles);
+}
+
+TEST_CASE("bad constraints are InputErrors naming both parts", "[embedded][plane][input]") {
+  auto error_of = [](const Model& m) -> std::string {
+    try {
+      mesh(m);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // Two chains that cross.
+  const Model crossing = square_with_chains(4, {{{1, 1, 0}, {3, 3, 0}}, {{1, 3, 0}, {3, 1, 0}}}, 4, 0.3, 1);
+  CHECK(error_of(crossing).find("embedded segment") != std::string::npos);
+  CHECK(error_of(crossing).find("intersect") != std::string::npos);
+  // A chain through an interior point.
+  Model through = square_with_chains(4, {{{1, 2, 0}, {3, 2, 0}}}, 4, 0.3, 1);
+  through.points.push_back({2, 2, 0});
+  through.owner.push_back(0);
+  CHECK(error_of(through).find("passes through point") != std::string::npos);
+  // A chain leaving the domain.
+  const Model outside = square_with_chains(4, {{{2, 2, 0}, {5, 2, 0}}}, 4, 0.3, 1);
+  CHECK(error_of(outside).find("intersect") != std::string::npos);
+  // A curve both embedded and bounding the patch.
+  Model bounding = square_with_chains(4, {}, 4, 0.3, 1);
+  bounding.patches[0].embedded.push_back(0);
+  CHECK(error_of(bounding).find("bounds a patch") != std::string::npos);
+}
