@@ -12,6 +12,10 @@ option(SDMESH_BUILD_BENCH "Build the benchmarks" ${SDMESH_TOP_LEVEL})
 option(SDMESH_BUILD_CLI "Build the sdmesh command-line tool" ${SDMESH_TOP_LEVEL})
 option(SDMESH_STRICT "Treat warnings as errors" OFF)
 option(SDMESH_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+# The Python package (python/: pybind11, numpy; tests need pytest and meshio).
+# Off in the sanitizer presets: an instrumented extension module does not load
+# into an uninstrumented python3.
+option(SDMESH_PYTHON "Build the Python package sdmesh into build/python" ${SDMESH_TOP_LEVEL})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -40,8 +44,9 @@ target_include_directories(sdmesh
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
 target_link_libraries(sdmesh PRIVATE TBB::tbb)
-# include/sdmesh/openmesh.h exposes the OpenMesh mesh type, so consumers need it too.
-target_link_libraries(sdmesh PUBLIC OpenMeshCore)
+# include/sdmesh/openmesh.h exposes the OpenMesh mesh type, so consumers need it too;
+# include/sdmesh/eigen.h (the Eigen overloads of mesh()) exposes Eigen's matrices.
+target_link_libraries(sdmesh PUBLIC OpenMeshCore Eigen3::Eigen)
 set_target_properties(sdmesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # What every module's objects are compiled with (the fuzz build adds its
@@ -79,6 +84,9 @@ if(SDMESH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(SDMESH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(SDMESH_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
@@ -95,6 +103,10 @@ install(TARGETS sdmesh EXPORT sdmeshTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/sdmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+if(SDMESH_BUILD_CLI)
+  # The command line, also what `python3 -m sdmesh` runs.
+  install(TARGETS sdmesh_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 install(EXPORT sdmeshTargets NAMESPACE sdmesh:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sdmesh)
 configure_package_config_file(cmake/sdmeshConfig.cmake.in
   ${PROJECT_BINARY_DIR}/sdmeshConfig.cmake

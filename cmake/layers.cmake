@@ -16,8 +16,17 @@ set(_layers_parallel core patches check io parallel sdmesh tbb)
 set(_layers_tools tools)
 set(_layers_apps core patches check generate io parallel apps tools sdmesh tbb CLI nlohmann)
 set(_layers_include sdmesh OpenMesh)
-# Libraries a single file owns: the one place each may be included.
-set(_layers_owner_Eigen core/front_recovery.cpp)
+# python/ (the extension module) is a host of the public API like any other: the
+# public headers and pybind11, nothing private.
+set(_layers_python sdmesh pybind11)
+# Libraries a single file owns: the one place each may be included. Eigen has one
+# owner per use: the recovery's eigen solve, the public header of the Eigen
+# overloads of mesh() (include/sdmesh/eigen.h), their implementation, and the
+# Python binding, which hands numpy arrays to those overloads as Eigen::Ref
+# (pybind11/eigen.h, the other way in to Eigen) without a copy.
+set(_layers_owner_Eigen core/front_recovery.cpp include/sdmesh/eigen.h parallel/mesh_eigen.cpp python/module.cpp)
+# The headers that bring Eigen in: only its owners may include them either.
+set(_layers_eigen_headers sdmesh/eigen.h pybind11/eigen.h)
 set(_layers_owner_nanoflann core/spatial_index.cpp)
 set(_layers_owner_OpenMesh include/sdmesh/trimesh.h)
 # The public headers that expose OpenMesh: for the modules that link it.
@@ -27,7 +36,7 @@ set(_layers_no_files_core fstream cstdio filesystem)
 
 function(_sdmesh_check_layers)
   set(errors "")
-  foreach(module core patches check generate io parallel tools apps include)
+  foreach(module core patches check generate io parallel tools apps include python)
     set(dir ${PROJECT_SOURCE_DIR}/${module})
     if(module STREQUAL "include")
       set(dir ${PROJECT_SOURCE_DIR}/include/sdmesh)
@@ -47,6 +56,10 @@ function(_sdmesh_check_layers)
         string(REGEX MATCH "^[^/]+" top "${header}")
         if(header IN_LIST _layers_openmesh_headers AND NOT module IN_LIST _layers_openmesh_users)
           string(APPEND errors "  ${rel}: #include \"${header}\": OpenMesh is for ${_layers_openmesh_users} only\n")
+          continue()
+        endif()
+        if(header IN_LIST _layers_eigen_headers AND NOT rel IN_LIST _layers_owner_Eigen)
+          string(APPEND errors "  ${rel}: #include <${header}>: only ${_layers_owner_Eigen} may include Eigen\n")
           continue()
         endif()
         set(what "")

@@ -7,3 +7,7 @@ sdmesh_module_library(sdmesh_parallel
   mesh_files.cpp
 )
 target_link_libraries(sdmesh_parallel PRIVATE TBB::tbb OpenMeshCore)
+# The Eigen overloads of mesh() (include/sdmesh/eigen.h): the one parallel/ file
+# that includes Eigen (cmake/layers.cmake).
+target_sources(sdmesh_parallel PRIVATE mesh_eigen.cpp)
+target_link_libraries(sdmesh_parallel PRIVATE Eigen3::Eigen)

@@ -9,9 +9,11 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # (arguments, subcommands, help) and nlohmann-json (its --report files), both
 # header-only. Tests: gmsh and python3-meshio (written files must open in both),
 # clang (libFuzzer targets). Bench: libcgal-dev with libgmp-dev and libmpfr-dev
-# (optional peers, bench/ only).
+# (optional peers, bench/ only). The Python package (python/): pybind11 and numpy to
+# build it, pytest (and python3-meshio) to test it, all for Debian's python3.
 packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libopenmesh-dev catch2 libbenchmark-dev
           libcli11-dev nlohmann-json3-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest
           gmsh python3-meshio clang libcgal-dev libgmp-dev libmpfr-dev)
 
 missing=()
