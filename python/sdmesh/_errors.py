@@ -16,6 +16,7 @@ class InputError(Error):
     message without file and line)."""
 
     def __init__(self, message, file="", line=0, byte_offset=-1, problem=""):
+        """An InputError with the message and the facts it names."""
         super().__init__(message)
         self.file = file
         self.line = line
@@ -27,6 +28,7 @@ class IoError(Error):
     """A file could not be opened, read or written; ``file`` names it."""
 
     def __init__(self, message, file=""):
+        """An IoError with the message and the file it concerns."""
         super().__init__(message)
         self.file = file
 
@@ -37,6 +39,7 @@ class MeshError(Error):
     the failure was not a stuck front)."""
 
     def __init__(self, message, patch=-1, front=()):
+        """A MeshError with the message, the patch and what is left of its front."""
         super().__init__(message)
         self.patch = patch
         self.front = list(front)

@@ -26,13 +26,16 @@ class Result:
     ``reach_growths``, ``recovered_regions``, ``recovered_points``, ``error``: empty
     unless the patch failed under keep_going). ``parts``: one dict per connected
     part (``patches``, ``flipped``, ``closed``, ``area``, ``volume_before``,
-    ``volume_after``, ``reason``). ``model``: the model it meshes."""
+    ``volume_after``, ``reason``). ``model``: the model it meshes.
+    ``seconds_mesh``: wall time of meshing the patches; ``seconds_stitch``: of
+    orienting and stitching them after that (0 for a mesh read from a file)."""
 
     __slots__ = ("model", "triangles", "triangle_patch", "flipped_patches", "patches", "parts",
                  "seconds_mesh", "seconds_stitch")
 
     def __init__(self, model, triangles, triangle_patch, flipped_patches=(), patches=(), parts=(),
                  seconds_mesh=0.0, seconds_stitch=0.0):
+        """A Result of the arrays given (mesh() and read_mesh() make them)."""
         self.model = model
         self.triangles = triangles
         self.triangle_patch = triangle_patch

@@ -93,12 +93,15 @@ class Model:
     0-based patch whose interior holds it, -1 for a point on a curve; None (one
     patch only) derives it.
 
+    ``file``: the file a model was read from (empty otherwise).
+
     The constructor runs the library's check_model() (the MPC rules) and raises
     InputError with its message."""
 
     __slots__ = ("_points", "curves", "patches", "owner", "file")
 
     def __init__(self, points, curves, patches, owner=None):
+        """Builds and checks the model (see the class's docstring)."""
         pts = _points(points)
         self._points = pts
         self.curves = [_indices(c, f"curve {i + 1}") for i, c in enumerate(curves)]

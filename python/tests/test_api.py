@@ -46,13 +46,15 @@ def test_every_public_name_has_a_stub_and_a_docstring(module, stub):
         assert obj.__doc__ and obj.__doc__.strip(), name
         if inspect.isclass(obj):
             own = {n for n in vars(obj) if not n.startswith("_")} | (
-                {"__init__"} if "__init__" in vars(obj) else set())
+                {"__init__"} if inspect.isfunction(vars(obj).get("__init__")) else set())
             if issubclass(obj, BaseException):
                 own |= set(getattr(obj("m"), "__dict__", {}))
             assert own <= members[name], (name, own - members[name])
             for m in own:
                 attr = vars(obj).get(m)
-                if callable(attr) or isinstance(attr, property) or inspect.isdatadescriptor(attr):
+                if inspect.ismemberdescriptor(attr):
+                    assert m in obj.__doc__, f"{name}.{m}"  # a slot: documented in the class's docstring
+                elif callable(attr) or isinstance(attr, property) or inspect.isdatadescriptor(attr):
                     assert attr.__doc__ and attr.__doc__.strip(), f"{name}.{m}"
 
 

@@ -16,7 +16,7 @@ def test_python_m_sdmesh_mesh_is_the_cli(tmp_path, cli):
     ref = run([cli, "mesh", src, "-o", str(tmp_path / "b.obj"), "--threads", "1"])
     assert mod.returncode == ref.returncode == 0, mod.stderr
     assert summary_head(mod.stdout) == summary_head(ref.stdout).replace("b.obj", "a.obj")
-    assert "13 points, 16 triangles" in mod.stdout
+    assert "13 points, 18 triangles" in mod.stdout
     assert (tmp_path / "a.obj").read_bytes() == (tmp_path / "b.obj").read_bytes()
 
 

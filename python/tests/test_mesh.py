@@ -62,12 +62,13 @@ def test_orientation_modes():
 
 
 def cli_check_counts(text):
-    """The `sdmesh check` table as {property: first number}."""
+    """The `sdmesh check` table (a 22-column name, a space, the value) as
+    {property: count}, for the rows whose value is a count."""
     counts = {}
     for line in text.splitlines():
-        m = re.match(r"(\S.*?)\s{2,}(-?\d+)", line)
-        if m:
-            counts[m.group(1).strip()] = int(m.group(2))
+        m = re.match(r"(-?\d+)(\s|$)", line[23:])
+        if len(line) > 23 and line[22] == " " and m:
+            counts[line[:22].strip()] = int(m.group(1))
     return counts
 
 
@@ -116,7 +117,7 @@ def test_to_meshio_carries_the_patch_tags(tmp_path):
         np.testing.assert_array_equal(mesh.cells_dict["triangle"], r.triangles)
         r.write(tmp_path / "m.vtk")
         back = meshio.read(tmp_path / "m.vtk")
-        np.testing.assert_array_equal(mesh.cell_data["patch_tag"][0], back.cell_data["patch_tag"][0])
+        np.testing.assert_array_equal(mesh.cell_data["patch_tag"][0], back.cell_data["patch_tag"][0].ravel())
         assert set(mesh.cell_data["patch_tag"][0].tolist()) == tags
 
 

@@ -66,17 +66,21 @@ def write_bad(tmp_path, text):
 
 
 def test_model_checks_are_the_librarys_with_its_messages(tmp_path, cli):
-    # A loop naming curve 2 of a model with one curve: check_model()'s message, the
-    # same as the CLI gives for the same model read from a file (there with a line).
+    # A loop that does not close: check_model()'s message, the same as the CLI gives
+    # for the same model read from a file (there with the patch's line, 12).
     with pytest.raises(sdmesh.InputError) as e:
-        sdmesh.Model(SQUARE, curves=[[0, 1, 2, 3, 0]], patches=[[[2]]])
+        sdmesh.Model(SQUARE, curves=[[0, 1, 2], [2, 3, 0]], patches=[[[1]]])
     assert e.value.file == "" and e.value.line == 0
+    assert e.value.problem == "patch 0, loop 1 does not close: it starts at point 0 but ends at point 2"
     assert str(e.value) == "<model>: " + e.value.problem
     path = write_bad(tmp_path, "mpc 1\npoints 5\n0 0 0 -1\n1 0 0 -1\n1 1 0 -1\n0 1 0 -1\n0.5 0.4 0 0\n"
-                               "curves 1\n5 0 1 2 3 0\npatches 1\n1 1 1 2\n")
+                               "curves 2\n3 0 1 2\n3 2 3 0\npatches 1\n1 1 1 1\n")
     out = run([cli, "mesh", path, "-o", str(tmp_path / "x.obj")])
     assert out.returncode == 2
-    assert out.stderr.strip().endswith(": " + e.value.problem), (out.stderr, e.value.problem)
+    assert out.stderr == f"sdmesh: error: {path}: line 12: {e.value.problem}\n"
+    with pytest.raises(sdmesh.InputError) as from_file:
+        sdmesh.read(path)
+    assert (from_file.value.file, from_file.value.line, from_file.value.problem) == (path, 12, e.value.problem)
     # An owner outside the patches.
     with pytest.raises(sdmesh.InputError, match="owner"):
         sdmesh.Model(SQUARE, [[0, 1, 2, 3, 0]], [[[1]]], owner=[-1, -1, -1, -1, 3])
