@@ -520,19 +520,24 @@ PYBIND11_MODULE(_sdmesh, m) {
 
   m.def("generate_plane_holes", [](double rho, std::uint64_t seed) {
     return generated([=] { return generate_plane_holes(rho, seed); });
-  });
+  }, "generate_plane_holes(rho, seed): the model's parts.", py::arg("rho"), py::arg("seed"));
   m.def("generate_square_lattice", [](int n, double h) {
     return generated([=] { return generate_square_lattice(n, h); });
-  });
+  }, "generate_square_lattice(n, h): the model's parts.", py::arg("n"), py::arg("h"));
   m.def("generate_hex_lattice", [](int n, double h) {
     return generated([=] { return generate_hex_lattice(n, h); });
-  });
-  m.def("generate_torus", [](double rho) { return generated([=] { return generate_torus(rho); }); });
+  }, "generate_hex_lattice(n, h): the model's parts.", py::arg("n"), py::arg("h"));
+  m.def("generate_torus", [](double rho) { return generated([=] { return generate_torus(rho); }); },
+        "generate_torus(rho): the model's parts.", py::arg("rho"));
   m.def("generate_cylinder_sphere",
-        [](double rho) { return generated([=] { return generate_cylinder_sphere(rho); }); });
+        [](double rho) { return generated([=] { return generate_cylinder_sphere(rho); }); },
+        "generate_cylinder_sphere(rho): the model's parts.", py::arg("rho"));
   m.def("generate_cylinder_cuboid",
-        [](double rho) { return generated([=] { return generate_cylinder_cuboid(rho); }); });
-  m.def("generate_sphere_cap", [](double rho) { return generated([=] { return generate_sphere_cap(rho); }); });
-  m.def("sphere_cap_rho_for_triangles", &sphere_cap_rho_for_triangles, py::arg("n_triangles"));
+        [](double rho) { return generated([=] { return generate_cylinder_cuboid(rho); }); },
+        "generate_cylinder_cuboid(rho): the model's parts.", py::arg("rho"));
+  m.def("generate_sphere_cap", [](double rho) { return generated([=] { return generate_sphere_cap(rho); }); },
+        "generate_sphere_cap(rho): the model's parts.", py::arg("rho"));
+  m.def("sphere_cap_rho_for_triangles", &sphere_cap_rho_for_triangles,
+        "sphere_cap_rho_for_triangles(n): the rho giving about n triangles.", py::arg("n_triangles"));
   m.attr("SPHERE_CAP_TRIANGLES") = kSphereCapTriangles;
 }

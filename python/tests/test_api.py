@@ -68,3 +68,11 @@ def test_the_errors_derive_from_error():
 def test_the_version_is_the_librarys(cli):
     from conftest import run
     assert run([cli, "--version"]).stdout.strip() == "sdmesh " + sdmesh.__version__
+
+
+def test_the_extension_module_documents_every_function():
+    from sdmesh import _sdmesh
+    names = [n for n in dir(_sdmesh) if not n.startswith("_") and callable(getattr(_sdmesh, n))]
+    assert {"mesh", "validate", "read_model", "write_mesh", "generate_torus", "Progress"} <= set(names)
+    for n in names:
+        assert getattr(_sdmesh, n).__doc__, n
