@@ -1,6 +1,5 @@
 """The GIL while meshing, the progress callback and Ctrl-C."""
 
-import os
 import signal
 import subprocess
 import sys
@@ -78,11 +77,19 @@ def test_progress_returning_false_cancels():
     assert isinstance(e.value, sdmesh.Error)
 
 
+# The child meshes a torus of about 800000 points patch after patch (threads=1,
+# about 6 s in all) and says so from the first progress call, when the front of
+# the second patch is advancing: mesh() polls Options::cancel in its front steps
+# (its preparation of the whole model, before the first patch, does not poll it).
 CHILD = textwrap.dedent("""
     import sys, sdmesh
-    model = sdmesh.generate.plane_holes(rho=0.0006)
-    print("meshing", flush=True)
-    result = sdmesh.mesh(model)
+    model = sdmesh.generate.torus(rho=0.01)
+    said = []
+    def progress(p):
+        if not said:
+            said.append(1)
+            print("meshing", flush=True)
+    result = sdmesh.mesh(model, threads=1, progress=progress)
     result.write(sys.argv[1])
     print("written", flush=True)
 """)
@@ -90,12 +97,10 @@ CHILD = textwrap.dedent("""
 
 def test_ctrl_c_stops_a_long_mesh_within_a_second(tmp_path):
     out = tmp_path / "never.obj"
-    env = dict(os.environ)
     child = subprocess.Popen([sys.executable, "-c", CHILD, str(out)], stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True, env=env)
+                             stderr=subprocess.PIPE, text=True)
     try:
         assert child.stdout.readline().strip() == "meshing"
-        time.sleep(0.5)  # well inside mesh() (about 2.7 million points: seconds of work)
         assert child.poll() is None
         sent = time.monotonic()
         child.send_signal(signal.SIGINT)
