@@ -58,7 +58,7 @@ TEST_CASE("eigen: mesh() of matrices gives mesh(Model)'s triangles, every point 
   CHECK(validate(torus, back).ok());
 }
 
-TEST_CASE("eigen: a one-patch model derives its owners; several patches need them", "[api][eigen]") {
+TEST_CASE("eigen: a one-patch model derives its owners, several patches need them", "[api][eigen]") {
   const Model plane = generate_plane_holes(0.05, 1);
   const MeshResult reference = mesh(plane);
   TriangleMatrix f;
