@@ -41,7 +41,7 @@ template <class F, class Keep>
 Model grid_model(const std::vector<double>& us, const std::vector<double>& vs, F&& f, double jitter,
                  SplitMix64& rng, Keep&& keep) {
   Model m;
-  m.patches.push_back(Patch{1, {}});
+  m.patches.push_back(Patch{1, {}, {}});
   const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
   std::vector<std::uint32_t> rim;
   auto at = [&](std::size_t i, std::size_t j) { rim.push_back(add_point(m, f(us[i], vs[j]), -1)); };
@@ -134,7 +134,7 @@ Model lifted_polygon(int n, double z, double tilt, bool irregular, std::uint64_t
   if (n < 3) throw InputError("", 0, "a polygon needs 3 points");
   SplitMix64 rng(seed);
   Model m;
-  m.patches.push_back(Patch{1, {}});
+  m.patches.push_back(Patch{1, {}, {}});
   std::vector<std::uint32_t> loop;
   for (int k = 0; k < n; ++k) {
     const double t = 2 * kPi * (k + (irregular ? 0.8 * (rng.uniform() - 0.5) : 0.0)) / n;

@@ -71,7 +71,7 @@ void awkward_mesh(Model& m, MeshResult& r) {
               {1.0 / 3, 2.0 / 3, 1e22}};
   m.owner = {-1, -1, -1};
   m.curves = {Curve{{0, 1, 2, 0}}};
-  m.patches = {Patch{3, {Loop{{CurveRef{0, false}}}}}};
+  m.patches = {Patch{3, {Loop{{CurveRef{0, false}}}}, {}}};
   r.triangles = {{0, 1, 2}};
   r.triangle_patch = {0};
 }
@@ -275,7 +275,7 @@ TEST_CASE("write_mpc writes the layout of the spec", "[io][write]") {
   m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.4, 0}};
   m.owner = {-1, -1, -1, -1, 0};
   m.curves = {Curve{{0, 1, 2, 3, 0}}};
-  m.patches = {Patch{7, {Loop{{CurveRef{0, false}}}}}};
+  m.patches = {Patch{7, {Loop{{CurveRef{0, false}}}}, {}}};
   const std::string dir = temp_dir();
   write_mpc(dir + "/example.mpc", m);
   CHECK(read_text(dir + "/example.mpc") ==
@@ -298,8 +298,8 @@ void two_patch_mesh(Model& m, MeshResult& r) {
               {0.5, 1, 1.0 / 3}, {0, 1, 0}, {0.25, 0.7, -1e-17}};
   m.owner = {-1, -1, -1, -1, -1, -1, 0};
   m.curves = {Curve{{1, 4}}, Curve{{4, 5, 0, 1}}, Curve{{1, 2, 3, 4}}};
-  m.patches = {Patch{5, {Loop{{CurveRef{1, false}, CurveRef{0, false}}}}},
-               Patch{9, {Loop{{CurveRef{2, false}, CurveRef{0, true}}}}}};
+  m.patches = {Patch{5, {Loop{{CurveRef{1, false}, CurveRef{0, false}}}}, {}},
+               Patch{9, {Loop{{CurveRef{2, false}, CurveRef{0, true}}}}, {}}};
   r.triangles = {{0, 1, 4}, {0, 4, 5}, {1, 2, 3}, {1, 3, 4}};
   r.triangle_patch = {0, 0, 1, 1};
 }

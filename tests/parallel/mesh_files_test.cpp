@@ -52,7 +52,7 @@ Model ball_cloud() {
     m.owner.push_back(0);
   }
   m.curves.push_back(loop);
-  m.patches.push_back(Patch{1, {Loop{{CurveRef{0, false}}}}});
+  m.patches.push_back(Patch{1, {Loop{{CurveRef{0, false}}}}, {}});
   return m;
 }
 

@@ -18,7 +18,7 @@ Model two_curve_square() {
   m.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0.5, 0.5, 0}};
   m.owner = {-1, -1, -1, -1, 0};
   m.curves = {Curve{{0, 1, 2}}, Curve{{2, 3, 0}}};
-  m.patches = {Patch{1, {Loop{{CurveRef{0, false}, CurveRef{1, false}}}}}};
+  m.patches = {Patch{1, {Loop{{CurveRef{0, false}, CurveRef{1, false}}}}, {}}};
   return m;
 }
 
@@ -34,7 +34,7 @@ Model cylinder() {
   }
   m.curves = {Curve{{0, 1, 2, 3, 0}}, Curve{{0, 4}}, Curve{{4, 5, 6, 7, 4}}};
   m.patches = {Patch{0, {Loop{{CurveRef{0, false}, CurveRef{1, false}, CurveRef{2, true},
-                                CurveRef{1, true}}}}}};
+                                CurveRef{1, true}}}}, {}}};
   return m;
 }
 
