@@ -1,10 +1,13 @@
 # The sdmesh command line. CLI11 (arguments, subcommands, help) and nlohmann-json
-# (the --report files) are the CLI's alone: the library never sees them.
+# (the --report files) are the CLI's alone: the library never sees them. The
+# commands are a library of their own, sdmesh_commands, so that another front-end
+# (sdmesh-mpi, distributed/) runs the same parsing, tables, reports and exit codes
+# with its own way of meshing (apps/cli.h: MeshFrontEnd, BatchFrontEnd).
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(sdmesh_cli
-  main.cpp
+add_library(sdmesh_commands STATIC
+  run.cpp
   options.cpp
   reports.cpp
   progress_bar.cpp
@@ -15,7 +18,11 @@ add_executable(sdmesh_cli
   cmd_batch.cpp
   bench_cmd.cpp
 )
+target_link_libraries(sdmesh_commands
+  PUBLIC sdmesh::sdmesh sdmesh_tools
+  PRIVATE TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json sdmesh_warnings)
+target_include_directories(sdmesh_commands PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_executable(sdmesh_cli main.cpp)
 set_target_properties(sdmesh_cli PROPERTIES OUTPUT_NAME sdmesh)
-target_link_libraries(sdmesh_cli PRIVATE
-  sdmesh::sdmesh sdmesh_tools TBB::tbb CLI11::CLI11 nlohmann_json::nlohmann_json sdmesh_warnings)
-target_include_directories(sdmesh_cli PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(sdmesh_cli PRIVATE sdmesh_commands sdmesh_warnings)

@@ -8,6 +8,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <sdmesh/batch.h>
 #include <sdmesh/mesh.h>
@@ -36,6 +37,22 @@ inline constexpr int kExitMeshFailed = 3;
 /// exception; no output file is left behind when the exit code is not kExitOk.
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
+/// A parsed command, ready to run: prints to out and err, returns the exit code.
+using Runner = std::function<int(std::ostream& out, std::ostream& err)>;
+/// Adds one subcommand to app and returns what runs it once app has parsed.
+using AddCommand = std::function<Runner(CLI::App& app)>;
+
+/// A program made of some of the commands: `sdmesh` (all of them) or a front-end
+/// such as `sdmesh-mpi` (mesh and batch with other ways of meshing).
+struct Program {
+  std::string name = "sdmesh";  ///< in the help text and "(see: NAME --help)"
+  std::string summary;          ///< the help text's first line, after the name and version
+  std::vector<AddCommand> commands;
+};
+
+/// run() for program: the same parsing, help, messages and exit codes.
+int run(const Program& program, int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
 /// The exit code of a status: ok 0, bad_input 2, mesh_failed 3, failed and
 /// not_started 1.
 int exit_code(FileStatus status);
@@ -45,16 +62,42 @@ int exit_code(FileStatus status);
 /// everything else as describe_failure() says, an IoError counting as writing).
 int report_failure(const std::exception_ptr& error, std::ostream& err);
 
-/// A parsed command, ready to run: prints to out and err, returns the exit code.
-using Runner = std::function<int(std::ostream& out, std::ostream& err)>;
+/// How `mesh` meshes a model read from input: mesh_checked() in sdmesh; another
+/// front-end (sdmesh-mpi) gives its own, which must return what mesh_checked()
+/// returns and throw what it throws.
+using MeshModel = std::function<MeshResult(const Model& model, const Options& options, const std::string& input)>;
+
+/// What a front-end changes in `mesh`: the name of the threads option (what it
+/// counts is the front-end's to say), its help text and the meshing.
+struct MeshFrontEnd {
+  std::string threads_flag = "--threads";
+  std::string usage;  ///< empty: sdmesh's
+  MeshModel mesh;     ///< empty: mesh_checked()
+};
+
+/// What a batch front-end ran: the library's result for the jobs it was given, and
+/// per job a note naming where it ran ("rank 2"), or none, for the messages.
+struct BatchRun {
+  FilesResult result;
+  std::vector<std::string> where;
+};
+/// How `batch` meshes its jobs: mesh_files() in sdmesh.
+using MeshJobs = std::function<BatchRun(const std::vector<FileJob>& jobs, const FilesOptions& options)>;
+
+/// What a front-end changes in `batch` (as MeshFrontEnd).
+struct BatchFrontEnd {
+  std::string threads_flag = "--threads";
+  std::string usage;  ///< empty: sdmesh's
+  MeshJobs run;       ///< empty: mesh_files()
+};
 
 /// Each adds its subcommand (options, positionals, help text as its description)
 /// to app and returns what runs it once app has parsed the command line.
-Runner add_mesh(CLI::App& app);
+Runner add_mesh(CLI::App& app, const MeshFrontEnd& front_end = {});
 Runner add_check(CLI::App& app);
 Runner add_generate(CLI::App& app);
 Runner add_demo(CLI::App& app);
-Runner add_batch(CLI::App& app);
+Runner add_batch(CLI::App& app, const BatchFrontEnd& front_end = {});
 Runner add_bench(CLI::App& app);
 
 // Helpers the commands share (apps/options.cpp).

@@ -46,6 +46,7 @@ constexpr const char* kUsage =
     "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
 
 struct MeshArgs {
+  MeshFrontEnd front_end;
   std::string input;
   std::optional<std::string> output, threads, orientation, report, debug_front;
 };
@@ -148,8 +149,10 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   const std::string ext = lower_extension(output);
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".msh" && ext != ".vtk")
     throw tools::UsageError("output '" + output + "' must end in .obj, .off, .ply, .stl, .msh or .vtk");
-  const int threads = number<int>(a.threads, "threads", 0);
-  if (threads < 0) throw tools::UsageError("option '--threads' must be >= 0, got " + std::to_string(threads));
+  const std::string& threads_flag = a.front_end.threads_flag;
+  const int threads = number<int>(a.threads, threads_flag.c_str() + 2, 0);
+  if (threads < 0)
+    throw tools::UsageError("option '" + threads_flag + "' must be >= 0, got " + std::to_string(threads));
   const Orientation orientation = parse_orientation(a.orientation);
   if (a.report && a.report->empty()) throw tools::UsageError("option '--report' needs a file name");
   if (a.report && fs::path(*a.report).lexically_normal() == fs::path(output).lexically_normal())
@@ -187,7 +190,7 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   Clock::time_point stage = Clock::now();
   MeshResult result;
   try {
-    result = mesh_checked(model, options);
+    result = a.front_end.mesh ? a.front_end.mesh(model, options, a.input) : mesh_checked(model, options);
   } catch (const MeshError& e) {
     if (a.debug_front && !e.front().empty()) write_front_obj(*a.debug_front, model, e.front());
     throw;
@@ -232,13 +235,14 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-Runner add_mesh(CLI::App& app) {
-  CLI::App* sub = app.add_subcommand("mesh", kUsage);
+Runner add_mesh(CLI::App& app, const MeshFrontEnd& front_end) {
+  CLI::App* sub = app.add_subcommand("mesh", front_end.usage.empty() ? kUsage : front_end.usage);
   auto a = std::make_shared<MeshArgs>();
+  a->front_end = front_end;
   sub->add_option("input", a->input)->required();
   add_text(*sub, "-o,--output", a->output);
   sub->get_option("--output")->required();
-  add_text(*sub, "--threads", a->threads);
+  add_text(*sub, front_end.threads_flag, a->threads);
   add_text(*sub, "--orientation", a->orientation);
   add_text(*sub, "--report", a->report);
   add_text(*sub, "--debug-front", a->debug_front);

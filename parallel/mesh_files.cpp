@@ -119,6 +119,23 @@ Failure describe_failure(const std::exception_ptr& error, bool reading) {
   }
 }
 
+FileStatus batch_status(const std::vector<FileResult>& files, bool keep_going) {
+  FileStatus status = FileStatus::ok;
+  for (const FileResult& f : files) {
+    if (f.status == FileStatus::ok || f.status == FileStatus::not_started) continue;
+    if (!keep_going) {
+      status = f.status;  // the first failed input in the jobs' order
+      break;
+    }
+    if (severity(f.status) > severity(status)) status = f.status;
+  }
+  // Inputs left out by a cancel fail the run even when every one that ran is ok.
+  const bool left_out = std::any_of(files.begin(), files.end(),
+                                    [](const FileResult& f) { return f.status == FileStatus::not_started; });
+  if (status == FileStatus::ok && left_out) status = FileStatus::failed;
+  return status;
+}
+
 std::size_t FilesResult::n_ok() const {
   return static_cast<std::size_t>(
       std::count_if(files.begin(), files.end(), [](const FileResult& f) { return f.status == FileStatus::ok; }));
@@ -175,18 +192,7 @@ FilesResult mesh_files(const std::vector<FileJob>& jobs, const FilesOptions& opt
     group.wait();
   });
 
-  for (const FileResult& f : result.files) {
-    if (f.status == FileStatus::ok || f.status == FileStatus::not_started) continue;
-    if (!options.keep_going) {
-      result.status = f.status;  // the first failed input in the jobs' order
-      break;
-    }
-    if (severity(f.status) > severity(result.status)) result.status = f.status;
-  }
-  // Inputs left out by a cancel fail the run even when every one that ran is ok.
-  const bool left_out = std::any_of(result.files.begin(), result.files.end(),
-                                    [](const FileResult& f) { return f.status == FileStatus::not_started; });
-  if (result.status == FileStatus::ok && left_out) result.status = FileStatus::failed;
+  result.status = batch_status(result.files, options.keep_going);
   return result;
 }
 

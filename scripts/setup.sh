@@ -7,11 +7,11 @@ repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 # Build: the compiler, CMake and the six libraries; the CLI alone also needs CLI11
 # (arguments, subcommands, help) and nlohmann-json (its --report files), both
-# header-only. Tests: gmsh and python3-meshio (written files must open in both),
+# header-only; sdmesh-mpi (distributed/) needs Open MPI. Tests: gmsh and python3-meshio (written files must open in both),
 # clang (libFuzzer targets). Bench: libcgal-dev with libgmp-dev and libmpfr-dev
 # (optional peers, bench/ only).
 packages=(build-essential cmake libtbb-dev libeigen3-dev libnanoflann-dev libopenmesh-dev catch2 libbenchmark-dev
-          libcli11-dev nlohmann-json3-dev
+          libcli11-dev nlohmann-json3-dev openmpi-bin libopenmpi-dev
           gmsh python3-meshio clang libcgal-dev libgmp-dev libmpfr-dev)
 
 missing=()

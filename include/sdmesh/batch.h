@@ -87,6 +87,13 @@ struct FilesResult {
   std::size_t n_ok() const;
 };
 
+/// The status of a whole run from its inputs' results (mesh_files()'s rule, for
+/// front-ends that run a list in pieces: shards, resumed runs, MPI ranks): ok when
+/// every input is ok; with keep_going the most severe failure (failed over
+/// mesh_failed over bad_input), otherwise the first failed input's in the list's
+/// order; failed when every input that ran is ok but some never started.
+FileStatus batch_status(const std::vector<FileResult>& files, bool keep_going);
+
 /// Reads, meshes (mesh()), validates (validate()) and writes (write_mesh(), atomic)
 /// every job's input, up to options.max_at_once at once on a TBB arena, each input
 /// in its own arena of its share of the threads; inputs start in the jobs' order.
