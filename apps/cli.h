@@ -3,6 +3,7 @@
 /// of errors to them, the options the commands have in common) and the commands'
 /// entry points. main.cpp parses with CLI11 and dispatches; each cmd_*.cpp holds one
 /// command. No meshing logic lives here.
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <iosfwd>
@@ -125,6 +126,15 @@ std::string lower_extension(const std::string& path);
 void check_output_folder(const std::string& path);
 /// read_model(path), a failure to open or read it counting as bad input (exit 2).
 Model read_input(const std::string& path);
+/// Each job's input size in bytes (0 when it cannot be read).
+std::vector<std::uintmax_t> input_sizes(const std::vector<FileJob>& jobs);
+/// The indices 0 .. sizes.size() - 1, largest size first (ties: by index): the
+/// order batch shards and sdmesh-mpi's ranks take inputs in.
+std::vector<std::size_t> largest_first(const std::vector<std::uintmax_t>& sizes);
+/// Items split over n_bins bins (n_bins >= 1) by size: largest first, each to the
+/// bin with the least total so far (ties: the lowest bin); per item, its bin.
+/// Depends only on the sizes (batch --shard, sdmesh-mpi's patches over ranks).
+std::vector<std::size_t> balance(const std::vector<std::uintmax_t>& sizes, std::size_t n_bins);
 /// mesh(), throwing MeshError for the first patch whose report carries an error.
 MeshResult mesh_checked(const Model& model, const Options& options);
 

@@ -88,23 +88,10 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::optional<std::string>
 /// (ties: the lowest shard). Depends only on the list and the inputs' sizes, so
 /// every task of a job array computes the same split; a missing input counts 0.
 std::vector<std::size_t> shard_jobs(const std::vector<FileJob>& jobs, std::size_t shard, std::size_t n_shards) {
-  std::vector<std::uintmax_t> size(jobs.size(), 0);
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    std::error_code ec;
-    const std::uintmax_t bytes = fs::file_size(jobs[k].input, ec);
-    size[k] = ec ? 0 : bytes;
-  }
-  std::vector<std::size_t> order(jobs.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&size](std::size_t a, std::size_t b) { return size[a] > size[b]; });
-  std::vector<std::uintmax_t> load(n_shards, 0);
+  const std::vector<std::size_t> bin = balance(input_sizes(jobs), n_shards);
   std::vector<std::size_t> mine;
-  for (const std::size_t k : order) {
-    const std::size_t lightest = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
-    load[lightest] += size[k];
-    if (lightest == shard) mine.push_back(k);
-  }
-  std::sort(mine.begin(), mine.end());
+  for (std::size_t k = 0; k < bin.size(); ++k)
+    if (bin[k] == shard) mine.push_back(k);
   return mine;
 }
 

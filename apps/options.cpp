@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <ostream>
 #include <system_error>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -91,6 +92,33 @@ MeshResult mesh_checked(const Model& model, const Options& options) {
   for (std::size_t p = 0; p < result.patches.size(); ++p)
     if (!result.patches[p].error.empty()) throw MeshError(static_cast<int>(p), result.patches[p].error);
   return result;
+}
+
+std::vector<std::uintmax_t> input_sizes(const std::vector<FileJob>& jobs) {
+  std::vector<std::uintmax_t> size(jobs.size(), 0);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    std::error_code ec;
+    const std::uintmax_t bytes = fs::file_size(jobs[k].input, ec);
+    size[k] = ec ? 0 : bytes;
+  }
+  return size;
+}
+
+std::vector<std::size_t> largest_first(const std::vector<std::uintmax_t>& sizes) {
+  std::vector<std::size_t> order(sizes.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&sizes](std::size_t a, std::size_t b) { return sizes[a] > sizes[b]; });
+  return order;
+}
+
+std::vector<std::size_t> balance(const std::vector<std::uintmax_t>& sizes, std::size_t n_bins) {
+  std::vector<std::uintmax_t> load(std::max<std::size_t>(1, n_bins), 0);
+  std::vector<std::size_t> bin(sizes.size(), 0);
+  for (const std::size_t k : largest_first(sizes)) {
+    bin[k] = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[bin[k]] += sizes[k];
+  }
+  return bin;
 }
 
 }  // namespace sdmesh::cli

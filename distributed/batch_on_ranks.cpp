@@ -2,7 +2,6 @@
 // asks next, largest first (distributed/commands.h).
 #include <algorithm>
 #include <atomic>
-#include <filesystem>
 #include <mutex>
 #include <thread>
 
@@ -11,8 +10,6 @@
 
 namespace sdmesh::distributed {
 namespace {
-
-namespace fs = std::filesystem;
 
 /// One job as mesh_files() runs it on one node, on this rank's threads.
 FileResult run_one(const FileJob& job, const FilesOptions& options) {
@@ -65,15 +62,7 @@ cli::BatchRun batch_on_ranks(const std::vector<FileJob>& jobs, const FilesOption
   broadcast(command.bytes());
 
   // Largest input first (file size; ties: list order), one at a time to whoever asks.
-  std::vector<std::uintmax_t> size(jobs.size(), 0);
-  for (std::size_t k = 0; k < jobs.size(); ++k) {
-    std::error_code ec;
-    const std::uintmax_t bytes = fs::file_size(jobs[k].input, ec);
-    size[k] = ec ? 0 : bytes;
-  }
-  std::vector<std::size_t> order(jobs.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&size](std::size_t a, std::size_t b) { return size[a] > size[b]; });
+  const std::vector<std::size_t> order = cli::largest_first(cli::input_sizes(jobs));
 
   std::mutex mutex;  // guards next, n_finished, the results and progress calls
   std::size_t next = 0, n_finished = 0;

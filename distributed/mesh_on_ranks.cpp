@@ -9,6 +9,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "apps/cli.h"
 #include "distributed/comm.h"
 #include "distributed/commands.h"
 #include "distributed/patch_codec.h"
@@ -39,17 +40,9 @@ std::vector<detail::PatchMesh> mesh_mine(const detail::PreparedModel& prepared, 
 }  // namespace
 
 std::vector<std::int32_t> assign_patches(const std::vector<std::size_t>& sizes, int n_ranks) {
-  std::vector<std::uint32_t> order(sizes.size());
-  for (std::uint32_t p = 0; p < order.size(); ++p) order[p] = p;
-  std::stable_sort(order.begin(), order.end(), [&sizes](auto a, auto b) { return sizes[a] > sizes[b]; });
-  std::vector<std::size_t> load(static_cast<std::size_t>(std::max(1, n_ranks)), 0);
-  std::vector<std::int32_t> assignment(sizes.size(), 0);
-  for (const std::uint32_t p : order) {
-    const auto lightest = std::min_element(load.begin(), load.end()) - load.begin();
-    load[static_cast<std::size_t>(lightest)] += sizes[p];
-    assignment[p] = static_cast<std::int32_t>(lightest);
-  }
-  return assignment;
+  const std::vector<std::size_t> bin =
+      cli::balance(std::vector<std::uintmax_t>(sizes.begin(), sizes.end()), static_cast<std::size_t>(n_ranks));
+  return std::vector<std::int32_t>(bin.begin(), bin.end());
 }
 
 MeshResult mesh_on_ranks(const Model& model, const Options& options, const std::string& input) {

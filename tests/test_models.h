@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <sdmesh/model.h>
@@ -165,6 +166,26 @@ inline Model concatenate(const Model& a, const Model& b) {
 inline Model shifted(Model m, double dx) {
   for (auto& q : m.points) q.x += dx;
   return m;
+}
+
+/// MPC point records ("x y z owner\n") of n points spread through the ball of
+/// radius sqrt(0.8) about the origin (a fixed LCG from seed): a cloud with no
+/// surface to mesh, for the tests of a front that cannot close.
+inline std::string ball_cloud_records(int n, std::uint64_t seed, int owner) {
+  std::string text;
+  std::uint64_t s = seed;
+  for (int k = 0; k < n;) {
+    double q[3];
+    for (double& c : q) {
+      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+      c = static_cast<double>(s >> 11) * 0x1.0p-53 * 2 - 1;
+    }
+    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] > 0.8) continue;
+    text += std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " " +
+            std::to_string(owner) + "\n";
+    ++k;
+  }
+  return text;
 }
 
 }  // namespace sdmesh::test

@@ -580,17 +580,7 @@ TEST_CASE("cli: a cloud with no surface exits 3, names the patch, and --debug-fr
     const double a = 2 * M_PI * i / 40;
     text += std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0 -1\n";
   }
-  std::uint64_t s = 7;
-  for (int n = 0; n < 1000;) {
-    double q[3];
-    for (double& c : q) {
-      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-      c = static_cast<double>(s >> 11) * 0x1.0p-53 * 2 - 1;
-    }
-    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] > 0.8) continue;
-    text += std::to_string(q[0]) + " " + std::to_string(q[1]) + " " + std::to_string(q[2]) + " 0\n";
-    ++n;
-  }
+  text += sdmesh::test::ball_cloud_records(1000, 7, 0);
   text += "curves 1\n41";
   for (int i = 0; i < 40; ++i) text += " " + std::to_string(i);
   text += " 0\npatches 1\n1 1 1 1\n";

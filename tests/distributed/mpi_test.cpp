@@ -16,6 +16,7 @@
 #include <sdmesh/io.h>
 
 #include "shell_run.h"
+#include "test_models.h"
 #include "temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -65,17 +66,8 @@ std::string failing_model() {
   for (int i = 0; i < 40; ++i) point(std::cos(i * M_PI / 20), std::sin(i * M_PI / 20), 0, -1);
   for (int i = 0; i < 40; ++i) curves += " " + std::to_string(first + i);
   curves += " " + std::to_string(first) + "\n";
-  std::uint64_t s = 7;
-  for (int k = 0; k < 300;) {
-    double q[3];
-    for (double& c : q) {
-      s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-      c = static_cast<double>(s >> 11) * 0x1.0p-53 * 2 - 1;
-    }
-    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] > 0.8) continue;
-    point(q[0], q[1], q[2], 1);
-    ++k;
-  }
+  points += sdmesh::test::ball_cloud_records(300, 7, 1);
+  n_points += 300;
   return "mpc 1\npoints " + std::to_string(n_points) + "\n" + points + "curves 2\n" + curves +
          "patches 2\n1 1 1 1\n2 1 1 2\n";
 }
