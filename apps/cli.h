@@ -74,6 +74,12 @@ struct MeshFrontEnd {
   std::string threads_flag = "--threads";
   std::string usage;  ///< empty: sdmesh's
   MeshModel mesh;     ///< empty: mesh_checked()
+  /// When set, `mesh` also takes --partitioned (OUTPUT must end in .msh; no
+  /// --report, no --debug-front) and runs this instead of meshing, validating and
+  /// writing one file; it returns the files it wrote (sdmesh-mpi: one part a rank).
+  std::function<std::vector<std::string>(const Model& model, const Options& options, const std::string& input,
+                                         const std::string& output)>
+      partitioned;
 };
 
 /// What a batch front-end ran: the library's result for the jobs it was given, and

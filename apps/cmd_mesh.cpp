@@ -49,6 +49,7 @@ struct MeshArgs {
   MeshFrontEnd front_end;
   std::string input;
   std::optional<std::string> output, threads, orientation, report, debug_front;
+  bool partitioned = false;
 };
 
 struct Timings {
@@ -159,6 +160,8 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
     throw tools::UsageError("--report and -o name the same file '" + output + "'");
   if (a.debug_front && lower_extension(*a.debug_front) != ".obj")
     throw tools::UsageError("option '--debug-front' needs a file name ending in .obj");
+  if (a.partitioned && (ext != ".msh" || a.report || a.debug_front))
+    throw tools::UsageError("--partitioned writes .msh parts, without --report or --debug-front");
   check_output_folder(output);
   if (a.report) check_output_folder(*a.report);
   if (a.debug_front) check_output_folder(*a.debug_front);
@@ -180,6 +183,14 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   options.threads = threads;
   options.orientation = orientation;
   options.validate = false;  // validate() below checks everything once, per patch too
+  if (a.partitioned) {
+    const std::vector<std::string> parts = a.front_end.partitioned(model, options, a.input, output);
+    out << a.input << ": " << model.n_points() << " points, " << model.patches.size() << " patches in "
+        << parts.size() << " parts, " << fixed(seconds_since(start), 3) << " s ->";
+    for (const std::string& part : parts) out << " " << part;
+    out << "\n";
+    return kExitOk;
+  }
   const std::string n_patches = std::to_string(model.patches.size());
   bar.update("meshing", 0, "0/" + n_patches + " patches");
   if (bar.enabled()) {
@@ -246,6 +257,7 @@ Runner add_mesh(CLI::App& app, const MeshFrontEnd& front_end) {
   add_text(*sub, "--orientation", a->orientation);
   add_text(*sub, "--report", a->report);
   add_text(*sub, "--debug-front", a->debug_front);
+  if (front_end.partitioned) sub->add_flag("--partitioned", a->partitioned);
   return [a](std::ostream& out, std::ostream& err) { return run_mesh(*a, out, err); };
 }
 

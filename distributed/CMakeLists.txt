@@ -6,6 +6,8 @@ add_library(sdmesh_distributed STATIC
   comm.cpp
   patch_codec.cpp
   mesh_on_ranks.cpp
+  mesh_partitioned.cpp
+  write_msh_part.cpp
   batch_on_ranks.cpp
   serve.cpp
 )

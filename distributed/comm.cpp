@@ -95,6 +95,20 @@ void broadcast(Bytes& bytes) {
   }
 }
 
+std::vector<Bytes> gather(const Bytes& mine) {
+  if (rank() != 0) {
+    send(0, kTagGather, mine);
+    return {};
+  }
+  std::vector<Bytes> all(static_cast<std::size_t>(n_ranks()));
+  all[0] = mine;
+  for (int r = 1; r < n_ranks(); ++r) {
+    int from = r;
+    all[static_cast<std::size_t>(r)] = receive(from, kTagGather);
+  }
+  return all;
+}
+
 void abort_all(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);
   std::abort();

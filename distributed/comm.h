@@ -5,6 +5,7 @@
 /// leaves its cores to the meshing threads (ranks may share a node's cores).
 /// Call from the thread that called init() only (MPI_THREAD_FUNNELED).
 #include <string>
+#include <vector>
 
 #include "distributed/bytes.h"
 
@@ -25,7 +26,7 @@ int n_ranks();  ///< the number of ranks
 std::string host_name();
 
 /// Message tags.
-enum Tag : int { kTagRequest = 1, kTagReply = 2, kTagPatches = 3 };
+enum Tag : int { kTagRequest = 1, kTagReply = 2, kTagPatches = 3, kTagGather = 4 };
 
 /// Sends bytes to rank `to` (its size first, then the bytes in pieces below 2^31).
 void send(int to, Tag tag, const Bytes& bytes);
@@ -34,6 +35,8 @@ void send(int to, Tag tag, const Bytes& bytes);
 Bytes receive(int& from, Tag tag);
 /// Rank 0's bytes to every rank (rank 0 passes them, the others get them).
 void broadcast(Bytes& bytes);
+/// Every rank's bytes on rank 0, in rank order (rank 0's own first); elsewhere empty.
+std::vector<Bytes> gather(const Bytes& mine);
 /// Ends every rank at once (MPI_Abort) with code: for a failure that leaves the
 /// ranks out of step.
 [[noreturn]] void abort_all(int code);

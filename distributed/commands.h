@@ -16,7 +16,7 @@
 
 namespace sdmesh::distributed {
 
-enum class Command : std::uint8_t { kStop, kMesh, kBatch };
+enum class Command : std::uint8_t { kStop, kMesh, kBatch, kMeshPartitioned };
 
 /// The other ranks' loop: runs each command rank 0 broadcasts until kStop.
 void serve();
@@ -34,6 +34,22 @@ MeshResult mesh_on_ranks(const Model& model, const Options& options, const std::
 /// The other ranks' part of mesh_on_ranks().
 void serve_mesh(ByteReader& message);
 
+/// `mesh --partitioned` on every rank (rank 0's part): the patches meshed where
+/// mesh_on_ranks() puts them, but never gathered: rank 0 collects per patch only
+/// its triangle count, area, box and volume (orientation, parallel/orient.h, in
+/// the same arithmetic as mesh()), decides the flips and the numbering, and every
+/// rank r writes part r + 1, `OUTPUT_STEM_<r+1>.msh` beside output (its patches,
+/// their seam curves and nodes; distributed/write_msh_part.h). Gmsh merging the
+/// parts reads the mesh `sdmesh mesh` writes as .msh. A failure anywhere leaves
+/// no part. Returns the part files; throws what mesh_on_ranks() throws, or
+/// IoError when a part cannot be written.
+std::vector<std::string> mesh_partitioned(const Model& model, const Options& options, const std::string& input,
+                                          const std::string& output);
+/// The other ranks' part of mesh_partitioned().
+void serve_mesh_partitioned(ByteReader& message);
+/// Part r (0-based) of K for output "DIR/NAME.msh": "DIR/NAME_<r+1>.msh".
+std::string part_path(const std::string& output, int r);
+
 /// `batch` on every rank (rank 0's part): the jobs handed out one at a time to the
 /// rank that asks next, largest input first; rank 0 meshes too, on a thread of its
 /// own. Each job is mesh_files() of that one job on its rank (options.threads
@@ -43,6 +59,9 @@ void serve_mesh(ByteReader& message);
 cli::BatchRun batch_on_ranks(const std::vector<FileJob>& jobs, const FilesOptions& options);
 /// The other ranks' part of batch_on_ranks().
 void serve_batch(ByteReader& message);
+
+/// The patches assigned to rank r, ascending.
+std::vector<std::uint32_t> patches_of(const std::vector<std::int32_t>& assignment, int r);
 
 /// The patches of each rank: patch sizes (PreparedModel::size) longest first, ties
 /// by index, each to the rank with the least total so far (ties: the lowest rank).

@@ -19,7 +19,13 @@ constexpr const char* kMeshUsage =
     "      each to the least loaded rank), every rank reading INPUT and meshing its\n"
     "      patches on T threads (0 = its cores), rank 0 orienting, stitching,\n"
     "      validating and writing OUTPUT: the same file as 'sdmesh mesh', byte for\n"
-    "      byte, for every K. Options, output and exit codes as 'sdmesh mesh'.\n";
+    "      byte, for every K. Options, output and exit codes as 'sdmesh mesh'.\n"
+    "      --partitioned         OUTPUT.msh as one part a rank, OUTPUT_1.msh ..\n"
+    "                            OUTPUT_K.msh: each rank writes its patches, their\n"
+    "                            seam curves and nodes; rank 0 never holds all\n"
+    "                            triangles. Gmsh merging the parts reads the mesh\n"
+    "                            'sdmesh mesh' writes as .msh (no validation, no\n"
+    "                            --report or --debug-front)\n";
 
 constexpr const char* kBatchUsage =
     "  mpirun -np K sdmesh-mpi batch LIST -o DIR [--threads-per-rank T] [--keep-going]\n"
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
   mesh.threads_flag = "--threads-per-rank";
   mesh.usage = kMeshUsage;
   mesh.mesh = distributed::mesh_on_ranks;
+  mesh.partitioned = distributed::mesh_partitioned;
   cli::BatchFrontEnd batch;
   batch.threads_flag = "--threads-per-rank";
   batch.usage = kBatchUsage;

@@ -22,13 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::vector<std::uint32_t> patches_of(const std::vector<std::int32_t>& assignment, int r) {
-  std::vector<std::uint32_t> mine;
-  for (std::uint32_t p = 0; p < assignment.size(); ++p)
-    if (assignment[p] == r) mine.push_back(p);
-  return mine;
-}
-
 std::vector<detail::PatchMesh> mesh_mine(const detail::PreparedModel& prepared, const std::vector<std::uint32_t>& mine,
                                          const Options& options) {
   detail::Arena arena(options.threads);
@@ -38,6 +31,13 @@ std::vector<detail::PatchMesh> mesh_mine(const detail::PreparedModel& prepared, 
 }
 
 }  // namespace
+
+std::vector<std::uint32_t> patches_of(const std::vector<std::int32_t>& assignment, int r) {
+  std::vector<std::uint32_t> mine;
+  for (std::uint32_t p = 0; p < assignment.size(); ++p)
+    if (assignment[p] == r) mine.push_back(p);
+  return mine;
+}
 
 std::vector<std::int32_t> assign_patches(const std::vector<std::size_t>& sizes, int n_ranks) {
   const std::vector<std::size_t> bin =

@@ -13,6 +13,7 @@ void serve() {
       case Command::kStop: return;
       case Command::kMesh: serve_mesh(in); break;
       case Command::kBatch: serve_batch(in); break;
+      case Command::kMeshPartitioned: serve_mesh_partitioned(in); break;
     }
   }
 }

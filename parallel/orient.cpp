@@ -164,10 +164,6 @@ struct Box {
   }
 };
 
-struct Sums {
-  double area2 = 0;    // twice the area
-  double volume6 = 0;  // six times the signed volume about the part's centre
-};
 
 }  // namespace
 
@@ -210,23 +206,34 @@ SeamColouring colour_from_triangles(const Model& model, const MeshResult& result
   return colour_patches(model, finder.seams(), finder.free_edges(model.patches.size()), has_triangles);
 }
 
-std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColouring& colouring,
-                               const std::vector<TriangleSpan>& triangles, Orientation orientation,
-                               std::vector<OrientedPart>& parts) {
-  const std::size_t P = triangles.size(), n_parts = colouring.n_parts();
+namespace {
+
+// The blocks of each patch's triangles, in patch order, each patch's from its first
+// triangle: a patch's sums depend on its own triangles only.
+std::vector<Block> blocks_of(const std::vector<TriangleSpan>& triangles) {
   std::vector<Block> blocks;
-  for (std::uint32_t p = 0; p < P; ++p)
+  for (std::uint32_t p = 0; p < triangles.size(); ++p)
     for (std::size_t first = 0; first < triangles[p].size; first += kBlock)
       blocks.push_back({p, first, std::min(triangles[p].size, first + kBlock)});
-  auto for_blocks = [&blocks](const auto& body) {
-    tbb::parallel_for(std::size_t{0}, blocks.size(), [&](std::size_t b) { body(blocks[b], b); });
-  };
-  // First pass: areas (translation-invariant) and the boxes of closed parts (min
-  // and max are exact, so the merge order does not matter); an open part needs no
-  // volume, so open models take one pass.
+  return blocks;
+}
+
+template <class Body>
+void for_blocks(const std::vector<Block>& blocks, const Body& body) {
+  tbb::parallel_for(std::size_t{0}, blocks.size(), [&](std::size_t b) { body(blocks[b], b); });
+}
+
+}  // namespace
+
+std::vector<PatchSums> patch_areas(const std::vector<Point3>& points, const SeamColouring& colouring,
+                                   const std::vector<TriangleSpan>& triangles) {
+  const std::vector<Block> blocks = blocks_of(triangles);
+  // Areas (translation-invariant) and the boxes of closed parts (min and max are
+  // exact, so the merge order does not matter); an open part needs no volume, so
+  // open models take one pass.
   std::vector<Box> box(blocks.size());
-  std::vector<Sums> block_sums(blocks.size());
-  for_blocks([&](const Block& k, std::size_t b) {
+  std::vector<double> block_area2(blocks.size(), 0);
+  for_blocks(blocks, [&](const Block& k, std::size_t b) {
     const bool closed = colouring.closed[colouring.part[k.patch]] != 0;
     double area2 = 0;
     for (std::size_t i = k.first; i < k.last; ++i) {
@@ -239,16 +246,40 @@ std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColo
       area2 += std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       if (closed) box[b].add(A), box[b].add(B), box[b].add(C);
     }
-    block_sums[b].area2 = area2;
+    block_area2[b] = area2;
   });
-  // Each closed part's reference point: its bounding box's centre.
-  std::vector<Box> part_box(n_parts);
-  for (std::size_t b = 0; b < blocks.size(); ++b) part_box[colouring.part[blocks[b].patch]].add(box[b]);
-  std::vector<Point3> centre(n_parts);
-  for (std::size_t k = 0; k < n_parts; ++k) centre[k] = part_box[k].centre();
-  box.clear();
-  // Second pass, closed parts only: volumes about the centre.
-  for_blocks([&](const Block& k, std::size_t b) {
+  // Per patch, the blocks in order.
+  std::vector<PatchSums> sums(triangles.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    PatchSums& s = sums[blocks[b].patch];
+    s.area2 += block_area2[b];
+    Box patch_box;
+    for (int k = 0; k < 3; ++k) patch_box.lo[k] = s.box[k], patch_box.hi[k] = s.box[3 + k];
+    patch_box.add(box[b]);
+    for (int k = 0; k < 3; ++k) s.box[k] = patch_box.lo[k], s.box[3 + k] = patch_box.hi[k];
+  }
+  return sums;
+}
+
+std::vector<Point3> part_centres(const SeamColouring& colouring, const std::vector<PatchSums>& sums) {
+  std::vector<Box> part_box(colouring.n_parts());
+  for (std::size_t p = 0; p < sums.size(); ++p) {
+    Box b;
+    for (int k = 0; k < 3; ++k) b.lo[k] = sums[p].box[k], b.hi[k] = sums[p].box[3 + k];
+    part_box[colouring.part[p]].add(b);
+  }
+  std::vector<Point3> centre(part_box.size());
+  for (std::size_t k = 0; k < part_box.size(); ++k) centre[k] = part_box[k].centre();
+  return centre;
+}
+
+void patch_volumes(const std::vector<Point3>& points, const SeamColouring& colouring,
+                   const std::vector<TriangleSpan>& triangles, const std::vector<Point3>& centre,
+                   std::vector<PatchSums>& sums) {
+  const std::vector<Block> blocks = blocks_of(triangles);
+  std::vector<double> block_volume6(blocks.size(), 0);
+  // Closed parts only: volumes about the centre.
+  for_blocks(blocks, [&](const Block& k, std::size_t b) {
     const std::uint32_t part = colouring.part[k.patch];
     if (!colouring.closed[part]) return;
     const Point3& r = centre[part];
@@ -262,15 +293,22 @@ std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColo
       volume6 += a[0] * (u[1] * w[2] - u[2] * w[1]) + a[1] * (u[2] * w[0] - u[0] * w[2]) +
                  a[2] * (u[0] * w[1] - u[1] * w[0]);
     }
-    block_sums[b].volume6 = volume6;
+    block_volume6[b] = volume6;
   });
-  // Per patch, the blocks in order.
-  std::vector<Sums> patch_sums(P);
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    patch_sums[blocks[b].patch].area2 += block_sums[b].area2;
-    patch_sums[blocks[b].patch].volume6 += block_sums[b].volume6;
-  }
+  for (std::size_t b = 0; b < blocks.size(); ++b) sums[blocks[b].patch].volume6 += block_volume6[b];
+}
 
+std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColouring& colouring,
+                               const std::vector<TriangleSpan>& triangles, Orientation orientation,
+                               std::vector<OrientedPart>& parts) {
+  std::vector<PatchSums> sums = patch_areas(points, colouring, triangles);
+  patch_volumes(points, colouring, triangles, part_centres(colouring, sums), sums);
+  return decide_flips(colouring, sums, orientation, parts);
+}
+
+std::vector<char> decide_flips(const SeamColouring& colouring, const std::vector<PatchSums>& patch_sums,
+                               Orientation orientation, std::vector<OrientedPart>& parts) {
+  const std::size_t P = patch_sums.size(), n_parts = colouring.n_parts();
   // The seam rule: per part, the colour with the smaller area is flipped (tie, up to
   // kAreaTie: colour 1, so the part's lowest patch keeps its loops' way). Sums in
   // patch order.

@@ -5,6 +5,7 @@
 /// the volume it encloses. docs/architecture.md, "Orientation and stitching".
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <sdmesh/mesh.h>
@@ -52,6 +53,31 @@ struct TriangleSpan {
 std::vector<char> choose_flips(const std::vector<Point3>& points, const SeamColouring& colouring,
                                const std::vector<TriangleSpan>& triangles, Orientation orientation,
                                std::vector<OrientedPart>& parts);
+
+/// What choose_flips() needs of one patch's triangles. choose_flips() in its
+/// steps, for front-ends whose patches are meshed on several machines (sdmesh-mpi
+/// --partitioned): patch_areas() and patch_volumes() where the triangles are, then
+/// part_centres() and decide_flips() where the sums are gathered; the same
+/// arithmetic, so the same flips.
+struct PatchSums {
+  double area2 = 0;    ///< twice the area
+  double volume6 = 0;  ///< six times the signed volume about its part's centre (closed parts)
+  /// The bounding box of its triangles (closed parts only): lo x, y, z, hi x, y, z.
+  std::array<double, 6> box = {kEmptyLo, kEmptyLo, kEmptyLo, -kEmptyLo, -kEmptyLo, -kEmptyLo};
+  static constexpr double kEmptyLo = std::numeric_limits<double>::infinity();
+};
+/// area2 and box of each patch (patches without triangles: zero, empty box).
+std::vector<PatchSums> patch_areas(const std::vector<Point3>& points, const SeamColouring& colouring,
+                                   const std::vector<TriangleSpan>& triangles);
+/// Each part's reference point for volumes: the centre of its patches' boxes.
+std::vector<Point3> part_centres(const SeamColouring& colouring, const std::vector<PatchSums>& sums);
+/// Adds each patch's volume6 about its part's centre (closed parts only).
+void patch_volumes(const std::vector<Point3>& points, const SeamColouring& colouring,
+                   const std::vector<TriangleSpan>& triangles, const std::vector<Point3>& centre,
+                   std::vector<PatchSums>& sums);
+/// The seam rule and the volume rule from the sums (choose_flips()'s decision).
+std::vector<char> decide_flips(const SeamColouring& colouring, const std::vector<PatchSums>& sums,
+                               Orientation orientation, std::vector<OrientedPart>& parts);
 
 /// Flips the triangles of `result` as choose_flips() says for its own triangles
 /// (colour_from_triangles) and records it: flipped_patches becomes the patches now

@@ -13,6 +13,7 @@ target_include_directories(sdmesh_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR} ${PROJ
 target_compile_definitions(sdmesh_mpi_tests PRIVATE
   SDMESH_CLI_PATH="$<TARGET_FILE:sdmesh_cli>"
   SDMESH_MPI_PATH="$<TARGET_FILE:sdmesh_mpi>"
-  SDMESH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  SDMESH_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+  SDMESH_MSH_PARTS_EQUAL="${CMAKE_CURRENT_SOURCE_DIR}/msh_parts_equal.py")
 add_dependencies(sdmesh_mpi_tests sdmesh_cli sdmesh_mpi)
 catch_discover_tests(sdmesh_mpi_tests)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -138,6 +139,49 @@ TEST_CASE("sdmesh-mpi mesh: a patch failing on another rank, bad input and bad u
   CHECK(contains(usage.err, "sdmesh: error: 'mesh': The following arguments were not expected: 2 --threads (see: sdmesh-mpi mesh --help)"));
   CHECK(!fs::exists(box.path() / "b.obj"));
   CHECK(!fs::exists(box.path() / "u.obj"));
+}
+
+TEST_CASE("sdmesh-mpi mesh --partitioned: Gmsh merges the parts into the mesh sdmesh mesh writes", "[mpi][gmsh]") {
+  const sdmesh::test::TempDir box("mpi-parts");
+  REQUIRE(shell_run(box.path(), "/usr/bin/python3 -c 'import gmsh'").code == 0);  // python3-gmsh: scripts/setup.sh
+  sdmesh::write_mpc(box.at("cuboid.mpc"), sdmesh::generate_cylinder_cuboid(0.2));
+  sdmesh::write_mpc(box.at("torus.mpc"), sdmesh::generate_torus(0.4));
+  // inward: every patch of the closed cuboid flipped, so the parts' loops run backwards.
+  for (const auto& [model, k, orientation] : std::vector<std::tuple<std::string, int, std::string>>{
+           {"cuboid", 3, "inward"}, {"torus", 2, "outward"}}) {
+    CAPTURE(model, k, orientation);
+    const std::string flags = " --orientation " + orientation;
+    REQUIRE(shell_run(box.path(), kCli + " mesh " + model + ".mpc -o " + model + ".msh" + flags).code == 0);
+    const ShellRun r = shell_run(box.path(), mpi(k) + " mesh " + model + ".mpc -o " + model + "-p.msh --partitioned" +
+                                                 flags + " --threads-per-rank 1");
+    CAPTURE(r.out, r.err);
+    REQUIRE(r.code == 0);
+    std::string parts;
+    for (int i = 1; i <= k; ++i) {
+      const std::string part = model + "-p_" + std::to_string(i) + ".msh";
+      CHECK(fs::is_regular_file(box.path() / part));
+      CHECK(contains(r.out, " " + part));
+      parts += " " + part;
+    }
+    CHECK(!fs::exists(box.path() / (model + "-p.msh")));
+    CHECK(!fs::exists(box.path() / (model + "-p_" + std::to_string(k + 1) + ".msh")));
+    const ShellRun same = shell_run(box.path(), quoted(SDMESH_MSH_PARTS_EQUAL) + " " + model + ".msh" + parts);
+    CAPTURE(same.out, same.err);
+    CHECK(same.code == 0);
+    CHECK(contains(same.out, "elements"));
+  }
+  // A failing patch: the same error as sdmesh mesh, and no part left.
+  sdmesh::write_file_atomic(box.at("two.mpc"), failing_model());
+  const ShellRun one = shell_run(box.path(), kCli + " mesh two.mpc -o two.msh");
+  const ShellRun failed = shell_run(box.path(), mpi(2) + " mesh two.mpc -o two-p.msh --partitioned");
+  CAPTURE(failed.err);
+  CHECK(failed.code == 3);
+  CHECK(failed.err.rfind(one.err, 0) == 0);
+  CHECK(!fs::exists(box.path() / "two-p_1.msh"));
+  CHECK(!fs::exists(box.path() / "two-p_2.msh"));
+  const ShellRun obj = shell_run(box.path(), mpi(2) + " mesh torus.mpc -o t.obj --partitioned");
+  CHECK(obj.code == 2);
+  CHECK(contains(obj.err, "sdmesh: error: --partitioned writes .msh parts"));
 }
 
 TEST_CASE("sdmesh-mpi batch: every good output as sdmesh batch writes it, with a broken input", "[mpi]") {
