@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "io/msh_layout.h"
 #include "io/write_file_atomic.h"
 
 namespace sdmesh::distributed {
@@ -74,10 +75,7 @@ void write_msh_part(const std::string& path, const Model& model, const MshPart& 
   for (std::size_t c = 0; c < n_curves; ++c)
     curve_entity[c] = bounds[c] || part.writes_curve[c] || !on_curve[c].empty();
 
-  std::map<int, int> physical;  // patch tag -> its 2D group, as write_mesh() numbers them
-  for (const Patch& p : model.patches) physical.emplace(p.tag, 0);
-  int number = 1;
-  for (auto& [tag, group] : physical) group = physical.begin()->first > 0 ? tag : number++;
+  const std::map<int, int> physical = detail::msh_physical_groups(model);
 
   detail::AtomicFile file(path);
   TextWriter out(file);
@@ -109,17 +107,7 @@ void write_msh_part(const std::string& path, const Model& model, const MshPart& 
     put_box(out, model, corners);
     out.put(" 1 ");
     out.put_integer(physical.at(model.patches[p].tag));
-    // Bounding curves signed the way the triangles run: a flipped patch's loops
-    // backwards, loop after loop.
-    std::vector<long long> bounding;
-    for (const Loop& loop : model.patches[p].loops) {
-      const std::size_t first = bounding.size();
-      for (const CurveRef& r : loop.curves) {
-        const long long tag = static_cast<long long>(r.curve) + 1;
-        bounding.push_back(r.reversed != (part.flipped[p] != 0) ? -tag : tag);
-      }
-      if (part.flipped[p]) std::reverse(bounding.begin() + static_cast<std::ptrdiff_t>(first), bounding.end());
-    }
+    const std::vector<long long> bounding = detail::msh_bounding_curves(model.patches[p], part.flipped[p] != 0);
     out.put(' ');
     out.put_integer(static_cast<long long>(bounding.size()));
     for (const long long b : bounding) {
@@ -144,12 +132,7 @@ void write_msh_part(const std::string& path, const Model& model, const MshPart& 
     put_numbers(out, {dim, static_cast<long long>(entity + 1), 0, static_cast<long long>(nodes.size())});
     for (const std::uint32_t v : nodes) put_numbers(out, {static_cast<long long>(v) + 1});
     for (const std::uint32_t v : nodes) {
-      const Point3& q = model.points[v];
-      out.put_double(q.x);
-      out.put(' ');
-      out.put_double(q.y);
-      out.put(' ');
-      out.put_double(q.z);
+      detail::put_xyz(out, model.points[v]);
       out.put('\n');
     }
   };

@@ -4,6 +4,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "io/msh_layout.h"
 #include "io/write_file_atomic.h"
 
 namespace sdmesh {
@@ -21,12 +22,7 @@ void write_mpc(const std::string& path, const Model& model) {
   out.put_integer(static_cast<long long>(n_points));
   out.put('\n');
   for (std::size_t i = 0; i < n_points; ++i) {
-    const Point3& q = model.points[i];
-    out.put_double(q.x);
-    out.put(' ');
-    out.put_double(q.y);
-    out.put(' ');
-    out.put_double(q.z);
+    detail::put_xyz(out, model.points[i]);
     out.put(' ');
     out.put_integer(model.owner[i]);
     out.put('\n');
