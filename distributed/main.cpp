@@ -15,14 +15,15 @@ using namespace sdmesh;
 constexpr const char* kMeshUsage =
     "  mpirun -np K sdmesh-mpi mesh INPUT -o OUTPUT [--threads-per-rank T]\n"
     "              [--orientation MODE] [--report FILE.json] [--debug-front FILE.obj]\n"
+    "              [--partitioned]\n"
     "      'sdmesh mesh' over K ranks: the patches handed out by size (longest first,\n"
     "      each to the least loaded rank), every rank reading INPUT and meshing its\n"
     "      patches on T threads (0 = its cores), rank 0 orienting, stitching,\n"
     "      validating and writing OUTPUT: the same file as 'sdmesh mesh', byte for\n"
     "      byte, for every K. Options, output and exit codes as 'sdmesh mesh'.\n"
-    "      --partitioned         OUTPUT.msh as one part a rank, OUTPUT_1.msh ..\n"
-    "                            OUTPUT_K.msh: each rank writes its patches, their\n"
-    "                            seam curves and nodes; rank 0 never holds all\n"
+    "      --partitioned         (OUTPUT ends in .msh) write one part a rank,\n"
+    "                            OUTPUT_1.msh .. OUTPUT_K.msh: rank r its patches,\n"
+    "                            their seam curves and nodes; rank 0 never holds all\n"
     "                            triangles. Gmsh merging the parts reads the mesh\n"
     "                            'sdmesh mesh' writes as .msh (no validation, no\n"
     "                            --report or --debug-front)\n";
