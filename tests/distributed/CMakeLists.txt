@@ -7,8 +7,8 @@ if(NOT SDMESH_HAVE_MPI)
     COMMAND sh -c "echo 'sdmesh-mpi not built: MPI not found (install openmpi-bin libopenmpi-dev)' >&2; exit 1")
   return()
 endif()
-add_executable(sdmesh_mpi_tests ../tests_main.cpp mpi_test.cpp)
-target_link_libraries(sdmesh_mpi_tests PRIVATE sdmesh::sdmesh Catch2::Catch2 sdmesh_warnings)
+add_executable(sdmesh_mpi_tests ../tests_main.cpp mpi_test.cpp patch_codec_test.cpp)
+target_link_libraries(sdmesh_mpi_tests PRIVATE sdmesh_distributed sdmesh_module Catch2::Catch2 sdmesh_warnings)
 target_include_directories(sdmesh_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(sdmesh_mpi_tests PRIVATE
   SDMESH_CLI_PATH="$<TARGET_FILE:sdmesh_cli>"
