@@ -15,6 +15,8 @@ set(_layers_io core patches io sdmesh tbb)
 set(_layers_parallel core patches check io parallel sdmesh tbb)
 set(_layers_tools tools)
 set(_layers_apps core patches check generate io parallel apps tools sdmesh tbb CLI nlohmann)
+# sdmesh-mpi: the CLI's commands (apps/) over MPI ranks; the one folder with MPI.
+set(_layers_distributed core patches check io parallel apps tools distributed sdmesh tbb CLI mpi)
 set(_layers_include sdmesh OpenMesh)
 # python/ (the extension module) is a host of the public API like any other: the
 # public headers and pybind11, nothing private.
@@ -36,7 +38,7 @@ set(_layers_no_files_core fstream cstdio filesystem)
 
 function(_sdmesh_check_layers)
   set(errors "")
-  foreach(module core patches check generate io parallel tools apps include python)
+  foreach(module core patches check generate io parallel tools apps distributed include python)
     set(dir ${PROJECT_SOURCE_DIR}/${module})
     if(module STREQUAL "include")
       set(dir ${PROJECT_SOURCE_DIR}/include/sdmesh)
@@ -67,6 +69,8 @@ function(_sdmesh_check_layers)
           set(what ${top})
         elseif(header MATCHES "^nanoflann")
           set(what nanoflann)
+        elseif(header MATCHES "^mpi")
+          set(what mpi)  # mpi.h, mpi++.h: distributed/ only
         elseif(module STREQUAL "core" AND header IN_LIST _layers_no_files_core)
           string(APPEND errors "  ${rel}: #include <${header}>: core reads and writes no files\n")
           continue()
