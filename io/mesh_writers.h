@@ -10,6 +10,7 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
 
+#include "io/msh_layout.h"  // put_xyz
 #include "io/write_file_atomic.h"
 
 namespace sdmesh::detail {
@@ -22,15 +23,6 @@ void write_ply(TextWriter& out, const Model& model, const MeshResult& result);  
 void write_stl(TextWriter& out, const Model& model, const MeshResult& result);  ///< ASCII .stl
 void write_vtk(TextWriter& out, const Model& model, const MeshResult& result);  ///< legacy ASCII .vtk, patch_tag cell data
 void write_msh(TextWriter& out, const Model& model, const MeshResult& result);  ///< Gmsh .msh 4.1 ASCII
-
-// "x y z", shortest round-trip doubles.
-inline void put_xyz(TextWriter& out, const Point3& p) {
-  out.put_double(p.x);
-  out.put(' ');
-  out.put_double(p.y);
-  out.put(' ');
-  out.put_double(p.z);
-}
 
 inline void put_point(TextWriter& out, const Point3& p) {
   put_xyz(out, p);

@@ -37,11 +37,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
 
   // Physical groups: one per distinct patch tag; its number is the tag itself when
   // every tag is positive, else 1, 2, ... in increasing tag order.
-  std::map<int, int> physical;
-  for (const Patch& p : model.patches) physical.emplace(p.tag, 0);
-  const bool tags_positive = physical.empty() || physical.begin()->first > 0;
-  int next = 1;
-  for (auto& [tag, number] : physical) number = tags_positive ? tag : next++;
+  const std::map<int, int> physical = msh_physical_groups(model);
 
   // Triangles grouped by patch (stable), element tags 1..M in that order.
   std::vector<std::vector<std::size_t>> by_patch(n_entities);
@@ -139,15 +135,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
       // Bounding curves, signed, loop after loop, running the way the patch's
       // triangles do (a flipped patch's loops backwards): reading the file back
       // gives the same, consistently oriented model.
-      std::vector<long long> bounding;
-      for (const Loop& loop : model.patches[p].loops) {
-        const std::size_t first = bounding.size();
-        for (const CurveRef& r : loop.curves) {
-          const long long tag = static_cast<long long>(r.curve) + 1;
-          bounding.push_back(r.reversed != (flipped[p] != 0) ? -tag : tag);
-        }
-        if (flipped[p]) std::reverse(bounding.begin() + static_cast<long>(first), bounding.end());
-      }
+      const std::vector<long long> bounding = msh_bounding_curves(model.patches[p], flipped[p] != 0);
       out.put(' ');
       out.put_integer(count(bounding.size()));
       for (long long b : bounding) {

@@ -207,6 +207,7 @@ py::dict validation_dict(const ValidationReport& v) {
   d["lost_points"] = v.n_lost_points;
   d["bad_orientation"] = v.n_bad_orientation;
   d["missing_boundary"] = v.n_missing_boundary;
+  d["missing_constraints"] = v.n_missing_constraints;
   d["nonmanifold_edges"] = v.n_nonmanifold_edges;
   d["open_interior_edges"] = v.n_open_interior_edges;
   d["delaunay_violations"] = v.n_delaunay_violations;

@@ -110,7 +110,7 @@ def mesh(model, threads=0, orientation="outward", keep_going=False, progress=Non
 def check(model, triangles, triangle_patch=None, flipped_patches=None):
     """Validates a mesh against its model (the library's validate(), what `sdmesh
     check` prints) and returns the certificate as a dict: ``ok`` and the counts
-    ``lost_points``, ``bad_orientation``, ``missing_boundary``,
+    ``lost_points``, ``bad_orientation``, ``missing_boundary``, ``missing_constraints``,
     ``nonmanifold_edges``, ``open_interior_edges``, ``delaunay_violations``,
     ``degenerate``, ``folds``, ``nonmanifold_vertices``, ``intersections``,
     ``foreign_triangles``, ``bad_euler``, ``patches_with_genus``, ``sharp_edges``,

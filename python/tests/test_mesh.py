@@ -73,6 +73,7 @@ def cli_check_counts(text):
 
 
 NAMES = {"points lost": "lost_points", "badly oriented": "bad_orientation", "missing boundary": "missing_boundary",
+         "missing embedded": "missing_constraints",
          "non-manifold edges": "nonmanifold_edges", "open interior edges": "open_interior_edges",
          "Delaunay violations": "delaunay_violations", "degenerate triangles": "degenerate", "folds": "folds",
          "vertices, several fans": "nonmanifold_vertices", "intersecting pairs": "intersections",

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """msh_parts_equal.py WHOLE.msh PART.msh...: Gmsh reads WHOLE and merges the PARTs;
 exit 0 when both give the same mesh: every node tag with the same coordinates,
-every element tag with the same entity, type and nodes, the same entities, and
-each surface bounded by the same signed curves. Prints the comparison."""
+every element tag with the same entity, type and nodes, the same entities of
+dimension 0 to 2, and each surface bounded by the same signed curves. (The whole
+file's volume entities, one per closed shell, bounded by its surfaces, are not in
+the parts: no rank holds every patch of a shell.) Prints the comparison."""
 import sys
 
 import gmsh
@@ -18,13 +20,15 @@ def load(files):
     for k, t in enumerate(tags):  # a seam node is in each part that uses it
         nodes.setdefault(int(t), set()).add(tuple(coords[3 * k:3 * k + 3]))
     elements = {}
-    for dim, entity in gmsh.model.getEntities():
+    for dim, entity in gmsh.model.getEntities(-1):
+        if dim > 2:
+            continue
         for kind, etags, enodes in zip(*gmsh.model.mesh.getElements(dim, entity)):
             n = len(enodes) // len(etags)
             for k, e in enumerate(etags):
                 elements.setdefault(int(e), set()).add(
                     (dim, entity, int(kind), tuple(int(x) for x in enodes[n * k:n * k + n])))
-    entities = sorted(gmsh.model.getEntities())
+    entities = sorted(e for e in gmsh.model.getEntities() if e[0] <= 2)
     bounds = {e: [int(b[1]) for b in gmsh.model.getBoundary([e], oriented=True, combined=False)]
               for e in entities if e[0] == 2}
     gmsh.finalize()
