@@ -56,16 +56,6 @@ struct Timings {
   double read = 0, mesh = 0, stitch = 0, validate = 0, write = 0, total = 0;
 };
 
-const char* reason_name(FlipReason r) {
-  switch (r) {
-    case FlipReason::none: return "none";
-    case FlipReason::seams: return "seams";
-    case FlipReason::outward: return "outward";
-    case FlipReason::inward: return "inward";
-  }
-  return "none";
-}
-
 std::string report_json(const MeshArgs& a, const Model& model, const MeshResult& result, const ValidationReport& v,
                         const Timings& t, int threads, Orientation orientation) {
   Json j;
@@ -91,7 +81,7 @@ std::string report_json(const MeshArgs& a, const Model& model, const MeshResult&
       p["volume_after"] = part.volume_after;
     }
     p["flipped"] = part.flipped;
-    p["reason"] = reason_name(part.reason);
+    p["reason"] = flip_reason_name(part.reason);
     j["parts"].push_back(std::move(p));
   }
   j["seconds"] = {{"read", t.read},         {"mesh", t.mesh},   {"stitch", t.stitch},
@@ -138,7 +128,7 @@ void print_summary(std::ostream& out, const MeshArgs& a, const Model& model, con
     for (const OrientedPart& part : result.parts) {
       if (part.flipped.empty()) continue;
       for (auto p : part.flipped) out << " " << p;
-      out << " (" << reason_name(part.reason) << ")";
+      out << " (" << flip_reason_name(part.reason) << ")";
     }
     out << "\n";
   }

@@ -59,19 +59,7 @@ void put_departures(Json& j, const Departures& d) {
 Json validation_json(const ValidationReport& v) {
   Json j = Json::object();
   j["ok"] = v.ok();
-  j["lost_points"] = v.n_lost_points;
-  j["bad_orientation"] = v.n_bad_orientation;
-  j["missing_boundary"] = v.n_missing_boundary;
-  j["missing_constraints"] = v.n_missing_constraints;
-  j["nonmanifold_edges"] = v.n_nonmanifold_edges;
-  j["open_interior_edges"] = v.n_open_interior_edges;
-  j["delaunay_violations"] = v.n_delaunay_violations;
-  j["degenerate"] = v.n_degenerate;
-  j["folds"] = v.n_folds;
-  j["nonmanifold_vertices"] = v.n_nonmanifold_vertices;
-  j["intersections"] = v.n_intersections;
-  j["foreign_triangles"] = v.n_foreign_triangles;
-  j["bad_euler"] = v.n_bad_euler;
+  for (const ValidationCount& c : validation_counts(v)) j[c.key] = c.count;
   j["patches_with_genus"] = v.n_patches_with_genus;
   j["sharp_edges"] = v.n_sharp_edges;
   j["euler_characteristic"] = v.euler_characteristic;

@@ -101,16 +101,22 @@ MeshResult assemble_patches(const PreparedModel& prepared, std::vector<PatchMesh
 MeshResult mesh(const Model& model, const Options& options) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
+  // The checks and the preparation are O(points) passes that do not poll; a
+  // cancel raised meanwhile is seen between them.
+  if (cancelled()) throw Cancelled();
   check_model(model);
   if (options.threads < 0) throw InputError("", 0, "thread count must be >= 0");
+  if (cancelled()) throw Cancelled();
   const detail::PreparedModel prepared = detail::prepare_model(model);
+  if (cancelled()) throw Cancelled();
   std::vector<std::uint32_t> all(model.patches.size());
   for (std::uint32_t p = 0; p < all.size(); ++p) all[p] = p;
   // Meshing and stitching both run on the arena's threads only.
   detail::Arena arena(options.threads);
   std::vector<detail::PatchMesh> slots;
   arena.run([&] { slots = detail::mesh_patches(prepared, all, options); });
-  if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+  if (cancelled()) throw Cancelled();
   const auto t1 = Clock::now();
   MeshResult result;
   arena.run([&] { result = detail::assemble_patches(prepared, std::move(slots), options); });

@@ -177,16 +177,6 @@ py::dict report_dict(const PatchReport& r, int tag) {
   return d;
 }
 
-const char* reason_name(FlipReason r) {
-  switch (r) {
-    case FlipReason::none: return "none";
-    case FlipReason::seams: return "seams";
-    case FlipReason::outward: return "outward";
-    case FlipReason::inward: return "inward";
-  }
-  return "none";
-}
-
 py::dict part_dict(const OrientedPart& part) {
   py::dict d;
   d["patches"] = part.patches;
@@ -195,7 +185,7 @@ py::dict part_dict(const OrientedPart& part) {
   d["area"] = part.area;
   d["volume_before"] = part.volume_before;
   d["volume_after"] = part.volume_after;
-  d["reason"] = reason_name(part.reason);
+  d["reason"] = flip_reason_name(part.reason);
   return d;
 }
 
@@ -204,19 +194,7 @@ py::dict part_dict(const OrientedPart& part) {
 py::dict validation_dict(const ValidationReport& v) {
   py::dict d;
   d["ok"] = v.ok();
-  d["lost_points"] = v.n_lost_points;
-  d["bad_orientation"] = v.n_bad_orientation;
-  d["missing_boundary"] = v.n_missing_boundary;
-  d["missing_constraints"] = v.n_missing_constraints;
-  d["nonmanifold_edges"] = v.n_nonmanifold_edges;
-  d["open_interior_edges"] = v.n_open_interior_edges;
-  d["delaunay_violations"] = v.n_delaunay_violations;
-  d["degenerate"] = v.n_degenerate;
-  d["folds"] = v.n_folds;
-  d["nonmanifold_vertices"] = v.n_nonmanifold_vertices;
-  d["intersections"] = v.n_intersections;
-  d["foreign_triangles"] = v.n_foreign_triangles;
-  d["bad_euler"] = v.n_bad_euler;
+  for (const ValidationCount& c : validation_counts(v)) d[c.key] = c.count;
   d["patches_with_genus"] = v.n_patches_with_genus;
   d["sharp_edges"] = v.n_sharp_edges;
   d["euler_characteristic"] = v.euler_characteristic;

@@ -82,6 +82,9 @@ enum class FlipReason {
   inward,   ///< Orientation::inward: the closed part enclosed a positive volume, every patch turned
 };
 
+/// "none", "seams", "outward" or "inward": the reason's name in reports.
+const char* flip_reason_name(FlipReason reason);
+
 /// One connected part of the patch graph (patches joined by seams) and how it was
 /// oriented; volumes are signed (> 0: normals outward), in the model's units cubed.
 struct OrientedPart {

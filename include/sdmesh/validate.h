@@ -89,6 +89,19 @@ ValidationReport validate(const Model& model, const MeshResult& result);
 /// problem" when report.ok(). What `sdmesh` prints after "validation failed: ".
 std::string describe_failures(const ValidationReport& report);
 
+/// One of the counts that decide ValidationReport::ok() (every one must be 0):
+/// its key in reports (`sdmesh check --report`'s "validation" object, Python's
+/// check() dict), what describe_failures() calls it, and its value.
+struct ValidationCount {
+  const char* key;
+  const char* text;
+  std::size_t count;
+};
+
+/// The counts of `report` that decide ok(), in the order `sdmesh check` prints
+/// them (the area match, the other condition, is area_matches()).
+std::vector<ValidationCount> validation_counts(const ValidationReport& report);
+
 /// The patches whose triangles mostly run their own loop segments against the
 /// loops' direction, ascending: what MeshResult::flipped_patches should be for a
 /// mesh read from a file (sdmesh check), whatever Options::orientation made it. A
