@@ -1,5 +1,5 @@
-// The surface generators of the paper's section 6 (generate/surface_generators.cpp)
-// and the SVG picture writer (io/write_svg.cpp): models pass check_model, seams are
+// The surface generators of the paper's section 6 (generate/surface_generators.cpp):
+// models pass check_model, seams are
 // shared and used once each way, points lie on the analytic surface and are well
 // spread, loops run counter-clockwise seen from the outward normal.
 #include <dirent.h>
@@ -370,101 +370,4 @@ TEST_CASE("surface generators at 1e7 points", "[patches][generate][surface][slow
   CHECK(torus.points.size() > 9000000);
   CHECK(torus.points.size() < 11000000);
   CHECK_NOTHROW(check_model(torus));
-}
-
-// ---------------------------------------------------------------------------
-// write_svg
-
-namespace {
-
-std::string temp_dir() {
-  const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/sdmesh_svg_test.XXXXXX";
-  REQUIRE(::mkdtemp(&tmpl[0]) != nullptr);
-  return tmpl;
-}
-
-std::vector<std::string> list_dir(const std::string& dir) {
-  std::vector<std::string> names;
-  if (DIR* d = ::opendir(dir.c_str())) {
-    while (const dirent* e = ::readdir(d)) {
-      const std::string n = e->d_name;
-      if (n != "." && n != "..") names.push_back(n);
-    }
-    ::closedir(d);
-  }
-  return names;
-}
-
-void remove_dir(const std::string& dir) {
-  for (const std::string& n : list_dir(dir)) ::unlink((dir + "/" + n).c_str());
-  ::rmdir(dir.c_str());
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
-
-}  // namespace
-
-TEST_CASE("write_svg draws one polygon per front-facing triangle", "[io][svg]") {
-  const std::string dir = temp_dir();
-  // A plane mesh seen from above (elevation 25 degrees): every triangle faces the viewer.
-  const Model plane = generate_plane_holes(0.1, 1);
-  MeshResult r = mesh(plane);
-  REQUIRE(!r.triangles.empty());
-  write_svg(dir + "/plane.svg", plane, r);
-  const std::string text = read_text(dir + "/plane.svg");
-  CHECK((text.rfind("<svg", 0) == 0 || text.rfind("<?xml", 0) == 0));
-  CHECK(text.find("viewBox=\"0 0 800 800\"") != std::string::npos);
-  CHECK(count(text, "<polygon") == r.triangles.size());
-  CHECK(text.size() >= 7);
-  CHECK(text.substr(text.size() - 7) == "</svg>\n");
-
-  // Turned over, every triangle faces away and is culled.
-  for (auto& t : r.triangles) std::swap(t[1], t[2]);
-  write_svg(dir + "/back.svg", plane, r);
-  CHECK(count(read_text(dir + "/back.svg"), "<polygon") == 0);
-
-  // An octahedron: of its eight faces, the four whose normal has a positive
-  // component along the view direction (cos 25 cos 30, cos 25 sin 30, sin 25).
-  Model oct;
-  oct.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  oct.owner.assign(6, -1);
-  MeshResult o;
-  o.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                 {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-  o.triangle_patch.assign(8, 0);
-  write_svg(dir + "/oct.svg", oct, o);
-  const std::string oct_text = read_text(dir + "/oct.svg");
-  CHECK(count(oct_text, "<polygon") == 4);
-  // Every coordinate lies in the viewBox.
-  std::size_t bad = 0;
-  for (std::size_t at = oct_text.find("points=\""); at != std::string::npos;
-       at = oct_text.find("points=\"", at + 1)) {
-    std::istringstream in(oct_text.substr(at + 8, oct_text.find('"', at + 8) - at - 8));
-    for (std::string pair; in >> pair;) {
-      const double x = std::stod(pair.substr(0, pair.find(','))),
-                   y = std::stod(pair.substr(pair.find(',') + 1));
-      bad += !(x >= 0 && x <= 800 && y >= 0 && y <= 800);
-    }
-  }
-  CHECK(bad == 0);
-
-  // A triangle out of range: InputError, no file.
-  o.triangles[0][0] = 6;
-  CHECK_THROWS_AS(write_svg(dir + "/bad.svg", oct, o), InputError);
-  std::vector<std::string> names = list_dir(dir);
-  std::sort(names.begin(), names.end());
-  CHECK(names == std::vector<std::string>{"back.svg", "oct.svg", "plane.svg"});
-  remove_dir(dir);
 }

@@ -7,6 +7,7 @@ target_sources(sdmesh_tests PRIVATE
   roundtrip_test.cpp
   cad_msh_test.cpp
   volume_fill_test.cpp
+  write_svg_test.cpp
 )
 # Replays the fuzz corpora (tests/fuzz) through the fuzz targets' own bodies.
 target_sources(sdmesh_tests PRIVATE
