@@ -358,10 +358,40 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     }
   }
 
-  // Every segment vertex must be the end of exactly two segments.
+  // Open chains: the segments that removing, again and again, a vertex that ends
+  // one segment takes away (a crack, a line inside a region, a tree of them) are
+  // constraints inside the region around them, not sides of a loop. What is left
+  // must be closed loops: every vertex on it the end of exactly two segments.
+  std::vector<std::uint32_t> all_degree(nv, 0), first(nv + 1, 0), around(2 * n_segments);
+  for (const Segment& g : segments) ++all_degree[g.a], ++all_degree[g.b];
+  for (std::uint32_t v = 0; v < nv; ++v) first[v + 1] = first[v] + all_degree[v];
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (std::size_t j = 0; j < n_segments; ++j)
+      for (std::uint32_t v : {segments[j].a, segments[j].b}) around[fill[v]++] = static_cast<std::uint32_t>(j);
+  }
+  std::vector<std::uint8_t> open(n_segments, 0);
+  std::vector<std::uint32_t> live = all_degree, ends;
+  for (std::uint32_t v = 0; v < nv; ++v)
+    if (live[v] == 1) ends.push_back(v);
+  while (!ends.empty()) {
+    const std::uint32_t v = ends.back();
+    ends.pop_back();
+    if (live[v] != 1) continue;
+    for (std::uint32_t k = first[v]; k < first[v + 1]; ++k) {
+      const std::uint32_t j = around[k];
+      if (open[j]) continue;
+      open[j] = 1;
+      const std::uint32_t w = segments[j].a == v ? segments[j].b : segments[j].a;
+      --live[v];
+      if (--live[w] == 1) ends.push_back(w);
+      break;
+    }
+  }
   std::vector<std::uint32_t> degree(nv, 0);
-  std::vector<std::uint32_t> incident(2 * nv, 0);  // segment ids, two per vertex
+  std::vector<std::uint32_t> incident(2 * nv, 0);  // loop segment ids, two per vertex
   for (std::size_t j = 0; j < n_segments; ++j) {
+    if (open[j]) continue;
     for (std::uint32_t v : {segments[j].a, segments[j].b}) {
       if (degree[v] < 2) incident[2 * v + degree[v]] = static_cast<std::uint32_t>(j);
       ++degree[v];
@@ -371,7 +401,8 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     if (degree[v] != 0 && degree[v] != 2) {
       s.fail(model.source.point_line[v],
              vertex_name(v) + " is the end of " + plural(degree[v], "segment") +
-                 "; segments must form closed loops");
+                 " of closed loops; loops that meet at a vertex are not supported yet (open chains "
+                 "of segments are: they become constraints inside their region)");
     }
   }
 
@@ -430,7 +461,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
   {
     std::vector<std::uint8_t> used(n_segments, 0);
     for (std::size_t j0 = 0; j0 < n_segments; ++j0) {
-      if (used[j0]) continue;
+      if (used[j0] || open[j0]) continue;
       PolyLoop loop;
       loop.line = segments[j0].line;
       const std::uint32_t start = segments[j0].a;
@@ -522,12 +553,51 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     }
   }
 
+  // The open chains: maximal runs of open segments between their stops (an end, a
+  // vertex of a loop, a vertex where three or more meet), one curve each, embedded
+  // in the patch of the region around a vertex of theirs that is on no loop.
+  std::vector<std::uint32_t> open_degree(nv, 0);
+  for (std::size_t j = 0; j < n_segments; ++j)
+    if (open[j]) ++open_degree[segments[j].a], ++open_degree[segments[j].b];
+  const auto stop = [&](std::uint32_t v) { return open_degree[v] != 2 || degree[v] != 0; };
+  std::vector<std::uint8_t> chained(n_segments, 0);
+  for (std::uint32_t v0 = 0; v0 < nv; ++v0) {
+    if (!open_degree[v0] || !stop(v0)) continue;
+    for (std::uint32_t k0 = first[v0]; k0 < first[v0 + 1]; ++k0) {
+      std::uint32_t j = around[k0];
+      if (!open[j] || chained[j]) continue;
+      Curve chain;
+      chain.points.push_back(v0);
+      const long line = segments[j].line;
+      const long long number = segments[j].number;
+      std::uint32_t at = v0, inside = degree[v0] == 0 ? v0 : nv;
+      for (;;) {
+        chained[j] = 1;
+        at = segments[j].a == at ? segments[j].b : segments[j].a;
+        chain.points.push_back(at);
+        if (inside == nv && degree[at] == 0) inside = at;
+        if (stop(at)) break;
+        for (std::uint32_t k = first[at]; k < first[at + 1]; ++k)
+          if (open[around[k]] && !chained[around[k]]) j = around[k];
+      }
+      if (inside == nv) s.fail(line, "segment " + std::to_string(number) + " joins two loops' vertices through no other");
+      const long l = locator.innermost(model.points[inside].x, model.points[inside].y);
+      if (l < 0 || is_hole[static_cast<std::size_t>(l)])
+        s.fail(line, "segment " + std::to_string(number) + " lies " + (l < 0 ? "outside the domain" : "in a hole") +
+                         " (it ends inside no region that is meshed)");
+      model.patches[static_cast<std::size_t>(patch_of[static_cast<std::size_t>(l)])].embedded.push_back(
+          static_cast<std::uint32_t>(model.curves.size()));
+      model.curves.push_back(std::move(chain));
+      model.source.curve_line.push_back(line);
+    }
+  }
+
   // Vertices on no segment are interior points of the region around them.
   for (std::uint32_t v = 0; v < nv; ++v) {
-    if (degree[v] != 0) continue;
+    if (all_degree[v] != 0) continue;
     const long l = locator.innermost(model.points[v].x, model.points[v].y);
     if (l < 0 || is_hole[static_cast<std::size_t>(l)]) {
-      fail_on_boundary(s, model, segments, degree, v, base);
+      fail_on_boundary(s, model, segments, all_degree, v, base);
       s.fail(model.source.point_line[v],
              vertex_name(v) + (l < 0 ? " lies outside the domain" : " lies in a hole") +
                  "; every point must become a mesh vertex");

@@ -7,7 +7,9 @@
 
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
+#include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
+#include <sdmesh/validate.h>
 
 using namespace sdmesh;
 
@@ -228,11 +230,12 @@ TEST_CASE("read_poly reports bad input with its line", "[io][poly]") {
   require_error(with_line(9, "2 0 3"), 9, "segment endpoint 0 is not a vertex");
   require_error(with_line(7, "5 0", with_line(11, "4 4 1\n5 2 1")), 12,
                 "segment 5 duplicates segment 1");
-  // A dangling chain and a vertex with three segments, reported at the vertex.
-  require_error(without_line(11, with_line(7, "3 0")), 2,
-                "vertex 1 is the end of 1 segment; segments must form closed loops");
+  // An open chain is a constraint of the region around it: with no loop there is
+  // none (Triangle's -c is not built); loops meeting at a vertex, reported there.
+  require_error(without_line(11, with_line(7, "3 0")), 8,
+                "segment 1 lies outside the domain (it ends inside no region that is meshed)");
   require_error(with_line(7, "5 0", with_line(11, "4 4 1\n5 1 3")), 2,
-                "vertex 1 is the end of 3 segments; segments must form closed loops");
+                "vertex 1 is the end of 3 segments of closed loops; loops that meet at a vertex are not supported yet");
   // Holes.
   require_error(without_line(12), 11, "unexpected end of file, expected the number of holes");
   require_error(with_line(12, "1\n1 5 5"), 13, "hole 1 lies outside every segment loop");
@@ -273,4 +276,33 @@ TEST_CASE("read_poly numbers segments consecutively and names a wrong count", "[
 TEST_CASE("read_poly reports a free vertex on the boundary", "[io][poly]") {
   require_error(with_line(6, "5 1 0.5"), 6, "vertex 5 lies on segment 2; a vertex on the boundary must be an end");
   require_error(with_line(6, "5 1 1"), 6, "vertex 5 has the same coordinates as vertex 3, an end of a segment");
+}
+
+TEST_CASE(".poly: open chains of segments are constraints inside their region", "[io][poly][embedded]") {
+  // A square with a mouth (an open chain of two segments), two eyes (one segment
+  // each) and a nose (three segments meeting at one vertex), one interior point.
+  const std::string text =
+      "16 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 3 3\n6 5 2.5\n7 7 3\n8 3 7\n9 3.5 7.5\n"
+      "10 6.5 7\n11 7 7.5\n12 5 5\n13 5 6\n14 4.4 4.6\n15 5.6 4.6\n16 1 1\n"
+      "11 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 8 9\n8 10 11\n9 12 13\n10 12 14\n11 12 15\n0\n";
+  const Model m = read_poly_string(text, "face.poly");
+  REQUIRE(m.patches.size() == 1);
+  // The mouth one curve, each eye one, the nose three (they meet at vertex 12).
+  CHECK(m.patches[0].embedded.size() == 6);
+  const MeshResult r = mesh(m);
+  const ValidationReport v = validate(m, r);
+  CHECK(v.ok());
+  CHECK(v.n_missing_constraints == 0);
+  // As Triangle counts them: 2n - b - 2 for n points, b of them on the boundary.
+  CHECK(r.triangles.size() == 2 * 16 - 4 - 2);
+  // A chain in a hole is refused.
+  const std::string in_hole =
+      "10 2 0 0\n1 0 0\n2 10 0\n3 10 10\n4 0 10\n5 4 4\n6 6 4\n7 6 6\n8 4 6\n9 4.5 5\n10 5.5 5\n"
+      "9 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n9 9 10\n1\n1 5 4.5\n";
+  try {
+    mesh(read_poly_string(in_hole, "hole.poly"));
+    FAIL("no InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("segment 9 lies in a hole") != std::string::npos);
+  }
 }

@@ -282,7 +282,7 @@ def poly_cases():
     add(f, "count-large-segments.poly", poly_line(15, "9 1"),
         "line 24: segment number 1 is not consecutive (expected 9); line 15 declares 9 segments, does the file hold that many?")
     add(f, "count-small-segments.poly", poly_line(15, "7 1"),
-        "line 6: vertex 5 is the end of 1 segment; segments must form closed loops")
+        "line 25: unexpected end of file in section 'holes' (read 2 of 8 records)")
     add(f, "count-large-holes.poly", poly_line(24, "2"),
         "line 25: unexpected end of file in section 'holes' (read 1 of 2 records)")
     add(f, "count-small-holes.poly", poly_line(24, "0"),
@@ -318,9 +318,9 @@ def poly_cases():
     add(f, "curve-one-point.poly", poly_line(16, "1 1 1 1"),
         "line 16: segment 1 has zero length (both ends are vertex 1)")
     add(f, "loop-open.poly", poly_line(15, "7 1").replace("8 8 5 2\n", ""),
-        "line 6: vertex 5 is the end of 1 segment; segments must form closed loops")
+        "line 16: the loop of segments starting here bounds no part of the domain")
     add(f, "curves-no-chain.poly", poly_line(15, "9 1") .replace("8 8 5 2\n", "8 8 5 2\n9 1 3 1\n"),
-        "line 2: vertex 1 is the end of 3 segments; segments must form closed loops")
+        "line 2: vertex 1 is the end of 3 segments of closed loops; loops that meet at a vertex are not supported yet")
     add(f, "curve-three-uses.poly",
         poly_line(15, "10 1").replace("8 8 5 2\n", "8 8 5 2\n9 2 1 1\n10 1 2 1\n"),
         "line 24: segment 9 duplicates segment 1 (both join vertex 2 and 1)")
