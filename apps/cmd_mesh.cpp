@@ -52,6 +52,14 @@ struct MeshArgs {
   bool partitioned = false;
 };
 
+// Segments of the curves embedded in patches.
+std::size_t n_constraints(const Model& model) {
+  std::size_t n = 0;
+  for (const Patch& p : model.patches)
+    for (std::uint32_t c : p.embedded) n += model.curves[c].points.size() - 1;
+  return n;
+}
+
 struct Timings {
   double read = 0, mesh = 0, stitch = 0, validate = 0, write = 0, total = 0;
 };
@@ -65,6 +73,10 @@ std::string report_json(const MeshArgs& a, const Model& model, const MeshResult&
   j["threads"] = threads;
   j["input_points"] = model.n_points();
   j["patches"] = result.patches.size();
+  // Constraints inside patches (embedded curves: .poly's open chains, MPC's
+  // embedded section) as segments, and the regions (patches) they lie in.
+  j["constraints"] = n_constraints(model);
+  j["regions"] = model.patches.size();
   j["triangles"] = result.triangles.size();
   j["orientation"] = orientation_name(orientation);
   j["flipped_patches"] = result.flipped_patches;
@@ -113,7 +125,10 @@ std::string report_json(const MeshArgs& a, const Model& model, const MeshResult&
 
 void print_summary(std::ostream& out, const MeshArgs& a, const Model& model, const MeshResult& result,
                    const ValidationReport& v, const Timings& t, Orientation orientation) {
-  out << a.input << ": " << model.n_points() << " points, " << result.triangles.size() << " triangles, "
+  out << a.input << ": " << model.n_points() << " points, ";
+  if (const std::size_t c = n_constraints(model); c > 0)
+    out << c << " constraint segments in " << model.patches.size() << " region(s), ";
+  out << result.triangles.size() << " triangles, "
       << "Euler characteristic " << v.euler_characteristic << ", " << v.n_free_edges << " free edges, "
       << "min angle " << fixed(v.min_angle_deg, 2) << " deg (1st percentile " << fixed(v.angle_p01_deg, 2)
       << "), " << fixed(t.total, 3) << " s (read " << fixed(t.read, 3) << ", mesh " << fixed(t.mesh, 3)

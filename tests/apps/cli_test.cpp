@@ -913,3 +913,19 @@ TEST_CASE("cli: mesh reports departures from Algorithm 3 per patch and summed, n
   CHECK(contains(rows[0], " ok (departures from Algorithm 3)") == any);
   CHECK(ends_with(rows[1], " ok"));
 }
+
+TEST_CASE("cli: mesh counts constraints and regions in its line and its report", "[cli][embedded]") {
+  const Sandbox box;
+  // A square with a crack of two segments and a single-segment line inside.
+  write_text(box.at("crack.poly"),
+             "8 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 1\n6 2 1.5\n7 3 1\n8 2 3\n"
+             "7 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n5 5 6\n6 6 7\n7 6 8\n0\n");
+  const RunResult r = box.run("mesh crack.poly -o crack.obj --report crack.json");
+  CAPTURE(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(contains(r.out, "8 points, 3 constraint segments in 1 region(s), 10 triangles"));
+  const std::string report = read_text(box.at("crack.json"));
+  CHECK(contains(report, "\"constraints\": 3"));
+  CHECK(contains(report, "\"regions\": 1"));
+  CHECK(contains(report, "\"missing_constraints\": 0"));
+}
