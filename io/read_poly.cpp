@@ -15,11 +15,15 @@
 
 #include "core/predicates.h"
 #include "io/text_scanner.h"
+#include "patches/loop_locator.h"
+#include "patches/planar_faces.h"
 
 namespace sdmesh {
 
 namespace {
 
+using detail::LoopLocator;
+using detail::PolyLoop;
 using detail::TextScanner;
 
 struct Segment {
@@ -28,127 +32,6 @@ struct Segment {
   long long number = 0;  // as written in the file
 };
 
-// One closed loop of segments.
-struct PolyLoop {
-  std::vector<std::uint32_t> points;  // v0 .. v0
-  long line = 0;                      // line of its first segment
-  double signed_area = 0;
-};
-
-// Finds the innermost loop around a point by ray casting (+x direction), with
-// the loop edges bucketed in horizontal slabs so a query touches few edges.
-// Doubles suffice here: the loops do not intersect, and the mesher checks the
-// geometry later with exact predicates.
-class LoopLocator {
- public:
-  LoopLocator(const std::vector<Point3>& points, const std::vector<PolyLoop>& loops)
-      : points_(points), loops_(loops), parity_(loops.size(), 0), seen_(loops.size(), 0) {
-    std::size_t n_edges = 0;
-    for (const PolyLoop& l : loops) n_edges += l.points.size() - 1;
-    if (n_edges == 0) return;
-    y_min_ = INFINITY;
-    y_max_ = -INFINITY;
-    for (const PolyLoop& l : loops) {
-      for (std::uint32_t v : l.points) {
-        y_min_ = std::min(y_min_, points[v].y);
-        y_max_ = std::max(y_max_, points[v].y);
-      }
-    }
-    // Halve the slab count until long edges do not blow up the index.
-    n_slabs_ = std::min<std::size_t>(n_edges, std::size_t{1} << 20);
-    for (;;) {
-      std::size_t total = 0;
-      for_each_edge([&](std::uint32_t, std::uint32_t p, std::uint32_t q) {
-        total += slab(std::max(points[p].y, points[q].y)) -
-                 slab(std::min(points[p].y, points[q].y)) + 1;
-      });
-      if (n_slabs_ == 1 || total <= 16 * n_edges) break;
-      n_slabs_ /= 2;
-    }
-    start_.assign(n_slabs_ + 1, 0);
-    for_each_edge([&](std::uint32_t, std::uint32_t p, std::uint32_t q) {
-      const auto [lo, hi] = slab_range(p, q);
-      for (std::size_t b = lo; b <= hi; ++b) ++start_[b + 1];
-    });
-    for (std::size_t b = 0; b < n_slabs_; ++b) start_[b + 1] += start_[b];
-    edges_.resize(start_[n_slabs_]);
-    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    for_each_edge([&](std::uint32_t loop, std::uint32_t p, std::uint32_t q) {
-      const auto [lo, hi] = slab_range(p, q);
-      for (std::size_t b = lo; b <= hi; ++b) edges_[fill[b]++] = Edge{p, q, loop};
-    });
-  }
-
-  /// The innermost loop (smallest |area|) whose inside holds (x, y), skipping
-  /// loop skip; -1 when none does.
-  long innermost(double x, double y, long skip = -1) {
-    if (edges_.empty() || !(y >= y_min_ && y <= y_max_)) return -1;
-    const std::size_t b = slab(y);
-    touched_.clear();
-    for (std::size_t e = start_[b]; e < start_[b + 1]; ++e) {
-      const Edge& edge = edges_[e];
-      const Point3& p = points_[edge.p];
-      const Point3& q = points_[edge.q];
-      // Half-open in y, so a ray through a vertex counts it once.
-      if ((p.y > y) != (q.y > y)) {
-        const double xc = p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y);
-        if (x < xc) {
-          if (!seen_[edge.loop]) {
-            seen_[edge.loop] = 1;
-            touched_.push_back(edge.loop);
-          }
-          parity_[edge.loop] ^= 1;
-        }
-      }
-    }
-    long best = -1;
-    for (std::uint32_t l : touched_) {
-      if (parity_[l] && static_cast<long>(l) != skip &&
-          (best < 0 || std::fabs(loops_[l].signed_area) <
-                           std::fabs(loops_[static_cast<std::size_t>(best)].signed_area))) {
-        best = static_cast<long>(l);
-      }
-      parity_[l] = 0;
-      seen_[l] = 0;
-    }
-    return best;
-  }
-
- private:
-  struct Edge {
-    std::uint32_t p, q, loop;
-  };
-
-  template <class F>
-  void for_each_edge(F f) const {
-    for (std::size_t l = 0; l < loops_.size(); ++l) {
-      const std::vector<std::uint32_t>& v = loops_[l].points;
-      for (std::size_t i = 0; i + 1 < v.size(); ++i) f(static_cast<std::uint32_t>(l), v[i], v[i + 1]);
-    }
-  }
-
-  std::size_t slab(double y) const {
-    if (!(y_max_ > y_min_)) return 0;
-    const double t = (y - y_min_) / (y_max_ - y_min_) * static_cast<double>(n_slabs_);
-    if (!(t > 0)) return 0;
-    return std::min(static_cast<std::size_t>(t), n_slabs_ - 1);
-  }
-
-  std::pair<std::size_t, std::size_t> slab_range(std::uint32_t p, std::uint32_t q) const {
-    const double y0 = points_[p].y, y1 = points_[q].y;
-    return {slab(std::min(y0, y1)), slab(std::max(y0, y1))};
-  }
-
-  const std::vector<Point3>& points_;
-  const std::vector<PolyLoop>& loops_;
-  double y_min_ = 0, y_max_ = 0;
-  std::size_t n_slabs_ = 1;
-  std::vector<std::size_t> start_;
-  std::vector<Edge> edges_;
-  std::vector<std::uint8_t> parity_;  // per loop: crossings so far, mod 2
-  std::vector<std::uint8_t> seen_;    // per loop: listed in touched_
-  std::vector<std::uint32_t> touched_;
-};
 
 // Reads `count`, requiring 0 <= count <= the tokens left (absurd counts fail
 // before anything is allocated).
@@ -397,14 +280,10 @@ Model read_poly_string(const std::string& text, const std::string& name) {
       ++degree[v];
     }
   }
-  for (std::uint32_t v = 0; v < nv; ++v) {
-    if (degree[v] != 0 && degree[v] != 2) {
-      s.fail(model.source.point_line[v],
-             vertex_name(v) + " is the end of " + plural(degree[v], "segment") +
-                 " of closed loops; loops that meet at a vertex are not supported yet (open chains "
-                 "of segments are: they become constraints inside their region)");
-    }
-  }
+  // Loops that meet at vertices (three or more loop segments at one) are the faces
+  // of the planar graph (patches/planar_faces.h); otherwise each loop is traced
+  // on its own.
+  const bool junctions = std::any_of(degree.begin(), degree.end(), [](std::uint32_t d) { return d > 2; });
 
   // Holes: <#holes>, then <i> <x> <y>.
   struct Marked {
@@ -458,7 +337,27 @@ Model read_poly_string(const std::string& text, const std::string& name) {
 
   // Trace the loops, in the order of their first segments.
   std::vector<PolyLoop> loops;
-  {
+  detail::PlanarFaces faces;
+  std::vector<std::uint32_t> face_cycle;  // with junctions: loops[f] is faces.cycles[face_cycle[f]]
+  if (junctions) {
+    std::vector<std::array<std::uint32_t, 2>> loop_segments;
+    std::vector<std::uint32_t> segment_of;
+    for (std::uint32_t j = 0; j < n_segments; ++j)
+      if (!open[j]) loop_segments.push_back({segments[j].a, segments[j].b}), segment_of.push_back(j);
+    faces = detail::planar_faces(model.points, loop_segments);
+    for (auto& j : faces.chain_segment) j = segment_of[j];
+    for (std::uint32_t c = 0; c < faces.cycles.size(); ++c) {
+      detail::PlanarCycle& cycle = faces.cycles[c];
+      cycle.first_segment = segment_of[cycle.first_segment];
+      if (!(cycle.signed_area != 0) || !std::isfinite(cycle.signed_area))
+        s.fail(segments[cycle.first_segment].line, "the segments around segment " +
+                                                      std::to_string(segments[cycle.first_segment].number) +
+                                                      " enclose no area");
+      if (cycle.signed_area < 0) continue;
+      face_cycle.push_back(c);
+      loops.push_back(PolyLoop{cycle.points, segments[cycle.first_segment].line, cycle.signed_area});
+    }
+  } else {
     std::vector<std::uint8_t> used(n_segments, 0);
     for (std::size_t j0 = 0; j0 < n_segments; ++j0) {
       if (used[j0] || open[j0]) continue;
@@ -493,16 +392,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     }
   }
   const std::size_t n_loops = loops.size();
-
-  // Nesting: the parent of a loop is the innermost other loop around one of its vertices.
   LoopLocator locator(model.points, loops);
-  std::vector<std::vector<std::uint32_t>> children(n_loops);
-  std::vector<long> parent(n_loops, -1);
-  for (std::size_t l = 0; l < n_loops; ++l) {
-    const Point3& p = model.points[loops[l].points[0]];
-    parent[l] = locator.innermost(p.x, p.y, static_cast<long>(l));
-    if (parent[l] >= 0) children[static_cast<std::size_t>(parent[l])].push_back(static_cast<std::uint32_t>(l));
-  }
 
   // Region l is inside loop l and outside its children; hole points mark regions as holes.
   std::vector<std::uint8_t> is_hole(n_loops, 0);
@@ -521,10 +411,58 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     if (l >= 0) tag[static_cast<std::size_t>(l)] = static_cast<int>(r.attribute);
   }
 
+  std::vector<int> patch_of(n_loops, -1);
+  if (junctions) {
+    // Each component's outer boundary is a hole loop of the face around it (none of
+    // the component's own faces); each chain one curve.
+    std::vector<long> container(faces.cycles.size(), -1);
+    std::vector<std::vector<std::uint32_t>> holes_of(n_loops);
+    for (std::uint32_t c = 0; c < faces.cycles.size(); ++c) {
+      const detail::PlanarCycle& cycle = faces.cycles[c];
+      if (cycle.signed_area > 0) continue;
+      const Point3& p = model.points[cycle.points[0]];
+      container[c] = locator.innermost_if(p.x, p.y, [&](std::uint32_t f) {
+        return faces.cycles[face_cycle[f]].component == cycle.component;
+      });
+      if (container[c] >= 0) holes_of[static_cast<std::size_t>(container[c])].push_back(c);
+    }
+    model.curves = faces.chains;
+    for (std::uint32_t j : faces.chain_segment) model.source.curve_line.push_back(segments[j].line);
+    for (std::size_t f = 0; f < n_loops; ++f) {
+      if (is_hole[f]) continue;
+      patch_of[f] = static_cast<int>(model.patches.size());
+      Patch patch;
+      patch.tag = tag[f];
+      patch.loops.push_back(faces.cycles[face_cycle[f]].loop);
+      for (std::uint32_t c : holes_of[f]) patch.loops.push_back(faces.cycles[c].loop);
+      model.patches.push_back(std::move(patch));
+      model.source.patch_line.push_back(loops[f].line);
+    }
+    // A side is meshed when it is a face that is no hole, or a component's outside
+    // within such a face.
+    std::vector<long> face_of_cycle(faces.cycles.size(), -1);
+    for (std::size_t f = 0; f < n_loops; ++f) face_of_cycle[face_cycle[f]] = static_cast<long>(f);
+    const auto meshed = [&](std::uint32_t c) {
+      const long f = faces.cycles[c].signed_area > 0 ? face_of_cycle[c] : container[c];
+      return f >= 0 && !is_hole[static_cast<std::size_t>(f)];
+    };
+    for (std::size_t c = 0; c < faces.chains.size(); ++c)
+      if (!meshed(faces.chain_sides[c][0]) && !meshed(faces.chain_sides[c][1]))
+        s.fail(segments[faces.chain_segment[c]].line,
+               "the segments from here bound no part of the domain (holes or the outside on both sides), so "
+               "their vertices would not become mesh vertices");
+  } else {
+  // Nesting: the parent of a loop is the innermost other loop around one of its vertices.
+  std::vector<std::vector<std::uint32_t>> children(n_loops);
+  std::vector<long> parent(n_loops, -1);
+  for (std::size_t l = 0; l < n_loops; ++l) {
+    const Point3& p = model.points[loops[l].points[0]];
+    parent[l] = locator.innermost(p.x, p.y, static_cast<long>(l));
+    if (parent[l] >= 0) children[static_cast<std::size_t>(parent[l])].push_back(static_cast<std::uint32_t>(l));
+  }
   // One closed curve per loop, one patch per domain region.
   model.curves.resize(n_loops);
   model.source.curve_line.resize(n_loops);
-  std::vector<int> patch_of(n_loops, -1);
   for (std::size_t l = 0; l < n_loops; ++l) {
     model.curves[l].points = loops[l].points;
     model.source.curve_line[l] = loops[l].line;
@@ -551,6 +489,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
                             "(holes or the outside on both sides), so its vertices would not "
                             "become mesh vertices");
     }
+  }
   }
 
   // The open chains: maximal runs of open segments between their stops (an end, a

@@ -5,4 +5,5 @@ sdmesh_module_library(sdmesh_patches
   loop_orientation.cpp
   plane_domain.cpp
   surface_domain.cpp
+  planar_faces.cpp
 )

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -234,8 +235,9 @@ TEST_CASE("read_poly reports bad input with its line", "[io][poly]") {
   // none (Triangle's -c is not built); loops meeting at a vertex, reported there.
   require_error(without_line(11, with_line(7, "3 0")), 8,
                 "segment 1 lies outside the domain (it ends inside no region that is meshed)");
-  require_error(with_line(7, "5 0", with_line(11, "4 4 1\n5 1 3")), 2,
-                "vertex 1 is the end of 3 segments of closed loops; loops that meet at a vertex are not supported yet");
+  // A diagonal: three segments at vertices 1 and 3, two regions (the point on the
+  // diagonal is then the mesher's error: it lies on a boundary segment).
+  CHECK(read_poly_string(with_line(7, "5 0", with_line(11, "4 4 1\n5 1 3")), "t.poly").patches.size() == 2);
   // Holes.
   require_error(without_line(12), 11, "unexpected end of file, expected the number of holes");
   require_error(with_line(12, "1\n1 5 5"), 13, "hole 1 lies outside every segment loop");
@@ -305,4 +307,32 @@ TEST_CASE(".poly: open chains of segments are constraints inside their region", 
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("segment 9 lies in a hole") != std::string::npos);
   }
+}
+
+TEST_CASE(".poly: loops that meet at vertices split the domain into regions, one patch each",
+          "[io][poly][junction]") {
+  // A square split at x = 5 (three segments at (5, 0) and at (5, 10)), a triangular
+  // hole in the left part, an inner square in the right part split by its diagonal
+  // (a component with junctions of its own, inside a face of the outer one), a
+  // crack of two segments in the left part; regional attributes 11 and 22.
+  const std::string text = "# square 0..10 split at x=5 (junctions at (5,0), (5,10)); a triangular hole in the\n# left part; an inner square 6..9 x 6..9 in the right part split by a diagonal\n# (its own junctions); a crack in the left part; interior points\n22 2 0 0\n1 0 0\n2 5 0\n3 10 0\n4 10 10\n5 5 10\n6 0 10\n7 1 1\n8 3 1\n9 2 3\n10 6 6\n11 9 6\n12 9 9\n13 6 9\n14 1 6\n15 3 7\n16 2.5 8\n17 7 3\n18 8 2\n19 4 4\n20 7.5 5\n21 2 5\n22 8.2 7.1\n17 0\n1 1 2\n2 2 3\n3 3 4\n4 4 5\n5 5 6\n6 6 1\n7 2 5\n8 7 8\n9 8 9\n10 9 7\n11 10 11\n12 11 12\n13 12 13\n14 13 10\n15 10 12\n16 14 15\n17 15 16\n1\n1 2 2\n2\n1 1 5 11\n2 8 1 22\n";
+  const Model m = read_poly_string(text, "regions.poly");
+  REQUIRE(m.patches.size() == 4);
+  std::multiset<int> tags;
+  for (const Patch& p : m.patches) tags.insert(p.tag);
+  CHECK(tags == std::multiset<int>{0, 0, 11, 22});
+  const MeshResult r = mesh(m);
+  const ValidationReport v = validate(m, r);
+  CHECK(v.ok());
+  // Triangle's count for a domain with n points, b on its boundary (outer 6, hole
+  // 3; the seams are inside) and h = 1 hole: 2n - b + 2h - 2.
+  CHECK(r.triangles.size() == 2 * 22 - 9 + 2 - 2);
+  CHECK(v.area_mesh == Approx(98));
+  // Every segment is an edge of the mesh.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+  for (const auto& t : r.triangles)
+    for (int k = 0; k < 3; ++k) edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
+  for (const Curve& c : m.curves)
+    for (std::size_t k = 0; k + 1 < c.points.size(); ++k)
+      CHECK(edges.count({std::min(c.points[k], c.points[k + 1]), std::max(c.points[k], c.points[k + 1])}));
 }

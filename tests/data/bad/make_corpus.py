@@ -320,7 +320,7 @@ def poly_cases():
     add(f, "loop-open.poly", poly_line(15, "7 1").replace("8 8 5 2\n", ""),
         "line 16: the loop of segments starting here bounds no part of the domain")
     add(f, "curves-no-chain.poly", poly_line(15, "9 1") .replace("8 8 5 2\n", "8 8 5 2\n9 1 3 1\n"),
-        "line 2: vertex 1 is the end of 3 segments of closed loops; loops that meet at a vertex are not supported yet")
+        "line 16: patch 0: loop segments 4-7 and 2-0 intersect; loops must be simple and disjoint")
     add(f, "curve-three-uses.poly",
         poly_line(15, "10 1").replace("8 8 5 2\n", "8 8 5 2\n9 2 1 1\n10 1 2 1\n"),
         "line 24: segment 9 duplicates segment 1 (both join vertex 2 and 1)")
