@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <sdmesh/batch.h>
+#include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
 
@@ -132,6 +133,7 @@ std::string lower_extension(const std::string& path);
 void check_output_folder(const std::string& path);
 /// read_model(path), a failure to open or read it counting as bad input (exit 2).
 Model read_input(const std::string& path);
+Model read_input(const std::string& path, const ReadOptions& options);
 /// Each job's input size in bytes (0 when it cannot be read).
 std::vector<std::uintmax_t> input_sizes(const std::vector<FileJob>& jobs);
 /// The indices 0 .. sizes.size() - 1, largest size first (ties: by index): the

@@ -20,16 +20,19 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kUsage =
-    "  sdmesh check INPUT MESH [--report FILE.json]\n"
-    "      Read the model INPUT (.mpc, .poly or .msh) and a mesh of it, MESH (.obj or .off,\n"
+    "  sdmesh check INPUT MESH [--report FILE.json] [--convex-hull]\n"
+    "      Read the model INPUT (.mpc, .poly, .node or .msh) and a mesh of it, MESH (.obj or .off,\n"
     "      vertex i = point i, as 'mesh' writes it), validate the mesh and print every\n"
     "      property with its count and a verdict. Exits 0 when the mesh passes, 3 when\n"
     "      it fails a property, 2 when an input is missing or malformed.\n"
-    "      --report FILE.json    also write every count of the validation as JSON\n";
+    "      --report FILE.json    also write every count of the validation as JSON\n"
+    "      --convex-hull         .poly: the model is the convex hull of its vertices, as\n"
+    "                            'mesh --convex-hull' read it\n";
 
 struct CheckArgs {
   std::string input, mesh;
   std::optional<std::string> report;
+  bool convex_hull = false;
 };
 
 struct CheckTimings {
@@ -120,7 +123,9 @@ int run_check(const CheckArgs& a, std::ostream& out, std::ostream& err) {
 
   CheckTimings t;
   const tools::Clock::time_point start = tools::Clock::now();
-  const Model model = read_input(a.input);
+  ReadOptions read_options;
+  read_options.convex_hull = a.convex_hull;
+  const Model model = read_input(a.input, read_options);
   t.read_model = tools::seconds_since(start);
   tools::Clock::time_point stage = tools::Clock::now();
   MeshResult result;
@@ -157,6 +162,7 @@ Runner add_check(CLI::App& app) {
   sub->add_option("input", a->input)->required();
   sub->add_option("mesh", a->mesh)->required();
   add_text(*sub, "--report", a->report);
+  sub->add_flag("--convex-hull", a->convex_hull);
   return [a](std::ostream& out, std::ostream& err) { return run_check(*a, out, err); };
 }
 

@@ -28,8 +28,8 @@ using tools::seconds_since;
 
 constexpr const char* kUsage =
     "  sdmesh mesh INPUT -o OUTPUT [--threads N] [--orientation MODE] [--report FILE.json]\n"
-    "              [--debug-front FILE.obj]\n"
-    "      Read INPUT (.mpc, .poly or .msh), mesh every patch, validate the result, then\n"
+    "              [--debug-front FILE.obj] [--convex-hull]\n"
+    "      Read INPUT (.mpc, .poly, .node or .msh), mesh every patch, validate the result, then\n"
     "      write OUTPUT (.obj, .off, .ply, .stl, .msh or .vtk) and, if asked, a JSON report.\n"
     "      -o, --output OUTPUT   the mesh file to write (required)\n"
     "      --threads N           worker threads for the whole command, N >= 0 (0 = all\n"
@@ -41,6 +41,9 @@ constexpr const char* kUsage =
     "      --report FILE.json    write timings, sizes, validation counts, what was\n"
     "                            flipped (per connected part, and why) and where the\n"
     "                            surface mesher departed from Algorithm 3 as JSON\n"
+    "      --convex-hull         .poly: mesh the convex hull of the vertices (Triangle's\n"
+    "                            -c): the segments inside are constraints, loops regions\n"
+    "                            or holes; a .node file always is its convex hull\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
     "                            left of it as OBJ line segments over every input point\n"
     "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
@@ -50,6 +53,7 @@ struct MeshArgs {
   std::string input;
   std::optional<std::string> output, threads, orientation, report, debug_front;
   bool partitioned = false;
+  bool convex_hull = false;
 };
 
 // Segments of the curves embedded in patches.
@@ -181,7 +185,9 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   const Clock::time_point start = Clock::now();
   ProgressBar bar(::isatty(2) != 0);
   bar.update("reading", 0);
-  const Model model = read_input(a.input);
+  ReadOptions read_options;
+  read_options.convex_hull = a.convex_hull;
+  const Model model = read_input(a.input, read_options);
   t.read = seconds_since(start);
 
   Options options;
@@ -261,6 +267,7 @@ Runner add_mesh(CLI::App& app, const MeshFrontEnd& front_end) {
   add_text(*sub, front_end.threads_flag, a->threads);
   add_text(*sub, "--orientation", a->orientation);
   add_text(*sub, "--report", a->report);
+  sub->add_flag("--convex-hull", a->convex_hull);
   add_text(*sub, "--debug-front", a->debug_front);
   if (front_end.partitioned) sub->add_flag("--partitioned", a->partitioned);
   return [a](std::ostream& out, std::ostream& err) { return run_mesh(*a, out, err); };

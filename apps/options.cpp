@@ -79,9 +79,11 @@ void check_output_folder(const std::string& path) {
     throw IoError(path, "cannot write: folder '" + folder.string() + "' does not exist");
 }
 
-Model read_input(const std::string& path) {
+Model read_input(const std::string& path) { return read_input(path, {}); }
+
+Model read_input(const std::string& path, const ReadOptions& options) {
   try {
-    return read_model(path);
+    return read_model(path, options);
   } catch (const IoError& e) {
     throw tools::UsageError(e.what());  // a missing or unreadable input is bad input
   }

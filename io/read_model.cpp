@@ -85,10 +85,12 @@ void check_binary_msh(Model& model) {
 
 }  // namespace
 
-Model read_model(const std::string& path) {
+Model read_model(const std::string& path) { return read_model(path, {}); }
+
+Model read_model(const std::string& path, const ReadOptions& options) {
   const std::string ext = detail::lowercase_extension(path);
-  if (ext != ".mpc" && ext != ".poly" && ext != ".msh") {
-    throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc, .poly or .msh)");
+  if (ext != ".mpc" && ext != ".poly" && ext != ".node" && ext != ".msh") {
+    throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc, .poly, .node or .msh)");
   }
   const std::string text = detail::read_file(path);
   if (ext == ".msh") {
@@ -101,7 +103,9 @@ Model read_model(const std::string& path) {
     }
     return model;
   }
-  Model model = ext == ".mpc" ? read_mpc_string(text, path) : read_poly_string(text, path);
+  Model model = ext == ".mpc"    ? read_mpc_string(text, path)
+                : ext == ".node" ? read_node_string(text, path)
+                                 : read_poly_string(text, path, options);
   check_model(model);
   return model;
 }

@@ -92,11 +92,59 @@ void fail_on_boundary(const TextScanner& s, const Model& model, const std::vecto
 
 }  // namespace
 
-Model read_poly_string(const std::string& text, const std::string& name) {
+namespace detail {
+// The reader of .poly and .node text (below the wrappers).
+Model read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options, bool node_file);
+}  // namespace detail
+
+namespace {
+
+// The convex hull of the points, counter-clockwise, with the points on its sides
+// (so that no side passes through a point): Andrew's monotone chain on the exact
+// orient2d, ties by index.
+std::vector<std::uint32_t> convex_hull(const std::vector<Point3>& points) {
+  std::vector<std::uint32_t> order(points.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return points[a].x != points[b].x ? points[a].x < points[b].x
+                                      : (points[a].y != points[b].y ? points[a].y < points[b].y : a < b);
+  });
+  const auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    return detail::orient2d({points[a].x, points[a].y}, {points[b].x, points[b].y}, {points[c].x, points[c].y});
+  };
+  std::vector<std::uint32_t> hull;
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t floor = hull.size();
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::uint32_t p = pass == 0 ? order[k] : order[order.size() - 1 - k];
+      while (hull.size() >= floor + 2 && turn(hull[hull.size() - 2], hull.back(), p) < 0) hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();  // the last point starts the other chain
+  }
+  return hull;
+}
+
+}  // namespace
+
+Model read_poly_string(const std::string& text, const std::string& name) { return read_poly_string(text, name, {}); }
+
+Model read_node_string(const std::string& text, const std::string& name) {
+  ReadOptions options;
+  options.convex_hull = true;
+  return detail::read_poly_text(text, name, options, /*node_file=*/true);
+}
+
+Model read_poly_string(const std::string& text, const std::string& name, const ReadOptions& options) {
+  return detail::read_poly_text(text, name, options, /*node_file=*/false);
+}
+
+Model detail::read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options,
+                             bool node_file) {
   TextScanner s(text, name);
   Model model;
   model.source.file = name;
-  if (s.at_end()) s.fail(1, "empty file; expected the vertex header of a .poly file");
+  if (s.at_end()) s.fail(1, std::string("empty file; expected the vertex header of a ") + (node_file ? ".node" : ".poly") + " file");
 
   // Header: <#vertices> <dimension> <#attributes> <#boundary markers>.
   const long long nv_raw = s.read_integer("the number of vertices");
@@ -156,10 +204,11 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     return "vertex " + std::to_string(static_cast<long long>(v) + base);
   };
 
-  // Segments: <#segments> <#markers>, then <i> <a> <b> [marker].
-  const std::size_t n_segments = read_count(s, "the number of segments", "number of segments");
-  const long segment_header_line = s.line();
-  const long long segment_flag = s.read_integer("the number of segment markers");
+  // Segments: <#segments> <#markers>, then <i> <a> <b> [marker]. A .node file has
+  // none: its domain is the convex hull.
+  const std::size_t n_read = node_file ? 0 : read_count(s, "the number of segments", "number of segments");
+  const long segment_header_line = node_file ? header_line : s.line();
+  const long long segment_flag = node_file ? 0 : s.read_integer("the number of segment markers");
   if (segment_flag != 0 && segment_flag != 1) {
     // A vertex record where the segment header belongs reads as a bad flag.
     s.fail("the number of segment markers must be 0 or 1, found " + std::to_string(segment_flag) +
@@ -167,15 +216,16 @@ Model read_poly_string(const std::string& text, const std::string& name) {
            "; is this line one more vertex?)");
   }
   const bool segment_markers = segment_flag == 1;
-  if (n_segments == 0) {
+  if (n_read == 0 && !options.convex_hull) {
     s.fail(segment_header_line,
-           "the file has no segments; the domain must be bounded by closed loops of segments");
+           "the file has no segments; the domain must be bounded by closed loops of segments "
+           "(or be the convex hull: --convex-hull)");
   }
   std::vector<Segment> segments;
-  segments.reserve(reservable(s, n_segments, 3));
-  s.set_section("segments", n_segments);
+  segments.reserve(reservable(s, n_read, 3));
+  s.set_section("segments", n_read);
   long long segment_base = 0;
-  for (std::size_t j = 0; j < n_segments; ++j) {
+  for (std::size_t j = 0; j < n_read; ++j) {
     s.set_records_read(j);
     Segment& seg = segments.emplace_back();
     seg.number = s.read_integer("a segment number");
@@ -191,7 +241,7 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     } else if (seg.number != segment_base + static_cast<long long>(j)) {
       s.fail("segment number " + std::to_string(seg.number) + " is not consecutive (expected " +
              std::to_string(segment_base + static_cast<long long>(j)) + "); line " +
-             std::to_string(segment_header_line) + " declares " + plural(n_segments, "segment") +
+             std::to_string(segment_header_line) + " declares " + plural(n_read, "segment") +
              ", does the file hold that many?");
     }
     std::uint32_t ends[2];
@@ -213,6 +263,28 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     if (segment_markers) s.read_integer("a segment marker");
   }
   s.clear_section();
+
+  // Triangle's -c: the convex hull's sides that are no segment yet join them (the
+  // region between the hull and the loops is then a region of the domain).
+  if (options.convex_hull) {
+    if (nv < 3) s.fail(header_line, "the convex hull of fewer than 3 vertices encloses no area");
+    const std::vector<std::uint32_t> hull = convex_hull(model.points);
+    std::vector<std::uint64_t> present;
+    for (const Segment& g : segments)
+      present.push_back((std::uint64_t{std::min(g.a, g.b)} << 32) | std::max(g.a, g.b));
+    std::sort(present.begin(), present.end());
+    for (std::size_t k = 0; k < hull.size(); ++k) {
+      const std::uint32_t a = hull[k], b = hull[(k + 1) % hull.size()];
+      const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+      if (a == b || std::binary_search(present.begin(), present.end(), key)) continue;
+      Segment& g = segments.emplace_back();
+      g.a = a;
+      g.b = b;
+      g.line = model.source.point_line[a];
+      g.number = segment_base + static_cast<long long>(segments.size()) - 1;
+    }
+  }
+  const std::size_t n_segments = segments.size();
 
   // Duplicates, found by sorting the undirected pairs; report the earliest repeat.
   {
@@ -298,7 +370,9 @@ Model read_poly_string(const std::string& text, const std::string& name) {
     m.x = s.read_double("a coordinate");
     m.y = s.read_double("a coordinate");
   };
-  const std::size_t n_holes = read_count(s, "the number of holes", "number of holes");
+  if (node_file && !s.at_end())
+    s.fail(s.peek_line(), "unexpected text " + TextScanner::quote(s.peek()) + " after the vertices of a .node file");
+  const std::size_t n_holes = node_file ? 0 : read_count(s, "the number of holes", "number of holes");
   std::vector<Marked> holes;
   holes.reserve(reservable(s, n_holes, 3));
   s.set_section("holes", n_holes);

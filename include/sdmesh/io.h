@@ -10,15 +10,29 @@
 
 namespace sdmesh {
 
-/// Reads .mpc (MPC 1), .poly (Triangle) or .msh (Gmsh 4.1) into a model and runs
+/// What changes the meaning of an input file (Triangle's command-line switches).
+struct ReadOptions {
+  /// Triangle's -c: a .poly domain is the convex hull of its vertices: the hull's
+  /// sides join the segments (the region between the hull and the loops is meshed
+  /// too; loops inside are regions or, by their seed points, holes). A .node file
+  /// (vertices only) always is.
+  bool convex_hull = false;
+};
+
+/// Reads .mpc (MPC 1), .poly (Triangle), .node (Triangle: vertices only, meshed
+/// over their convex hull) or .msh (Gmsh 4.1) into a model and runs
 /// check_model() and the patches' geometric checks.
 /// Throws InputError (file, line, problem) or IoError (cannot open/read).
 Model read_model(const std::string& path);
+Model read_model(const std::string& path, const ReadOptions& options);
 
 /// Reads MPC 1 text from memory; name is used in messages.
 Model read_mpc_string(const std::string& text, const std::string& name);
 /// Reads Triangle .poly text from memory; name is used in messages.
 Model read_poly_string(const std::string& text, const std::string& name);
+Model read_poly_string(const std::string& text, const std::string& name, const ReadOptions& options);
+/// Reads a Triangle .node file's text (vertices only): one patch, the convex hull.
+Model read_node_string(const std::string& text, const std::string& name);
 /// Reads Gmsh MSH 4.1 (ASCII, or binary with data size 8 in either byte order)
 /// from memory; name is used in messages. Surface entities become patches (tag: the
 /// first physical tag, else the entity tag), their signed bounding curves loops

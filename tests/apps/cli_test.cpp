@@ -929,3 +929,21 @@ TEST_CASE("cli: mesh counts constraints and regions in its line and its report",
   CHECK(contains(report, "\"regions\": 1"));
   CHECK(contains(report, "\"missing_constraints\": 0"));
 }
+
+TEST_CASE("cli: --convex-hull and .node files mesh the convex hull", "[cli][hull]") {
+  const Sandbox box;
+  write_text(box.at("c.poly"), "6 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 1\n6 3 3\n1 0\n1 5 6\n0\n");
+  write_text(box.at("pts.node"), "5 2 0 0\n1 0 0\n2 4 0\n3 4 4\n4 0 4\n5 1 2\n");
+  const RunResult without = box.run("mesh c.poly -o c.obj");
+  CHECK(without.code == 2);
+  CHECK(contains(without.err, "segment 1 lies outside the domain"));
+  const RunResult with = box.run("mesh c.poly -o c.obj --convex-hull");
+  CAPTURE(with.err);
+  REQUIRE(with.code == 0);
+  CHECK(contains(with.out, "6 points, 1 constraint segments in 1 region(s), 6 triangles"));
+  CHECK(box.run("check c.poly c.obj --convex-hull").code == 0);
+  const RunResult node = box.run("mesh pts.node -o pts.obj");
+  CAPTURE(node.err);
+  REQUIRE(node.code == 0);
+  CHECK(contains(node.out, "5 points, 4 triangles"));
+}

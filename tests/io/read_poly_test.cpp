@@ -336,3 +336,35 @@ TEST_CASE(".poly: loops that meet at vertices split the domain into regions, one
     for (std::size_t k = 0; k + 1 < c.points.size(); ++k)
       CHECK(edges.count({std::min(c.points[k], c.points[k + 1]), std::max(c.points[k], c.points[k + 1])}));
 }
+
+TEST_CASE(".node files and --convex-hull mesh the convex hull of the vertices", "[io][poly][hull]") {
+  // Nine vertices: a hull of five (one of them on a side, (2, 0)), four inside.
+  const std::string node = "9 2 0 0\n1 0 0\n2 2 0\n3 4 0\n4 5 3\n5 1 4\n6 2 1\n7 3 2\n8 1.5 2.5\n9 3.5 1\n";
+  const Model hull = read_node_string(node, "pts.node");
+  REQUIRE(hull.patches.size() == 1);
+  const MeshResult r = mesh(hull);
+  CHECK(validate(hull, r).ok());
+  CHECK(r.triangles.size() == 2 * 9 - 5 - 2);
+  // Text after the vertices is no .node file.
+  CHECK_THROWS_AS(read_node_string(node + "1 0\n1 1 2\n", "pts.node"), InputError);
+  // Collinear vertices enclose nothing.
+  CHECK_THROWS_AS(mesh(read_node_string("3 2 0 0\n1 0 0\n2 1 1\n3 2 2\n", "line.node")), InputError);
+
+  // A square's corners, a segment inside and a triangle loop holding a hole seed:
+  // without -c the segments enclose nothing to mesh; with it the hull is the
+  // domain, the segment a constraint, the triangle a hole.
+  const std::string poly =
+      "9 2 0 0\n1 0 0\n2 6 0\n3 6 6\n4 0 6\n5 1 1\n6 2 2\n7 3 3\n8 5 3\n9 4 5\n"
+      "4 0\n1 5 6\n2 7 8\n3 8 9\n4 9 7\n1\n1 4 3.6\n";
+  CHECK_THROWS_AS(read_poly_string(poly, "c.poly"), InputError);
+  ReadOptions options;
+  options.convex_hull = true;
+  const Model m = read_poly_string(poly, "c.poly", options);
+  const MeshResult rc = mesh(m);
+  const ValidationReport v = validate(m, rc);
+  CHECK(v.ok());
+  CHECK(v.n_missing_constraints == 0);
+  // 2n - b + 2h - 2: the hull's 4 corners and the hole's 3 vertices on the boundary.
+  CHECK(rc.triangles.size() == 2 * 9 - 7 + 2 - 2);
+  CHECK(v.area_mesh == Approx(36 - 2));
+}
