@@ -97,36 +97,6 @@ namespace detail {
 Model read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options, bool node_file);
 }  // namespace detail
 
-namespace {
-
-// The convex hull of the points, counter-clockwise, with the points on its sides
-// (so that no side passes through a point): Andrew's monotone chain on the exact
-// orient2d, ties by index.
-std::vector<std::uint32_t> convex_hull(const std::vector<Point3>& points) {
-  std::vector<std::uint32_t> order(points.size());
-  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return points[a].x != points[b].x ? points[a].x < points[b].x
-                                      : (points[a].y != points[b].y ? points[a].y < points[b].y : a < b);
-  });
-  const auto turn = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    return detail::orient2d({points[a].x, points[a].y}, {points[b].x, points[b].y}, {points[c].x, points[c].y});
-  };
-  std::vector<std::uint32_t> hull;
-  for (int pass = 0; pass < 2; ++pass) {
-    const std::size_t floor = hull.size();
-    for (std::size_t k = 0; k < order.size(); ++k) {
-      const std::uint32_t p = pass == 0 ? order[k] : order[order.size() - 1 - k];
-      while (hull.size() >= floor + 2 && turn(hull[hull.size() - 2], hull.back(), p) < 0) hull.pop_back();
-      hull.push_back(p);
-    }
-    hull.pop_back();  // the last point starts the other chain
-  }
-  return hull;
-}
-
-}  // namespace
-
 Model read_poly_string(const std::string& text, const std::string& name) { return read_poly_string(text, name, {}); }
 
 Model read_node_string(const std::string& text, const std::string& name) {
@@ -268,7 +238,7 @@ Model detail::read_poly_text(const std::string& text, const std::string& name, c
   // region between the hull and the loops is then a region of the domain).
   if (options.convex_hull) {
     if (nv < 3) s.fail(header_line, "the convex hull of fewer than 3 vertices encloses no area");
-    const std::vector<std::uint32_t> hull = convex_hull(model.points);
+    const std::vector<std::uint32_t> hull = detail::convex_hull(model.points);
     std::vector<std::uint64_t> present;
     for (const Segment& g : segments)
       present.push_back((std::uint64_t{std::min(g.a, g.b)} << 32) | std::max(g.a, g.b));

@@ -35,4 +35,8 @@ struct PlanarFaces {
 /// (the plane domain checks them exactly later). O(s log s) for s segments.
 PlanarFaces planar_faces(const std::vector<Point3>& points, const std::vector<std::array<std::uint32_t, 2>>& segments);
 
+/// The convex hull of all the points, counter-clockwise, the points on its sides
+/// included (no side passes through a point); exact (orient2d), ties by index.
+std::vector<std::uint32_t> convex_hull(const std::vector<Point3>& points);
+
 }  // namespace sdmesh::detail
