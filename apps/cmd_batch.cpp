@@ -136,8 +136,8 @@ void read_list(const std::string& list, const std::string& dir, const std::strin
     if (entry.empty() || entry[0] == '#') continue;
     const std::string where = list + ": line " + std::to_string(number) + ": ";
     const std::string in_ext = lower_extension(entry);
-    if (in_ext != ".mpc" && in_ext != ".poly" && in_ext != ".msh")
-      throw UsageError(where + "'" + entry + "' must end in .mpc, .poly or .msh");
+    if (in_ext != ".mpc" && in_ext != ".poly" && in_ext != ".node" && in_ext != ".msh")
+      throw UsageError(where + "'" + entry + "' must end in .mpc, .poly, .node or .msh");
     const fs::path path(entry);
     const std::string stem = path.stem().string();
     const std::string output = (fs::path(dir) / (stem + ext)).string();

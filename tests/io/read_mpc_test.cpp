@@ -368,7 +368,7 @@ TEST_CASE("read_model reads files and reports bad paths", "[io][mpc]") {
   } catch (const InputError& e) {
     CHECK(e.file() == dir + "/model.xyz");
     CHECK(e.line() == 0);
-    CHECK(std::string(e.what()).find("unknown input format '.xyz' (expected .mpc, .poly or .msh)") !=
+    CHECK(std::string(e.what()).find("unknown input format '.xyz' (expected .mpc, .poly, .node or .msh)") !=
           std::string::npos);
   }
   // check_model runs: a loop that does not close is reported at its patch line.
