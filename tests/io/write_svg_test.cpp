@@ -1,14 +1,14 @@
 // The SVG picture writer (io/write_svg.cpp): one polygon per front-facing
 // triangle, back faces culled, every coordinate in the view box.
-#include <dirent.h>
 #include <sdmesh/error.h>
 #include <sdmesh/generate.h>
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -16,33 +16,11 @@
 #include <utility>
 #include <vector>
 
+#include "temp_dir.h"
+
 using namespace sdmesh;
 
 namespace {
-
-std::string temp_dir() {
-  const char* base = std::getenv("TMPDIR");
-  std::string tmpl = std::string(base && *base ? base : "/tmp") + "/sdmesh_svg_test.XXXXXX";
-  REQUIRE(::mkdtemp(&tmpl[0]) != nullptr);
-  return tmpl;
-}
-
-std::vector<std::string> list_dir(const std::string& dir) {
-  std::vector<std::string> names;
-  if (DIR* d = ::opendir(dir.c_str())) {
-    while (const dirent* e = ::readdir(d)) {
-      const std::string n = e->d_name;
-      if (n != "." && n != "..") names.push_back(n);
-    }
-    ::closedir(d);
-  }
-  return names;
-}
-
-void remove_dir(const std::string& dir) {
-  for (const std::string& n : list_dir(dir)) ::unlink((dir + "/" + n).c_str());
-  ::rmdir(dir.c_str());
-}
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -60,7 +38,8 @@ std::size_t count(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST_CASE("write_svg draws one polygon per front-facing triangle", "[io][svg]") {
-  const std::string dir = temp_dir();
+  const test::TempDir tmp("svg");
+  const std::string dir = tmp.path().string();
   // A plane mesh seen from above (elevation 25 degrees): every triangle faces the viewer.
   const Model plane = generate_plane_holes(0.1, 1);
   MeshResult r = mesh(plane);
@@ -106,8 +85,8 @@ TEST_CASE("write_svg draws one polygon per front-facing triangle", "[io][svg]") 
   // A triangle out of range: InputError, no file.
   o.triangles[0][0] = 6;
   CHECK_THROWS_AS(write_svg(dir + "/bad.svg", oct, o), InputError);
-  std::vector<std::string> names = list_dir(dir);
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(tmp.path())) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   CHECK(names == std::vector<std::string>{"back.svg", "oct.svg", "plane.svg"});
-  remove_dir(dir);
 }
