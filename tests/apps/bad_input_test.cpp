@@ -21,6 +21,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "shell_run.h"
+
 #ifndef SDMESH_CLI_PATH
 #error "SDMESH_CLI_PATH must name the sdmesh binary"
 #endif
@@ -32,16 +34,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using sdmesh::test::quoted;
+const auto slurp = sdmesh::test::file_bytes;
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
@@ -75,15 +69,11 @@ class Scratch {
   /// Runs `sdmesh ARGS` (already shell-quoted) inside work().
   /// Runs `sdmesh ARGS` in work(); shell_prefix (e.g. a ulimit) runs first in the same shell.
   Outcome run(const std::string& args, const std::string& shell_prefix = "") const {
-    const fs::path out = root_ / "stdout.txt", err = root_ / "stderr.txt";
-    const std::string command = "cd " + quoted(work().string()) + " && " + shell_prefix +
-                                quoted(SDMESH_CLI_PATH) + " " + args + " >" + quoted(out.string()) +
-                                " 2>" + quoted(err.string());
-    const int status = std::system(command.c_str());
+    const sdmesh::test::ShellRun run = sdmesh::test::shell_run(work(), shell_prefix + quoted(SDMESH_CLI_PATH) + " " + args);
     Outcome r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-    r.out = slurp(out);
-    r.err = slurp(err);
+    r.code = run.code;
+    r.out = run.out;
+    r.err = run.err;
     return r;
   }
 
