@@ -24,21 +24,11 @@ void put_numbers(TextWriter& out, std::initializer_list<long long> values) {
   out.put('\n');
 }
 
-/// " lo_x lo_y lo_z hi_x hi_y hi_z" of the points.
+/// The box of the points, as the whole file writes it.
 void put_box(TextWriter& out, const Model& model, const std::vector<std::uint32_t>& points) {
-  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Point3& q = model.points[points[i]];
-    const double c[3] = {q.x, q.y, q.z};
-    for (int k = 0; k < 3; ++k) {
-      lo[k] = i == 0 ? c[k] : std::min(lo[k], c[k]);
-      hi[k] = i == 0 ? c[k] : std::max(hi[k], c[k]);
-    }
-  }
-  for (const double c : {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]}) {
-    out.put(' ');
-    out.put_double(c);
-  }
+  detail::put_msh_box(out, model, [&](auto&& add) {
+    for (const std::uint32_t v : points) add(v);
+  });
 }
 
 }  // namespace

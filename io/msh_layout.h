@@ -48,4 +48,25 @@ inline std::vector<long long> msh_bounding_curves(const Patch& patch, bool flipp
   return bounding;
 }
 
+/// " lo_x lo_y lo_z hi_x hi_y hi_z": an entity's box over the points that
+/// for_each_point(add) adds (zeros when it adds none).
+template <class ForEachPoint>
+void put_msh_box(TextWriter& out, const Model& model, const ForEachPoint& for_each_point) {
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  bool any = false;
+  for_each_point([&](std::uint32_t v) {
+    const Point3& q = model.points[v];
+    const double c[3] = {q.x, q.y, q.z};
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = any ? std::min(lo[k], c[k]) : c[k];
+      hi[k] = any ? std::max(hi[k], c[k]) : c[k];
+    }
+    any = true;
+  });
+  for (const double c : {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]}) {
+    out.put(' ');
+    out.put_double(c);
+  }
+}
+
 }  // namespace sdmesh::detail

@@ -98,23 +98,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
   out.put(' ');
   out.put_integer(count(shells.size()));
   out.put('\n');
-  auto put_box = [&](const auto& for_each_point) {
-    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-    bool any = false;
-    for_each_point([&](std::uint32_t v) {
-      const Point3& q = model.points[v];
-      const double c[3] = {q.x, q.y, q.z};
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = any ? std::min(lo[k], c[k]) : c[k];
-        hi[k] = any ? std::max(hi[k], c[k]) : c[k];
-      }
-      any = true;
-    });
-    for (double c : {lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]}) {
-      out.put(' ');
-      out.put_double(c);
-    }
-  };
+  auto put_box = [&](const auto& for_each_point) { put_msh_box(out, model, for_each_point); };
   for (std::size_t c = 0; c < n_curves; ++c) {
     out.put_integer(count(c + 1));
     put_box([&](auto&& add) {
