@@ -93,12 +93,20 @@ std::string fill_mapped_region(const StalledFront& front, const Region& region,
     twice_area += a.x * b.y - a.y * b.x;
   }
   if (!(twice_area > 0)) return "its projection turns the wrong way";
+  // The embedded segments inside the region: constraints of Algorithm 2 there,
+  // tested for crossings with the rest below.
+  for (const auto& c : front.constraints) {
+    const auto i = local.find(c[0]), j = local.find(c[1]);
+    if (i != local.end() && j != local.end()) problem.constraints.push_back({i->second, j->second});
+  }
+  std::vector<std::array<std::uint32_t, 2>> all = seg;
+  all.insert(all.end(), problem.constraints.begin(), problem.constraints.end());
   // ... and segments that meet in shared ends only (a grid of cells about one
   // segment long, so that the test is near linear).
   {
     double lo_x = std::numeric_limits<double>::infinity(), lo_y = lo_x, hi_x = -lo_x, hi_y = -lo_x;
     double length = 0;
-    for (const auto& s : seg) {
+    for (const auto& s : all) {
       for (std::uint32_t v : s) {
         lo_x = std::min(lo_x, P[v].x), hi_x = std::max(hi_x, P[v].x);
         lo_y = std::min(lo_y, P[v].y), hi_y = std::max(hi_y, P[v].y);
@@ -106,14 +114,14 @@ std::string fill_mapped_region(const StalledFront& front, const Region& region,
       length += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
     }
     const double extent = std::max(hi_x - lo_x, hi_y - lo_y);
-    const double cell = std::max({length / seg.size(), extent / 512, kNoZero});
+    const double cell = std::max({length / all.size(), extent / 512, kNoZero});
     const int nx = std::min(512, static_cast<int>((hi_x - lo_x) / cell) + 1);
     const int ny = std::min(512, static_cast<int>((hi_y - lo_y) / cell) + 1);
     auto col = [&](double x) { return std::clamp(static_cast<int>((x - lo_x) / cell), 0, nx - 1); };
     auto row = [&](double y) { return std::clamp(static_cast<int>((y - lo_y) / cell), 0, ny - 1); };
     std::vector<std::vector<std::uint32_t>> cells(static_cast<std::size_t>(nx) * ny);
-    for (std::uint32_t i = 0; i < seg.size(); ++i) {
-      const Vec2 &a = P[seg[i][0]], &b = P[seg[i][1]];
+    for (std::uint32_t i = 0; i < all.size(); ++i) {
+      const Vec2 &a = P[all[i][0]], &b = P[all[i][1]];
       for (int x = col(std::min(a.x, b.x)); x <= col(std::max(a.x, b.x)); ++x)
         for (int y = row(std::min(a.y, b.y)); y <= row(std::max(a.y, b.y)); ++y)
           cells[static_cast<std::size_t>(y) * nx + x].push_back(i);
@@ -121,7 +129,7 @@ std::string fill_mapped_region(const StalledFront& front, const Region& region,
     for (const auto& list : cells) {
       for (std::size_t i = 0; i < list.size(); ++i) {
         for (std::size_t j = i + 1; j < list.size(); ++j) {
-          const auto &s = seg[list[i]], &t = seg[list[j]];
+          const auto &s = all[list[i]], &t = all[list[j]];
           const int shared = (s[0] == t[0] || s[0] == t[1]) + (s[1] == t[0] || s[1] == t[1]);
           if (segments_meet(P[s[0]], P[s[1]], P[t[0]], P[t[1]], shared))
             return "its projection crosses itself";
@@ -431,6 +439,7 @@ FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front) {
 
 FrontFill refill_lost_points(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& lost,
                              const std::vector<std::uint8_t>& meshed, const NearestPoints& nearest,
+                             const std::vector<std::array<std::uint32_t, 2>>& walls,
                              std::vector<std::array<std::uint32_t, 3>>& triangles) {
   std::vector<std::vector<std::uint32_t>> at(points.size());
   for (std::uint32_t t = 0; t < triangles.size(); ++t)
@@ -470,6 +479,10 @@ FrontFill refill_lost_points(const std::vector<Vec3>& points, const std::vector<
             on_boundary[v] = 1;  // listed once
             hole.unreached.push_back(v);
           }
+    // Embedded segments with a removed triangle on each side lie inside the hole.
+    for (const auto& w : walls)
+      if (gone.find(edge_key(w[0], w[1])) != EdgeMap::kNone && gone.find(edge_key(w[1], w[0])) != EdgeMap::kNone)
+        hole.constraints.push_back(w);
     FrontFill fill = fill_stalled_front(points, hole);
     if (!fill.failure.empty()) continue;
     std::size_t kept = 0;

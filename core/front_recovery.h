@@ -21,6 +21,9 @@ struct StalledFront {
   std::vector<std::array<std::uint32_t, 2>> segments;
   std::vector<Vec3> normals;  ///< per segment
   std::vector<std::uint32_t> unreached;
+  /// Segments of curves embedded in the patch that no triangle touches yet (both
+  /// ends among the points of one region): the fill keeps each as an edge.
+  std::vector<std::array<std::uint32_t, 2>> constraints;
 };
 
 /// The fill of a stalled front.
@@ -59,8 +62,10 @@ FrontFill fill_mapped(const std::vector<Vec2>& map, const StalledFront& front);
 /// front. meshed: per point, whether the front reached it. On success the removed
 /// triangles are gone from `triangles` and the fill is returned (its triangles for
 /// the caller to add); else a fill whose failure says so, triangles unchanged.
+/// walls: the patch's embedded segments; those inside the hole stay edges.
 FrontFill refill_lost_points(const std::vector<Vec3>& points, const std::vector<std::uint32_t>& lost,
                              const std::vector<std::uint8_t>& meshed, const NearestPoints& nearest,
+                             const std::vector<std::array<std::uint32_t, 2>>& walls,
                              std::vector<std::array<std::uint32_t, 3>>& triangles);
 
 }  // namespace sdmesh::detail

@@ -15,7 +15,7 @@ struct PatchProblem {
   std::vector<std::vector<std::uint32_t>> loops;
   /// Segments inside the domain that the mesh must contain as edges (constraints:
   /// open or closed chains, meeting at points of any degree); the front runs along
-  /// both sides of each. Plane patches only.
+  /// both sides of each (on a surface: walls the front reaches and then runs along).
   std::vector<std::array<std::uint32_t, 2>> constraints;
 };
 

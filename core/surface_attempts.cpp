@@ -48,8 +48,9 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     // A run that never departed from the paper (no deferral, no repair, no
     // recovery) keeps the front's invariants throughout; the O(T) check is for the
     // others.
+    // Embedded curves: the check also sees that each is an edge.
     const bool departed = out.n_deferred > 0 || out.n_suspects > 0 || out.n_reach_growths > 0 ||
-                          out.n_recovered_regions > 0 || out.n_rejected > 0;
+                          out.n_recovered_regions > 0 || out.n_rejected > 0 || !problem.constraints.empty();
     std::string wrong = departed ? unsound(problem, triangles) : std::string();
     // Where the recovery filled a region, its triangles must also pass Definition 4
     // d) after the repair pass (a cloud far from any surface may not).

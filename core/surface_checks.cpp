@@ -34,6 +34,9 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
   for (const auto& l : problem.loops)
     for (std::size_t i = 0; i < l.size(); ++i)
       if (directed.find(edge_key(l[i], l[(i + 1) % l.size()])) == EdgeMap::kNone) return "a loop segment left open";
+  for (const auto& c : problem.constraints)
+    if (directed.find(edge_key(c[0], c[1])) == EdgeMap::kNone || directed.find(edge_key(c[1], c[0])) == EdgeMap::kNone)
+      return "embedded segment " + std::to_string(c[0]) + "-" + std::to_string(c[1]) + " is not an edge";
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = t[k], b = t[(k + 1) % 3];
@@ -81,7 +84,7 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
   return {};
 }
 
-// The interior edges (not loop segments) whose two triangles break Definition 4 d)
+// The interior edges (not loop or embedded segments) whose two triangles break Definition 4 d)
 // (each one's sphere, centred in its plane, holds the other's far corner). O(T).
 std::size_t count_d_violations(const SurfaceProblem& problem,
                                const std::vector<std::array<std::uint32_t, 3>>& tris) {
@@ -90,12 +93,13 @@ std::size_t count_d_violations(const SurfaceProblem& problem,
     for (std::uint32_t k = 0; k < 3; ++k) directed.insert(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k);
   std::size_t n_loop = 0;
   for (const auto& l : problem.loops) n_loop += l.size();
-  EdgeMap loop(2 * n_loop + 16);
+  EdgeMap loop(2 * (n_loop + problem.constraints.size()) + 16);  // loop and embedded segments
   for (const auto& l : problem.loops)
     for (std::size_t i = 0; i < l.size(); ++i) {
       const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
       loop.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
     }
+  for (const auto& c : problem.constraints) loop.insert(edge_key(std::min(c[0], c[1]), std::max(c[0], c[1])), 1);
   const auto& P = problem.points;
   auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
     return sphere_holds(P[a], P[b], P[c], P[q]);

@@ -15,12 +15,12 @@ namespace sdmesh::detail {
 
 /// Empty when the triangles are what a closed front must give: every point a
 /// vertex, each directed edge once, each edge run both ways or a loop segment run
-/// its loop's way, every loop segment used, and one fan of triangles around each
-/// point; else what is wrong, in words.
+/// its loop's way, every loop segment used, every embedded segment an edge run
+/// both ways, and one fan of triangles around each point; else what is wrong.
 std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris);
 
-/// The interior edges (not loop segments) whose two triangles break Definition 4
-/// d): each one's sphere, centred in its own plane, holds the other's far corner.
+/// The interior edges (not loop or embedded segments) whose two triangles break
+/// Definition 4 d): each one's sphere, centred in its own plane, holds the other's far corner.
 std::size_t count_d_violations(const SurfaceProblem& problem,
                                const std::vector<std::array<std::uint32_t, 3>>& tris);
 

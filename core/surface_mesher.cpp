@@ -100,7 +100,22 @@ class SurfaceMesher {
     }
     // The front grid: cubes of about three loop segments, so that the box around a
     // new triangle meets a handful of them.
-    front_.reset(input.size(), SegmentGrid3(pts_, lo, std::max({3 * mean, diameter_ * kMinCell, kNoZero})), 64);
+    const double front_cell = std::max({3 * mean, diameter_ * kMinCell, kNoZero});
+    front_.reset(input.size(), SegmentGrid3(pts_, lo, front_cell), 64);
+    // Curves embedded in the patch: walls no new edge may cross (tested like the
+    // front's segments, in the new triangle's plane) and edges never flipped. The
+    // front reaches a wall from one side, takes it as an edge of the triangle built
+    // there and runs on along its other side; so no normal has to be guessed for it.
+    walls_.reserve(problem.constraints.size());
+    wall_grid_ = SegmentGrid3(pts_, lo, front_cell);
+    for (const auto& c : problem.constraints) {
+      const std::uint32_t a = renamed_[c[0]], b = renamed_[c[1]];
+      const std::uint64_t key = edge_key(std::min(a, b), std::max(a, b));
+      if (a == b || constraints_.find(key) != EdgeMap::kNone) continue;  // a loop segment already
+      constraints_.insert(key, 1);
+      wall_grid_.add(static_cast<std::uint32_t>(walls_.size()), a, b);
+      walls_.push_back({a, b});
+    }
     const LoopNormalInput normal_input{pts_, on_loop_, has_interior_, layers_.get(), nearest_points()};
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = loop_normals(normal_input, loop);
@@ -119,6 +134,7 @@ class SurfaceMesher {
     for (const auto& loop : loops_)
       for (std::size_t i = 0; i < loop.size(); ++i) whole.segments.push_back({loop[i], loop[(i + 1) % loop.size()]});
     whole.normals.assign(whole.segments.size(), Vec3{});
+    whole.constraints = walls_;
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
       if (!on_loop_[v]) whole.unreached.push_back(v);
     FrontFill fill;
@@ -239,6 +255,10 @@ class SurfaceMesher {
         }
       });
     }
+    // The walls the front has not reached (on neither side a triangle).
+    for (const auto& w : walls_)
+      if (!is_closed(w[0], w[1]) && !front_contains(w[0], w[1]) && !front_contains(w[1], w[0]))
+        front.constraints.push_back(w);
     FrontFill fill = fill_stalled_front(pts_, front);
     if (!fill.failure.empty()) {
       why = fill.failure;
@@ -270,7 +290,7 @@ class SurfaceMesher {
     if (lost.empty()) return;
     std::vector<std::uint8_t> meshed(pts_.size());
     for (std::uint32_t v = 0; v < pts_.size(); ++v) meshed[v] = front_.ever(v);
-    const FrontFill fill = detail::refill_lost_points(pts_, lost, meshed, nearest_points(), triangles_);
+    const FrontFill fill = detail::refill_lost_points(pts_, lost, meshed, nearest_points(), walls_, triangles_);
     if (!fill.failure.empty()) return;
     adopt(fill);
     for (std::uint32_t q : lost) front_.mark(q);
@@ -511,15 +531,28 @@ class SurfaceMesher {
       if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return false;
       if (hidden(pts_[e.a]) && hidden(pts_[e.b])) return false;
       const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
-      crossing = crosses(a, p, e, a2, p2, e2, f2) || crosses(b, p, e, b2, p2, e2, f2);
+      crossing = crosses(a, p, e.a, e.b, a2, p2, e2, f2) || crosses(b, p, e.a, e.b, b2, p2, e2, f2);
       return crossing;
     });
+    if (crossing || walls_.empty()) return !crossing;
+    // Nor an embedded curve's segment (a wall), tested the same way.
+    auto wall_crossed = [&](std::uint32_t w) {
+      const std::array<std::uint32_t, 2>& e = walls_[w];
+      if (!near_plane(pts_[e[0]]) && !near_plane(pts_[e[1]])) return false;
+      if (hidden(pts_[e[0]]) && hidden(pts_[e[1]])) return false;
+      const Vec2 e2 = flat(pts_[e[0]]), f2 = flat(pts_[e[1]]);
+      crossing = crosses(a, p, e[0], e[1], a2, p2, e2, f2) || crosses(b, p, e[0], e[1], b2, p2, e2, f2) ||
+                 crosses(a, b, e[0], e[1], a2, b2, e2, f2);
+      return crossing;
+    };
+    if (!wall_grid_.for_each_candidate(lo, hi, walls_.size(), wall_crossed))
+      for (std::uint32_t w = 0; w < walls_.size() && !crossing; ++w) wall_crossed(w);
     return !crossing;
   }
 
-  static bool crosses(std::uint32_t u, std::uint32_t v, const FrontSegment& e, const Vec2& U,
+  static bool crosses(std::uint32_t u, std::uint32_t v, std::uint32_t ea, std::uint32_t eb, const Vec2& U,
                       const Vec2& V, const Vec2& E, const Vec2& F) {
-    if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
+    if (ea == u || ea == v || eb == u || eb == v) return false;
     // Segments whose boxes are apart do not meet (exact, as the orientations are).
     if (std::max(E.x, F.x) < std::min(U.x, V.x) || std::min(E.x, F.x) > std::max(U.x, V.x) ||
         std::max(E.y, F.y) < std::min(U.y, V.y) || std::min(E.y, F.y) > std::max(U.y, V.y))
@@ -569,7 +602,9 @@ class SurfaceMesher {
   std::vector<std::uint32_t> renamed_;   // the problem's index -> ours
   std::vector<std::uint8_t> on_loop_;
   std::vector<std::vector<std::uint32_t>> loops_;  // the patch's loops, in our order
-  EdgeMap constraints_;                    // loop segments (never flipped)
+  EdgeMap constraints_;                    // loop and embedded segments (never flipped)
+  std::vector<std::array<std::uint32_t, 2>> walls_;  // embedded segments, in our order
+  SegmentGrid3 wall_grid_;                 // walls_ by index, for acceptable()
   ClosedEdges closed_;                     // edges that left the front
   SurfaceStats& stats_;
   const std::atomic<bool>* cancel_;

@@ -12,15 +12,10 @@ namespace sdmesh::detail {
 
 SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
   const Model& model = *prepared.model;
-  if (!prepared.embedded[p].empty())
-    throw InputError(model.source.file,
-                     p < model.source.patch_line.size() ? model.source.patch_line[p] : 0,
-                     "patch " + std::to_string(p) +
-                         " is a surface patch with embedded curves; Algorithm 3 does not take "
-                         "constraints inside a patch yet (plane patches do)");
   SurfacePatch out;
   // Local indices: the loop points in the order the loops meet them (a seam run
-  // twice keeps one index), then the interior points.
+  // twice keeps one index), then the embedded curves' points, then the interior
+  // points.
   std::size_t n_loop = 0;
   for (const auto& loop : prepared.loops[p]) n_loop += loop.size();
   EdgeMap local_of(n_loop);
@@ -45,7 +40,22 @@ SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
     }
     out.problem.loops.push_back(std::move(l));
   }
-  // Interior points are never on a loop (check_model: a curve point has owner -1).
+  // The embedded curves' points (once each, where chains meet, close or touch a
+  // loop), and the curves' segments as constraints in local indices.
+  for (const auto& c : prepared.embedded[p]) {
+    std::array<std::uint32_t, 2> local{};
+    for (int k = 0; k < 2; ++k) {
+      std::uint32_t v = local_of.find(c[k]);
+      if (v == EdgeMap::kNone) {
+        v = static_cast<std::uint32_t>(out.global.size());
+        local_of.insert(c[k], v);
+        add(c[k]);
+      }
+      local[k] = v;
+    }
+    out.problem.constraints.push_back(local);
+  }
+  // Interior points are never on a curve (check_model: a curve point has owner -1).
   for (std::uint32_t g : prepared.interior[p]) add(g);
 
   // Distinct points: the mesher needs every point to be a place of its own.

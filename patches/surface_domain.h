@@ -16,7 +16,8 @@ struct SurfacePatch {
   std::vector<std::uint32_t> global;  ///< local index -> model point index
 };
 
-/// Builds patch p: loop points (a seam run twice keeps one index), then interior
+/// Builds patch p: loop points (a seam run twice keeps one index), then the points
+/// of its embedded curves (their segments become problem.constraints), then interior
 /// points. Throws InputError (file, line) when two points of the patch coincide.
 /// O(the patch's points log them).
 SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p);

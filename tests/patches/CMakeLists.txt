@@ -3,4 +3,5 @@ target_sources(sdmesh_tests PRIVATE
   prepared_model_test.cpp
   plane_domain_test.cpp
   embedded_test.cpp
+  embedded_surface_test.cpp
 )

@@ -6,6 +6,8 @@
 // lost; the certificate misses no constraint; bad constraints are InputErrors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 #include <string>
@@ -179,4 +181,38 @@ TEST_CASE("bad constraints are InputErrors naming both parts", "[embedded][plane
   Model bounding = square_with_chains(4, {}, 4, 0.3, 1);
   bounding.patches[0].embedded.push_back(0);
   CHECK(error_of(bounding).find("bounds a patch") != std::string::npos);
+}
+
+TEST_CASE("Theorem 5 with constraints: Algorithm 3 on a tilted plane gives the constrained Delaunay triangles",
+          "[embedded][surface][plane]") {
+  // The same domain turned out of z = 0 goes through the surface mesher, whose
+  // embedded curves are walls the front reaches and runs along; on a plane in
+  // general position it must give Algorithm 2's triangles exactly.
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    for (int grid : {7, 17}) {
+      INFO("seed " << seed << ", grid " << grid);
+      const Model flat = square_with_chains(4, kChains, grid, 0.05, seed);
+      Model tilted = flat;
+      const double a = 0.3 + 0.1 * seed, b = -0.7, c = 0.2 * seed;
+      for (auto& p : tilted.points) {
+        const double x = p.x, y = p.y * std::cos(a), z = p.y * std::sin(a);
+        const double x2 = x * std::cos(b) + z * std::sin(b), z2 = -x * std::sin(b) + z * std::cos(b);
+        p = {x2 * std::cos(c) - y * std::sin(c) + 10, x2 * std::sin(c) + y * std::cos(c) - 3, z2 + 5};
+      }
+      const MeshResult expected = mesh(flat);
+      const MeshResult got = mesh(tilted);
+      const ValidationReport v = validate(tilted, got);
+      CHECK(v.ok());
+      CHECK(v.n_missing_constraints == 0);
+      auto canonical = [](const MeshResult& r) {
+        std::set<std::array<std::uint32_t, 3>> s;
+        for (auto t : r.triangles) {
+          std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+          s.insert(t);
+        }
+        return s;
+      };
+      CHECK(canonical(got) == canonical(expected));
+    }
+  }
 }
