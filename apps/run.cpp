@@ -31,7 +31,7 @@ constexpr const char* kUsageTail =
     "  input   .mpc  MPC 1 multipatch point cloud (docs/formats.md)\n"
     "          .poly Triangle's planar straight-line graph\n"
     "          .msh  Gmsh MSH 4.1, ASCII or binary (nodes on curves and surfaces;\n"
-    "                the triangles in it are ignored)\n"
+    "                the triangles only place embedded curves and points)\n"
     "  output  .obj, .off, .ply, .stl, .msh, .vtk: vertex i is input point i (not\n"
     "          STL); coordinates in shortest round-trip form ('check' reads .obj and\n"
     "          .off back: triangles only, vertex i exactly at point i)\n"

@@ -12,6 +12,8 @@
 namespace sdmesh::detail {
 namespace {
 
+constexpr std::uint32_t kNoPoint = ~std::uint32_t{0};
+
 // The whole patch by projection (run_projected(), core/surface_front.h), or through the
 // unfolding where one is given, kept only when it is sound and passes Definition
 // 4 d) after the repair pass; else why says why.
@@ -51,7 +53,8 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     // Embedded curves: the check also sees that each is an edge.
     const bool departed = out.n_deferred > 0 || out.n_suspects > 0 || out.n_reach_growths > 0 ||
                           out.n_recovered_regions > 0 || out.n_rejected > 0 || !problem.constraints.empty();
-    std::string wrong = departed ? unsound(problem, triangles) : std::string();
+    std::array<std::uint32_t, 2> where{kNoPoint, kNoPoint};
+    std::string wrong = departed ? unsound(problem, triangles, &where) : std::string();
     // Where the recovery filled a region, its triangles must also pass Definition 4
     // d) after the repair pass (a cloud far from any surface may not).
     std::size_t bad = 0;
@@ -69,8 +72,10 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
       if (why.empty()) return take(again, std::move(other));
       return triangles;
     }
-    const std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
-    first = FrontError(v, problem.loops.empty() ? v : problem.loops[0][1], "the closed front " + wrong);
+    std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
+    std::uint32_t w = problem.loops.empty() ? v : problem.loops[0][1];
+    if (where[0] != kNoPoint) v = where[0], w = where[1];  // the embedded segment that is no edge
+    first = FrontError(v, w, "the closed front " + wrong);
   } catch (const FrontError& e) {
     first = e;
   }

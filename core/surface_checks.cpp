@@ -13,7 +13,8 @@ namespace sdmesh::detail {
 // vertex, each directed edge once, each edge run both ways or a loop segment run its
 // loop's way, every loop segment used, and one fan of triangles around each point.
 // O(T). An empty string when so, else what is wrong.
-std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris) {
+std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                    std::array<std::uint32_t, 2>* segment) {
   const std::size_t n = problem.points.size();
   std::size_t n_loop = 0;
   for (const auto& l : problem.loops) n_loop += l.size();
@@ -35,8 +36,10 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
     for (std::size_t i = 0; i < l.size(); ++i)
       if (directed.find(edge_key(l[i], l[(i + 1) % l.size()])) == EdgeMap::kNone) return "a loop segment left open";
   for (const auto& c : problem.constraints)
-    if (directed.find(edge_key(c[0], c[1])) == EdgeMap::kNone || directed.find(edge_key(c[1], c[0])) == EdgeMap::kNone)
-      return "embedded segment " + std::to_string(c[0]) + "-" + std::to_string(c[1]) + " is not an edge";
+    if (directed.find(edge_key(c[0], c[1])) == EdgeMap::kNone || directed.find(edge_key(c[1], c[0])) == EdgeMap::kNone) {
+      if (segment) *segment = c;
+      return "leaves an embedded segment (this one) that is not an edge with a triangle on each side";
+    }
   for (const auto& t : tris)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = t[k], b = t[(k + 1) % 3];

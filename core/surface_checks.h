@@ -17,7 +17,9 @@ namespace sdmesh::detail {
 /// vertex, each directed edge once, each edge run both ways or a loop segment run
 /// its loop's way, every loop segment used, every embedded segment an edge run
 /// both ways, and one fan of triangles around each point; else what is wrong.
-std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris);
+/// When an embedded segment is not such an edge, *segment (if given) is set to it.
+std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                    std::array<std::uint32_t, 2>* segment = nullptr);
 
 /// The interior edges (not loop or embedded segments) whose two triangles break
 /// Definition 4 d): each one's sphere, centred in its own plane, holds the other's far corner.

@@ -7,6 +7,7 @@ sdmesh_module_library(sdmesh_io
   read_mpc.cpp
   read_poly.cpp
   read_msh.cpp
+  msh_embedded.cpp
   read_mesh.cpp
   read_obj.cpp
   read_off.cpp

@@ -1,6 +1,7 @@
 // Reader for Gmsh MSH 4.1 (ASCII and binary, data-size 8) into a multipatch model:
 // surface entities become patches, curve entities curves (ordered by their line
-// elements), surface nodes interior points. Surface elements are ignored.
+// elements), surface nodes interior points. Surface elements only tell which
+// surface an embedded curve or point lies in (io/msh_embedded.h).
 #include <algorithm>
 #include <array>
 #include <climits>
@@ -15,6 +16,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "io/msh_embedded.h"
 #include "io/read_msh.h"
 #include "io/text_scanner.h"
 #include "patches/loop_orientation.h"
@@ -273,6 +275,16 @@ int nodes_per_element(long long type) {
                               8,  20, 15, 13, 9,  10, 12, 15, 15, 21, 4,  5,  6,  20, 35, 56};
   if (type < 1 || type > 31) return 0;
   return table[type];
+}
+
+// The corners of a surface element type: 3 for the triangles (linear and higher
+// order, corners first), 4 for the quadrangles, 0 otherwise.
+int element_corners(long long type) {
+  switch (type) {
+    case 2: case 9: case 20: case 21: case 22: case 23: case 24: case 25: return 3;
+    case 3: case 10: case 16: return 4;
+    default: return 0;
+  }
 }
 
 std::string str(unsigned long long v) { return std::to_string(v); }
@@ -576,6 +588,8 @@ class MshParser {
       const int per = nodes_per_element(type);
       if (per == 0) s_.fail("unsupported element type " + std::to_string(type));
       CurveEntity* curve = nullptr;
+      int surface = -1;  // a surface's triangles or quadrangles: their corners
+      int corners = 0;
       if (dim == 1) {
         const auto it = curve_index_.find(tag);
         if (it == curve_index_.end()) s_.fail(where, "element block on unknown curve entity " + std::to_string(tag));
@@ -588,7 +602,10 @@ class MshParser {
       } else if (dim == 0) {
         if (!points_.count(tag)) s_.fail(where, "element block on unknown point entity " + std::to_string(tag));
       } else if (dim == 2) {
-        if (!surface_index_.count(tag)) s_.fail(where, "element block on unknown surface entity " + std::to_string(tag));
+        const auto it = surface_index_.find(tag);
+        if (it == surface_index_.end()) s_.fail(where, "element block on unknown surface entity " + std::to_string(tag));
+        surface = it->second;
+        corners = element_corners(type);
       } else if (dim == 3) {
         if (std::find(volumes_.begin(), volumes_.end(), tag) == volumes_.end()) {
           s_.fail(where, "element block on unknown volume entity " + std::to_string(tag));
@@ -603,14 +620,15 @@ class MshParser {
       if (curve) curve->segments.reserve(curve->segments.size() + static_cast<std::size_t>(n));
       for (unsigned long long e = 0; e < n; ++e) {
         s_.size("an element tag");
-        std::array<std::uint32_t, 2> seg{};
+        std::array<std::uint32_t, 4> seg{};
         for (int k = 0; k < per; ++k) {
           const std::uint32_t v = node(s_.size("an element node tag"));
-          if (curve) seg[static_cast<std::size_t>(k)] = v;
+          if (k < 4) seg[static_cast<std::size_t>(k)] = v;
         }
+        if (corners > 0) node_use_.add_element(surface, seg.data(), corners, model_.owner);
         if (curve) {
           if (seg[0] == seg[1]) s_.fail("a line element of curve entity " + std::to_string(tag) + " has length zero");
-          curve->segments.push_back(seg);
+          curve->segments.push_back({seg[0], seg[1]});
         }
       }
     }
@@ -764,6 +782,10 @@ class MshParser {
       if (!loop.curves.empty()) s_.fail(f.where, name + ": its bounding curves do not close into loops");
     }
     drop_degenerate_curves();
+    std::vector<std::string> curve_name;
+    for (std::uint32_t c = 0; c < curves_.size(); ++c)
+      if (!is_degenerate(c)) curve_name.push_back("curve entity " + std::to_string(curves_[c].tag));
+    detail::embed_free_entities(model_, node_use_, curve_name);
     detail::orient_loops(model_);
   }
 
@@ -796,6 +818,7 @@ class MshParser {
   std::vector<int> volumes_;
   std::unordered_map<unsigned long long, std::uint32_t> node_index_;
   std::vector<std::uint32_t> degenerate_;  // curve indices, ascending
+  detail::CurveNodeUse node_use_;          // which surface's elements use the curve nodes
 };
 
 }  // namespace

@@ -7,8 +7,63 @@
 #include <sdmesh/error.h>
 
 #include "core/edge_map.h"
+#include "core/predicates.h"
+#include "core/vec3.h"
 
 namespace sdmesh::detail {
+namespace {
+
+// Embedded segments of a surface patch that cross: an InputError naming both.
+// Two segments without a shared end cross where they come closer than a quarter
+// of the shorter one and meet in the plane their directions span (the surface's
+// tangent plane there). A sweep along x over the segments' boxes, O(k log k) plus
+// the pairs whose boxes overlap in x.
+void refuse_crossing_curves(const Model& model, std::size_t p, const SurfacePatch& patch) {
+  const auto& C = patch.problem.constraints;
+  const auto& P = patch.problem.points;
+  if (C.size() < 2) return;
+  std::vector<std::uint32_t> order(C.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto x_lo = [&](std::uint32_t i) { return std::min(P[C[i][0]].x, P[C[i][1]].x); };
+  auto x_hi = [&](std::uint32_t i) { return std::max(P[C[i][0]].x, P[C[i][1]].x); };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return x_lo(a) != x_lo(b) ? x_lo(a) < x_lo(b) : a < b;
+  });
+  auto cross_on_surface = [&](const std::array<std::uint32_t, 2>& s, const std::array<std::uint32_t, 2>& t) {
+    if (s[0] == t[0] || s[0] == t[1] || s[1] == t[0] || s[1] == t[1]) return false;
+    const Vec3 &a = P[s[0]], &b = P[s[1]], &c = P[t[0]], &d = P[t[1]];
+    const Vec3 u = b - a, v = d - c, n = cross(u, v);
+    if (!(norm(n) > 0)) return false;  // parallel: they cannot cross
+    // Where each segment meets the other's side of the plane spanned by u and v.
+    const Vec3 e1 = normalized(u), e2 = normalized(cross(n, u));
+    auto flat = [&](const Vec3& q) { return Vec2{dot(q - a, e1), dot(q - a, e2)}; };
+    const Vec2 A = flat(a), B = flat(b), Cc = flat(c), D = flat(d);
+    const int o1 = orient2d(A, B, Cc), o2 = orient2d(A, B, D), o3 = orient2d(Cc, D, A), o4 = orient2d(Cc, D, B);
+    if (!(o1 * o2 <= 0 && o3 * o4 <= 0)) return false;
+    const double gap = std::abs(dot(c - a, normalized(n)));  // their distance across that plane
+    return gap <= 0.25 * std::min(norm(u), norm(v));
+  };
+  std::vector<std::uint32_t> active;
+  for (std::uint32_t i : order) {
+    std::size_t k = 0;
+    for (std::uint32_t j : active)
+      if (x_hi(j) >= x_lo(i)) active[k++] = j;
+    active.resize(k);
+    for (std::uint32_t j : active) {
+      if (!cross_on_surface(C[i], C[j])) continue;
+      auto name = [&](std::uint32_t s) {
+        return std::to_string(patch.global[C[s][0]]) + "-" + std::to_string(patch.global[C[s][1]]);
+      };
+      const std::uint32_t first = std::min(i, j), second = std::max(i, j);
+      throw InputError(model.source.file, p < model.source.patch_line.size() ? model.source.patch_line[p] : 0,
+                       "patch " + std::to_string(p) + ": embedded segment " + name(first) +
+                           " intersects embedded segment " + name(second));
+    }
+    active.push_back(i);
+  }
+}
+
+}  // namespace
 
 SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
   const Model& model = *prepared.model;
@@ -57,6 +112,8 @@ SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
   }
   // Interior points are never on a curve (check_model: a curve point has owner -1).
   for (std::uint32_t g : prepared.interior[p]) add(g);
+
+  refuse_crossing_curves(model, p, out);
 
   // Distinct points: the mesher needs every point to be a place of its own.
   const auto& P = out.problem.points;

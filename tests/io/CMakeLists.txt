@@ -6,6 +6,7 @@ target_sources(sdmesh_tests PRIVATE
   write_mesh_test.cpp
   roundtrip_test.cpp
   cad_msh_test.cpp
+  msh_embedded_test.cpp
   volume_fill_test.cpp
   write_svg_test.cpp
 )

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include <sdmesh/error.h>
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
@@ -253,4 +254,34 @@ TEST_CASE("the same surface cloud meshed without its curves fails the certificat
   const ValidationReport v = validate(m, mesh(free));
   CHECK(v.n_missing_constraints > 0);
   CHECK(!v.ok());
+}
+
+TEST_CASE("crossing curves embedded in a surface patch are an InputError naming both", "[embedded][surface][bad]") {
+  // An arc along the parallel at 40 degrees across the crack at longitude 0.3, with
+  // no shared point: no mesh can have both as edges.
+  Builder b;
+  b.m = hemisphere(2000, 0.0, 1);
+  auto at = [](double lat, double lon) {
+    return Point3{std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+  };
+  std::vector<Point3> across;
+  for (int k = 0; k <= 6; ++k) across.push_back(at(40 * M_PI / 180, 0.05 + 0.08 * k));
+  b.chain(across);
+  std::string what;
+  try {
+    mesh(b.m);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  CAPTURE(what);
+  CHECK(what.find("hemisphere") != std::string::npos);
+  CHECK(what.find("embedded segment") != std::string::npos);
+  CHECK(what.find("intersects embedded segment") != std::string::npos);
+  // The same arc moved off the crack (longitudes 0.45 to 0.93) is accepted.
+  Builder apart;
+  apart.m = hemisphere(2000, 0.0, 1);
+  std::vector<Point3> beside;
+  for (int k = 0; k <= 6; ++k) beside.push_back(at(40 * M_PI / 180, 0.45 + 0.08 * k));
+  apart.chain(beside);
+  CHECK(validate(apart.m, mesh(apart.m)).n_missing_constraints == 0);
 }
