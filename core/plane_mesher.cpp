@@ -172,7 +172,7 @@ class PlaneMesher {
     for (std::uint32_t q : seen_) {
       if (q == p) continue;
       const Vec2& Q = pts_[q];
-      if (orient2d(B, P, Q) >= 0 && orient2d(P, A, Q) >= 0) return false;  // Q in ABP
+      if (orient2d_inline(B, P, Q) >= 0 && orient2d_inline(P, A, Q) >= 0) return false;  // Q in ABP
     }
     const Vec2 lo{std::min({A.x, B.x, P.x}), std::min({A.y, B.y, P.y})};
     const Vec2 hi{std::max({A.x, B.x, P.x}), std::max({A.y, B.y, P.y})};
@@ -190,9 +190,9 @@ class PlaneMesher {
   bool crosses(std::uint32_t u, std::uint32_t v, const Segment& e) const {
     if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
     const Vec2 &U = pts_[u], &V = pts_[v], &E = pts_[e.a], &F = pts_[e.b];
-    const int s1 = orient2d(U, V, E), s2 = orient2d(U, V, F);
+    const int s1 = orient2d_inline(U, V, E), s2 = orient2d_inline(U, V, F);
     if (s1 * s2 >= 0) return false;
-    const int s3 = orient2d(E, F, U), s4 = orient2d(E, F, V);
+    const int s3 = orient2d_inline(E, F, U), s4 = orient2d_inline(E, F, V);
     return s3 * s4 < 0;
   }
 
@@ -219,7 +219,7 @@ class PlaneMesher {
       // seen_: every available point left of AB (Definition 3); cand_: those not yet refused.
       std::size_t k = 0;
       for (std::uint32_t q : seen_) {
-        if (q != a && q != b && is_available(q) && orient2d(A, B, pts_[q]) > 0) seen_[k++] = q;
+        if (q != a && q != b && is_available(q) && orient2d_inline(A, B, pts_[q]) > 0) seen_[k++] = q;
       }
       seen_.resize(k);
       cand_.clear();
