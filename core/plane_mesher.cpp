@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -197,6 +198,45 @@ class PlaneMesher {
   }
 
   void step(std::uint32_t a, std::uint32_t b) {
+    bool singular = false;
+    const std::uint32_t p = apex(a, b, singular);
+    if (singular) ++stats_.n_singular;
+    add_triangle(a, b, p, !singular);
+  }
+
+ public:
+  // The walk of walk_triangles() (core/plane_mesher.h), in the problem's indices,
+  // before run(): the front is then the loops and constraints, every point
+  // available.
+  std::vector<std::array<std::uint32_t, 3>> walk(std::array<std::uint32_t, 2> from,
+                                                 const std::function<int(std::uint32_t)>& side,
+                                                 std::array<std::uint32_t, 2>& to) {
+    std::vector<std::uint32_t> renamed(pts_.size());
+    for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
+    auto side_of = [&](std::uint32_t v) { return side(original_[v]); };
+    std::vector<std::array<std::uint32_t, 3>> out;
+    std::uint32_t u = renamed[from[0]], v = renamed[from[1]];
+    for (std::size_t steps = 0; steps <= pts_.size(); ++steps) {
+      bool singular = false;
+      const std::uint32_t p = apex(u, v, singular);
+      out.push_back({original_[u], original_[v], original_[p]});
+      // The line leaves the triangle (u, v, p) through v -> p or p -> u.
+      const bool through_vp = side_of(p) == side_of(u);
+      const std::uint32_t x = through_vp ? v : p, y = through_vp ? p : u;
+      if (front_.contains(x, y)) {  // a loop segment (or a constraint): the walk ends
+        to = {original_[x], original_[y]};
+        return out;
+      }
+      u = y, v = x;  // the triangle beyond: on y -> x
+    }
+    to = {~std::uint32_t{0}, ~std::uint32_t{0}};
+    return {};
+  }
+
+ private:
+  // The point Algorithm 2 joins to front segment a -> b (its triangle's apex), and
+  // whether its class had several points. Throws FrontError where none is acceptable.
+  std::uint32_t apex(std::uint32_t a, std::uint32_t b, bool& singular_class) {
     const Vec2 &A = pts_[a], &B = pts_[b];
     const double len = std::sqrt((B.x - A.x) * (B.x - A.x) + (B.y - A.y) * (B.y - A.y));
     const double nx = -(B.y - A.y) / len, ny = (B.x - A.x) / len;  // v axis, to the left
@@ -233,9 +273,8 @@ class PlaneMesher {
         // Only a class whose circle lies inside D_r is known to be minimal overall.
         if (!complete && !circle_within(A, B, pts_[p], len, v_r)) break;
         if (acceptable(a, b, p)) {
-          if (singular) ++stats_.n_singular;
-          add_triangle(a, b, p, !singular);
-          return;
+          singular_class = singular;
+          return p;
         }
         ++stats_.n_rejected;
         rejected_.push_back(p);
@@ -271,6 +310,15 @@ class PlaneMesher {
 };
 
 }  // namespace
+
+std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& problem,
+                                                         std::array<std::uint32_t, 2> from,
+                                                         const std::function<int(std::uint32_t)>& side,
+                                                         std::array<std::uint32_t, 2>& to) {
+  PlaneStats stats;
+  PlaneMesher mesher(problem, stats, nullptr);
+  return mesher.walk(from, side, to);
+}
 
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats,

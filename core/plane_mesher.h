@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -44,5 +45,18 @@ class CancelledError : public std::runtime_error {
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats = nullptr,
     const std::atomic<bool>* cancel = nullptr);
+
+/// The triangles of the domain's constrained Delaunay triangulation that a line
+/// crosses, found by walking: from loop segment `from` (a -> b, problem indices,
+/// its ends on different sides of the line: side(v) is 0 or 1), the triangle
+/// Algorithm 2 builds on the current edge (every point available, the loops and
+/// constraints as the front), then on through the triangle's other edge whose ends
+/// are on different sides, until that edge is a loop segment (`to`, run as the
+/// loop runs). Triangles counter-clockwise, in walk order; empty (to = ~0) if the
+/// walk does not end within n steps. Throws FrontError as mesh_plane() does.
+std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& problem,
+                                                         std::array<std::uint32_t, 2> from,
+                                                         const std::function<int(std::uint32_t)>& side,
+                                                         std::array<std::uint32_t, 2>& to);
 
 }  // namespace sdmesh::detail

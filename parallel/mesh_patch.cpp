@@ -3,6 +3,7 @@
 #include "parallel/mesh_patch.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -11,12 +12,14 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <sdmesh/error.h>
 
 #include "check/quality.h"
 #include "core/plane_mesher.h"
+#include "core/plane_split.h"
 #include "core/surface_mesher.h"
 #include "patches/plane_domain.h"
 #include "patches/surface_domain.h"
@@ -46,6 +49,36 @@ MeshError front_error(std::size_t p, const FrontError& e, const std::vector<std:
                    std::move(front));
 }
 
+// A plane patch of at least this many points is cut in two (core/plane_split.h),
+// and so are its pieces, so that one big patch keeps every thread busy: 10^6
+// points make four pieces. A size, not a thread count: the output is the same at
+// any number of threads.
+constexpr std::size_t kSplitPoints = std::size_t{1} << 18;
+
+// Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it is big.
+Triangles mesh_plane_pieces(const PlaneProblem& problem, const std::atomic<bool>* cancel) {
+  PlaneSplit split;
+  if (problem.points.size() < kSplitPoints || !split_plane(problem, split)) return mesh_plane(problem, nullptr, cancel);
+  std::array<Triangles, 2> part;
+  // A piece's failure in the piece's indices, turned into the problem's.
+  auto piece = [&](int k) {
+    try {
+      part[k] = mesh_plane_pieces(split.pieces[k], cancel);
+    } catch (const FrontError& e) {
+      const auto& g = split.global[k];
+      std::vector<std::array<std::uint32_t, 2>> front;
+      for (const auto& f : e.front) front.push_back({g[f[0]], g[f[1]]});
+      throw FrontError(g[e.a], g[e.b], e.what(), std::move(front));
+    }
+  };
+  tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
+  Triangles out = std::move(split.corridor);
+  out.reserve(out.size() + part[0].size() + part[1].size());
+  for (int k = 0; k < 2; ++k)
+    for (const auto& t : part[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+  return out;
+}
+
 // What the two algorithms differ in, each returning the patch's triangles over its
 // local points, as its loops run, and the local -> model map.
 Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
@@ -53,7 +86,7 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
   PlanePatch patch = make_plane_patch(prepared, p);
   Triangles local;
   try {
-    local = mesh_plane(patch.problem, nullptr, options.cancel);
+    local = mesh_plane_pieces(patch.problem, options.cancel);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, 0.0);
