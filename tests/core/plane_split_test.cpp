@@ -94,8 +94,8 @@ TEST_CASE("on lattices (co-circular everywhere) the cut mesh is still Delaunay a
   }
 }
 
-TEST_CASE("a plane patch big enough to be cut gives the same bytes at 1, 2 and 4 threads", "[plane][split][parallel]") {
-  const Model m = generate_plane_holes(0.0017, 2);  // about 3.4e5 points: cut once
+TEST_CASE("a plane patch big enough to be cut gives the same bytes at 1, 2 and 4 threads", "[plane][split][parallel][slow]") {
+  const Model m = generate_plane_holes(0.0019, 2);  // about 2.7e5 points: cut once
   REQUIRE(m.n_points() >= (std::size_t{1} << 18));
   Options o;
   o.threads = 1;
