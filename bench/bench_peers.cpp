@@ -10,6 +10,11 @@
 // the machine's noise hits both alike; the figure to quote is the ratio peer / ours:
 //   ours: sdmesh::mesh(model, {threads 1, validate false}): model checks, each
 //         patch's domain set-up (plane: exact loop checks), meshing, assembly.
+//   mesh, triangles (the report's figures, from a second run with stitch on):
+//         MeshResult::seconds_mesh (the above plus each patch's half-edges) and
+//         the sum of PatchReport::seconds (the patches' meshing alone); "ratio m"
+//         is peer / mesh. Triangle 1.6 is not packaged in Debian 12: an outside
+//         harness runs it on the same points.
 //   AFSR: advancing_front_surface_reconstruction(points) -> index triples,
 //         including its 3D Delaunay triangulation.
 //   CDT:  inserting the points (with their index), the constraints, marking the
@@ -138,6 +143,10 @@ struct Outcome {
   std::size_t points = 0;
   int runs = 0;
   double ours_s = 0, peer_s = 0;
+  // The report's figures (stitch on): "mesh" = MeshResult::seconds_mesh (model checks,
+  // domain set-up, meshing and each patch's half-edges), "triangles" = the sum of
+  // the patches' meshing times (PatchReport::seconds).
+  double mesh_s = 0, triangles_s = 0;
   sdmesh::bench::MeshFigures ours, theirs;
 };
 
@@ -162,13 +171,22 @@ Outcome run_case(const Case& c) {
   opt.threads = 1;
   opt.validate = false;
   opt.stitch = false;  // the triangles, oriented across seams, as CGAL gives its faces
-  std::vector<double> t_ours, t_peer;
+  std::vector<double> t_ours, t_peer, t_mesh, t_triangles;
+  sdmesh::Options with_half_edges = opt;
+  with_half_edges.stitch = true;
   std::vector<Triangle> ours, theirs;
   for (int r = 0; r < c.runs; ++r) {
     auto t0 = sdmesh::bench::Clock::now();
     sdmesh::MeshResult res = sdmesh::mesh(c.model, opt);
     t_ours.push_back(sdmesh::bench::seconds_since(t0));
     if (r == 0) ours = std::move(res.triangles);
+    {
+      const sdmesh::MeshResult full = sdmesh::mesh(c.model, with_half_edges);
+      t_mesh.push_back(full.seconds_mesh);
+      double sum = 0;
+      for (const auto& p : full.patches) sum += p.seconds;
+      t_triangles.push_back(sum);
+    }
     t0 = sdmesh::bench::Clock::now();
     std::vector<Triangle> peer = c.plane ? cgal_cdt(plane) : cgal_afsr(points3);
     t_peer.push_back(sdmesh::bench::seconds_since(t0));
@@ -176,6 +194,8 @@ Outcome run_case(const Case& c) {
   }
   o.ours_s = sdmesh::bench::median(t_ours);
   o.peer_s = sdmesh::bench::median(t_peer);
+  o.mesh_s = sdmesh::bench::median(t_mesh);
+  o.triangles_s = sdmesh::bench::median(t_triangles);
   o.ours = sdmesh::bench::mesh_figures(c.model, ours);
   o.theirs = sdmesh::bench::mesh_figures(c.model, theirs);
   return o;
@@ -188,9 +208,10 @@ std::string fmt(const char* f, double v) {
 }
 
 void print_row(const Outcome& o) {
-  std::printf("%-22s %-10s %9zu %4d %10s %10s %8s %10zu %10zu %6zu/%-6zu %6zu/%-6zu %6.2f %6.2f\n", o.name.c_str(),
-              o.peer.c_str(), o.points, o.runs, fmt("%.4f", o.ours_s).c_str(), fmt("%.4f", o.peer_s).c_str(),
-              fmt("%.2fx", o.peer_s / o.ours_s).c_str(), o.ours.n_triangles, o.theirs.n_triangles, o.ours.n_holes,
+  std::printf("%-22s %-10s %9zu %4d %10s %10s %10s %10s %8s %8s %10zu %10zu %6zu/%-6zu %6zu/%-6zu %6.2f %6.2f\n",
+              o.name.c_str(), o.peer.c_str(), o.points, o.runs, fmt("%.4f", o.ours_s).c_str(),
+              fmt("%.4f", o.mesh_s).c_str(), fmt("%.4f", o.triangles_s).c_str(), fmt("%.4f", o.peer_s).c_str(),
+              fmt("%.2fx", o.peer_s / o.ours_s).c_str(), fmt("%.2fx", o.peer_s / o.mesh_s).c_str(), o.ours.n_triangles, o.theirs.n_triangles, o.ours.n_holes,
               o.ours.n_open_edges, o.theirs.n_holes, o.theirs.n_open_edges, o.ours.min_angle_deg,
               o.theirs.min_angle_deg);
   std::fflush(stdout);
@@ -251,8 +272,8 @@ int main(int argc, char** argv) {
   std::printf("sdmesh vs CGAL %d.%d on the same points, 1 thread, medians (seconds); ratio = peer / ours.\n"
               "holes: loops of edges used once that are not free input boundary (open edges after the /).\n\n",
               CGAL_VERSION_NR / 10000000 % 100, CGAL_VERSION_NR / 100000 % 100);
-  std::printf("%-22s %-10s %9s %4s %10s %10s %8s %10s %10s %13s %13s %6s %6s\n", "case", "peer", "points", "runs",
-              "ours s", "peer s", "ratio", "tri ours", "tri peer", "holes ours", "holes peer", "min∠ o", "min∠ p");
+  std::printf("%-22s %-10s %9s %4s %10s %10s %10s %10s %8s %8s %10s %10s %13s %13s %6s %6s\n", "case", "peer",
+              "points", "runs", "ours s", "mesh s", "tri s", "peer s", "ratio", "ratio m", "tri ours", "tri peer", "holes ours", "holes peer", "min∠ o", "min∠ p");
   std::vector<Outcome> outcomes;
   for (const Case& c : cases) {
     outcomes.push_back(run_case(c));
@@ -262,14 +283,18 @@ int main(int argc, char** argv) {
   std::ostringstream j;
   j << "{\n  \"benchmark\": \"peers\",\n  \"threads\": 1,\n  \"cgal_version\": \"" << CGAL_VERSION_STR << "\",\n"
     << "  \"ours_times\": \"sdmesh::mesh(), validate false: model checks, domain set-up, meshing, assembly\",\n"
+    << "  \"mesh_times\": \"MeshResult::seconds_mesh with stitch on: checks, set-up, meshing, each patch's half-edges\",\n"
+    << "  \"triangles_times\": \"the sum of PatchReport::seconds with stitch on: the patches' meshing alone\",\n"
     << "  \"afsr_times\": \"advancing_front_surface_reconstruction(points), default parameters, incl. 3D Delaunay\",\n"
     << "  \"cdt_times\": \"insert points with index, insert loop segments as constraints, mark domain, list faces\",\n"
     << "  \"cases\": [\n";
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const Outcome& o = outcomes[i];
     j << "    {\"case\": \"" << o.name << "\", \"peer\": \"" << o.peer << "\", \"points\": " << o.points
-      << ", \"runs\": " << o.runs << ", \"ours_seconds\": " << o.ours_s << ", \"peer_seconds\": " << o.peer_s
-      << ", \"peer_over_ours\": " << o.peer_s / o.ours_s << ",\n     \"ours\": " << figures_json(o.ours)
+      << ", \"runs\": " << o.runs << ", \"ours_seconds\": " << o.ours_s << ", \"mesh_seconds\": " << o.mesh_s
+      << ", \"triangles_seconds\": " << o.triangles_s << ", \"peer_seconds\": " << o.peer_s
+      << ", \"peer_over_ours\": " << o.peer_s / o.ours_s << ", \"peer_over_mesh\": " << o.peer_s / o.mesh_s
+      << ",\n     \"ours\": " << figures_json(o.ours)
       << ",\n     \"peer_mesh\": " << figures_json(o.theirs) << "}" << (i + 1 < outcomes.size() ? ",\n" : "\n");
   }
   j << "  ]\n}\n";
