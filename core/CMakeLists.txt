@@ -5,7 +5,7 @@ sdmesh_module_library(sdmesh_core
   spatial_index.cpp
   segment_grid.cpp
   plane_mesher.cpp
-  plane_split.cpp
+  patch_split.cpp
   surface_mesher.cpp
   surface_attempts.cpp
   loop_normals.cpp

@@ -2,6 +2,7 @@
 /// What both meshers take and count: a patch in local indices (its points, and its
 /// loops over them, closing point not repeated; points on no loop are interior
 /// points), and the counters every front run keeps.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -17,6 +18,17 @@ struct PatchProblem {
   /// open or closed chains, meeting at points of any degree); the front runs along
   /// both sides of each (on a surface: walls the front reaches and then runs along).
   std::vector<std::array<std::uint32_t, 2>> constraints;
+};
+
+/// How far a walk's ball queries reach along one coordinate axis (core/patch_split.h:
+/// the walk runs on a band of the patch's points and must not query outside it).
+struct QueryExtent {
+  int axis = 0;
+  double lo = 1e308, hi = -1e308;
+  void add(double centre, double radius) {
+    lo = std::min(lo, centre - radius);
+    hi = std::max(hi, centre + radius);
+  }
 };
 
 /// Counters of one front run, for reports and tests.

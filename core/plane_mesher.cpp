@@ -83,6 +83,7 @@ class PlaneMesher {
   // Definition 3's query: every point closer than radius to c (a superset where
   // rounding decides; the same set from either source).
   void radius_query(const Vec2& c, double radius, std::vector<std::uint32_t>& out) const {
+    if (extent_) extent_->add(extent_->axis == 0 ? c.x : c.y, radius);
     if (index_)
       index_->radius_query(c, radius, out);
     else
@@ -210,7 +211,8 @@ class PlaneMesher {
   // available.
   std::vector<std::array<std::uint32_t, 3>> walk(std::array<std::uint32_t, 2> from,
                                                  const std::function<int(std::uint32_t)>& side,
-                                                 std::array<std::uint32_t, 2>& to) {
+                                                 std::array<std::uint32_t, 2>& to, QueryExtent* extent) {
+    extent_ = extent;
     std::vector<std::uint32_t> renamed(pts_.size());
     for (std::uint32_t i = 0; i < pts_.size(); ++i) renamed[original_[i]] = i;
     auto side_of = [&](std::uint32_t v) { return side(original_[v]); };
@@ -307,6 +309,7 @@ class PlaneMesher {
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
+  QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach
 };
 
 }  // namespace
@@ -314,10 +317,10 @@ class PlaneMesher {
 std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& problem,
                                                          std::array<std::uint32_t, 2> from,
                                                          const std::function<int(std::uint32_t)>& side,
-                                                         std::array<std::uint32_t, 2>& to) {
+                                                         std::array<std::uint32_t, 2>& to, QueryExtent* extent) {
   PlaneStats stats;
   PlaneMesher mesher(problem, stats, nullptr);
-  return mesher.walk(from, side, to);
+  return mesher.walk(from, side, to, extent);
 }
 
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,

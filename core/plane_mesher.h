@@ -54,9 +54,11 @@ std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem
 /// are on different sides, until that edge is a loop segment (`to`, run as the
 /// loop runs). Triangles counter-clockwise, in walk order; empty (to = ~0) if the
 /// walk does not end within n steps. Throws FrontError as mesh_plane() does.
+/// extent (may be null) records how far its ball queries reach along extent->axis.
 std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& problem,
                                                          std::array<std::uint32_t, 2> from,
                                                          const std::function<int(std::uint32_t)>& side,
-                                                         std::array<std::uint32_t, 2>& to);
+                                                         std::array<std::uint32_t, 2>& to,
+                                                         QueryExtent* extent = nullptr);
 
 }  // namespace sdmesh::detail

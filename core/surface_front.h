@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,17 @@ std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& proble
 std::vector<std::array<std::uint32_t, 3>> run_projected(const SurfaceProblem& problem, SurfaceStats& stats,
                                                         const std::atomic<bool>* cancel, std::string& why,
                                                         const std::vector<Vec2>* unfolded = nullptr);
+
+/// walk_triangles() (core/plane_mesher.h) on a surface: from loop segment `from`,
+/// the triangle Algorithm 3 builds on each edge (every point available, the loops
+/// as the front, each edge with the normal of the triangle before it) through the
+/// cut side(v) until a loop segment (`to`). Empty (to = ~0) where a step would
+/// have to wait or the walk does not end. The first edge's normal is AB x AQ for
+/// Q the nearest point on no loop. extent (may be null) as for walk_triangles().
+std::vector<std::array<std::uint32_t, 3>> walk_surface_triangles(const SurfaceProblem& problem,
+                                                                 std::array<std::uint32_t, 2> from,
+                                                                 const std::function<int(std::uint32_t)>& side,
+                                                                 std::array<std::uint32_t, 2>& to,
+                                                                 QueryExtent* extent = nullptr);
 
 }  // namespace sdmesh::detail

@@ -347,6 +347,7 @@ class SurfaceMesher {
   // Appends the points closer than radius to centre: from the point grid, or for a
   // ball too big for it from the k-d tree (the same floating-point test).
   void radius_query(const Vec3& centre, double radius, std::vector<std::uint32_t>& out) {
+    if (extent_) extent_->add(extent_->axis == 0 ? centre.x : extent_->axis == 1 ? centre.y : centre.z, radius);
     if (grid_.radius_query(centre, radius, out)) return;
     const std::size_t from = out.size();
     tree().radius_query(centre, radius, out);
@@ -389,16 +390,72 @@ class SurfaceMesher {
   // Algorithm 3, steps 3-8 for one segment; false when it must wait (deferred).
   bool step(std::uint32_t slot, double reach) {
     const FrontSegment s = front_[slot];
-    const std::uint32_t a = s.a, b = s.b;
+    bool singular = false;
+    const std::uint32_t p = apex(s.a, s.b, s.normal, reach, singular);
+    if (p == kNone) return false;
+    if (singular) ++stats_.n_singular;
+    add_triangle(s.a, s.b, p);
+    return true;
+  }
+
+ public:
+  // The walk of walk_surface_triangles() (core/surface_front.h), in the problem's
+  // indices, before run(): the front is then the loops, every point available.
+  // Each edge after the first carries the normal of the triangle before it, as
+  // the front's segments do.
+  std::vector<std::array<std::uint32_t, 3>> walk(std::array<std::uint32_t, 2> from,
+                                                 const std::function<int(std::uint32_t)>& side,
+                                                 std::array<std::uint32_t, 2>& to, QueryExtent* extent) {
+    extent_ = extent;
+    auto side_of = [&](std::uint32_t v) { return side(original_[v]); };
+    std::vector<std::array<std::uint32_t, 3>> out;
+    std::uint32_t u = renamed_[from[0]], v = renamed_[from[1]];
+    to = {kNone, kNone};
+    if (!front_contains(u, v)) return {};
+    // The first normal by the paper's rule (Fig. 6b): AB x AQ, Q the nearest point
+    // off the loops (here, where the band's points are the patch's near the cut).
+    // (nearest() lists the points it does not count too: the first it counts is Q.)
+    std::vector<std::uint32_t> near;
+    nearest(0.5 * (pts_[u] + pts_[v]), 32, near, [&](std::uint32_t w) { return on_loop_[w] != 0; });
+    const auto q = std::find_if(near.begin(), near.end(), [&](std::uint32_t w) { return on_loop_[w] == 0; });
+    if (q == near.end()) return {};
+    if (extent_) {
+      const Vec3 m = 0.5 * (pts_[u] + pts_[v]);
+      extent_->add(extent_->axis == 0 ? m.x : extent_->axis == 1 ? m.y : m.z, norm(pts_[*q] - m));
+    }
+    Vec3 normal = normalized(cross(pts_[v] - pts_[u], pts_[*q] - pts_[u]));
+    if (!(norm(normal) > 0)) return {};
+    for (std::size_t steps = 0; steps <= pts_.size(); ++steps) {
+      bool singular = false;
+      const std::uint32_t p = apex(u, v, normal, kFirstReach, singular);
+      if (p == kNone) return {};
+      out.push_back({original_[u], original_[v], original_[p]});
+      normal = normalized(cross(pts_[v] - pts_[u], pts_[p] - pts_[u]));
+      const bool through_vp = side_of(p) == side_of(u);
+      const std::uint32_t x = through_vp ? v : p, y = through_vp ? p : u;
+      if (front_contains(x, y)) {  // a loop segment: the walk ends
+        to = {original_[x], original_[y]};
+        return out;
+      }
+      u = y, v = x;  // the triangle beyond: on y -> x
+    }
+    return {};
+  }
+
+ private:
+  // The point Algorithm 3 joins to a -> b, whose triangle behind has this normal,
+  // within reach * |AB|; kNone when the segment must wait. singular_class: whether
+  // the minimal class had several points.
+  std::uint32_t apex(std::uint32_t a, std::uint32_t b, const Vec3& behind, double reach, bool& singular_class) {
     const Vec3 &A = pts_[a], &B = pts_[b];
     const double len = norm(B - A);
     // Two points so close that |AB| underflows (1e-319 apart) give no frame and no
     // ball: the segment waits, and the recovery or the error takes it.
-    if (!(len > 0)) return false;
+    if (!(len > 0)) return kNone;
     const Vec3 u1 = (1.0 / len) * (B - A);
     // The frame (17): u1 along AB, u3 the normal made perpendicular to AB, u2 = u3 x u1
     // pointing forward (condition 14).
-    const Vec3 u3 = normalized(s.normal - dot(s.normal, u1) * u1);
+    const Vec3 u3 = normalized(behind - dot(behind, u1) * u1);
     const Vec3 u2 = cross(u3, u1);
     const Vec3 O = 0.5 * (A + B);
     rejected_.clear();
@@ -409,7 +466,7 @@ class SurfaceMesher {
          r = ++doublings < kMaxRadiusGrowths ? 2 * r : std::max(2 * r, std::min(reach * len, 2 * diameter_ + len))) {
       // On a surface the ball stays local (a far point is never the right one), so
       // R stops at reach * |AB| and at the patch's size: the segment waits instead.
-      if (r > reach * len || r > 2 * diameter_ + len) return false;
+      if (r > reach * len || r > 2 * diameter_ + len) return kNone;
       const double t_r = std::sqrt(std::max(0.0, r * r - 0.25 * len * len));
       const Vec3 c = O + t_r * u2;
       seen_.clear();
@@ -445,19 +502,18 @@ class SurfaceMesher {
         front_.prefetch(p);
         closed_.prefetch(p);
         if (acceptable(a, b, p, u3)) {
-          if (singular) ++stats_.n_singular;
-          add_triangle(a, b, p);
-          return true;
+          singular_class = singular;
+          return p;
         }
         ++stats_.n_rejected;
         rejected_.push_back(p);
-        if (rejected_.size() >= kCandidateLimit) return false;
+        if (rejected_.size() >= kCandidateLimit) return kNone;
         cand_[best] = cand_.back();
         cand_.pop_back();
       }
       // Bounded work per step: a segment whose best kCandidateLimit points all fail
       // waits for its neighbours to move.
-      if (rejected_.size() >= kCandidateLimit) return false;
+      if (rejected_.size() >= kCandidateLimit) return kNone;
       ++stats_.n_radius_growths;
     }
   }
@@ -615,9 +671,20 @@ class SurfaceMesher {
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
   double diameter_ = 0, tiny_ = 0;
   bool has_interior_ = false;
+  QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach
 };
 
 }  // namespace
+
+std::vector<std::array<std::uint32_t, 3>> walk_surface_triangles(const SurfaceProblem& problem,
+                                                                 std::array<std::uint32_t, 2> from,
+                                                                 const std::function<int(std::uint32_t)>& side,
+                                                                 std::array<std::uint32_t, 2>& to,
+                                                                 QueryExtent* extent) {
+  SurfaceStats stats;
+  SurfaceMesher mesher(problem, stats, nullptr);
+  return mesher.walk(from, side, to, extent);
+}
 
 std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
                                                     const std::atomic<bool>* cancel, const Layers* layers) {

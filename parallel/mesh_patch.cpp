@@ -19,7 +19,9 @@
 
 #include "check/quality.h"
 #include "core/plane_mesher.h"
-#include "core/plane_split.h"
+#include "core/patch_split.h"
+#include "core/edge_map.h"
+#include "core/surface_checks.h"
 #include "core/surface_mesher.h"
 #include "patches/plane_domain.h"
 #include "patches/surface_domain.h"
@@ -49,26 +51,26 @@ MeshError front_error(std::size_t p, const FrontError& e, const std::vector<std:
                    std::move(front));
 }
 
-// A plane patch of at least this many points is cut in two (core/plane_split.h),
-// and so are its pieces, so that one big patch keeps every thread busy: 10^6
-// points make four pieces. A size, not a thread count: the output is the same at
-// any number of threads.
-constexpr std::size_t kSplitPoints = std::size_t{1} << 18;
+// A piece's FrontError in the piece's indices, turned into the problem's.
+FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) {
+  std::vector<std::array<std::uint32_t, 2>> front;
+  for (const auto& f : e.front) front.push_back({g[f[0]], g[f[1]]});
+  return FrontError(g[e.a], g[e.b], e.what(), std::move(front));
+}
 
-// Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it is big.
-Triangles mesh_plane_pieces(const PlaneProblem& problem, const std::atomic<bool>* cancel) {
+// Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
+// least split_points points (Options::split_points; core/patch_split.h): 10^6
+// points make four pieces by default.
+Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel) {
   PlaneSplit split;
-  if (problem.points.size() < kSplitPoints || !split_plane(problem, split)) return mesh_plane(problem, nullptr, cancel);
+  if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split))
+    return mesh_plane(problem, nullptr, cancel);
   std::array<Triangles, 2> part;
-  // A piece's failure in the piece's indices, turned into the problem's.
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_plane_pieces(split.pieces[k], cancel);
+      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel);
     } catch (const FrontError& e) {
-      const auto& g = split.global[k];
-      std::vector<std::array<std::uint32_t, 2>> front;
-      for (const auto& f : e.front) front.push_back({g[f[0]], g[f[1]]});
-      throw FrontError(g[e.a], g[e.b], e.what(), std::move(front));
+      throw in_problem(e, split.global[k]);
     }
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
@@ -79,6 +81,83 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, const std::atomic<bool>
   return out;
 }
 
+// Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
+// (core/patch_split.h). The cut's corridor edges are loop segments of the pieces,
+// so Definition 4 d) across them is mended by the repair pass afterwards; where the
+// pieces fail, or the mended whole is not sound or still breaks d), the patch is
+// meshed whole (a choice that depends on the points only, not on the threads).
+Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
+                              const std::atomic<bool>* cancel) {
+  SurfaceSplit split;
+  if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split))
+    return mesh_surface(problem, &stats, cancel);
+  std::array<Triangles, 2> part;
+  std::array<SurfaceStats, 2> piece_stats;
+  std::array<bool, 2> failed{false, false};
+  auto piece = [&](int k) {
+    try {
+      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel);
+    } catch (const FrontError&) {
+      failed[k] = true;
+    }
+  };
+  tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
+  if (!failed[0] && !failed[1]) {
+    Triangles out = split.corridor;
+    for (int k = 0; k < 2; ++k)
+      for (const auto& t : part[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+    // The repair pass on the corridor's edges, loop segments never flipped, over the
+    // triangles within two rings of the corridor (the rest is the pieces' own, done),
+    // then Definition 4 d) there. The whole is sound by construction: each piece is,
+    // and its loops meet the corridor edge for edge.
+    const std::size_t n = problem.points.size();
+    std::vector<char> ring(n, 0);
+    for (const auto& t : split.corridor)
+      for (std::uint32_t v : t) ring[v] = 1;
+    for (int r = 0; r < 2; ++r) {
+      std::vector<char> wider = ring;
+      for (const auto& t : out)
+        if (ring[t[0]] || ring[t[1]] || ring[t[2]]) wider[t[0]] = wider[t[1]] = wider[t[2]] = 1;
+      ring.swap(wider);
+    }
+    std::vector<std::uint32_t> near;
+    Triangles local;
+    for (std::uint32_t f = 0; f < out.size(); ++f)
+      if (ring[out[f][0]] && ring[out[f][1]] && ring[out[f][2]]) near.push_back(f), local.push_back(out[f]);
+    std::size_t n_loop = 0;
+    for (const auto& l : problem.loops) n_loop += l.size();
+    EdgeMap loop_segments(2 * n_loop + 16);
+    for (const auto& l : problem.loops)
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
+        loop_segments.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+      }
+    std::vector<std::uint64_t> suspects;
+    for (const auto& t : split.corridor)
+      for (int c = 0; c < 3; ++c) {
+        const std::uint32_t a = t[c], b = t[(c + 1) % 3];
+        suspects.push_back(edge_key(std::min(a, b), std::max(a, b)));
+      }
+    std::vector<std::uint32_t> rank(n);
+    for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
+    const std::size_t flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
+    for (std::size_t k = 0; k < near.size(); ++k) out[near[k]] = local[k];
+    if (count_d_violations(problem, local) == 0) {
+      stats = piece_stats[0];
+      for (const SurfaceStats* s : {&piece_stats[1]}) {
+        stats.n_steps += s->n_steps, stats.n_singular += s->n_singular, stats.n_rejected += s->n_rejected;
+        stats.n_radius_growths += s->n_radius_growths, stats.n_deferred += s->n_deferred;
+        stats.n_flips += s->n_flips, stats.n_reach_growths += s->n_reach_growths;
+        stats.n_recovered_regions += s->n_recovered_regions, stats.n_recovered_points += s->n_recovered_points;
+        stats.n_suspects += s->n_suspects;
+      }
+      stats.n_flips += flips;
+      return out;
+    }
+  }
+  return mesh_surface(problem, &stats, cancel);
+}
+
 // What the two algorithms differ in, each returning the patch's triangles over its
 // local points, as its loops run, and the local -> model map.
 Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
@@ -86,7 +165,7 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
   PlanePatch patch = make_plane_patch(prepared, p);
   Triangles local;
   try {
-    local = mesh_plane_pieces(patch.problem, options.cancel);
+    local = mesh_plane_pieces(patch.problem, options.split_points, options.cancel);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, 0.0);
@@ -107,7 +186,7 @@ Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Option
   Triangles local;
   SurfaceStats stats;
   try {
-    local = mesh_surface(patch.problem, &stats, options.cancel);
+    local = mesh_surface_pieces(patch.problem, options.split_points, stats, options.cancel);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, A.z);

@@ -51,6 +51,13 @@ struct Options {
   /// larger area (sum of triangle areas; tie: the side of its lowest patch) keeping
   /// its loops' orientation. See MeshResult::parts.
   Orientation orientation = Orientation::outward;
+  /// A patch of at least this many points is cut in two along a corridor of its
+  /// own triangles (those crossing a plane through its median point), and so is each
+  /// piece while it is this big; the pieces are meshed on tasks of their own, so that
+  /// one big patch keeps every thread busy (docs/performance.md, "One big patch").
+  /// A size, not a thread count: the output is the same at any number of threads.
+  /// 0 = never cut.
+  std::size_t split_points = std::size_t{1} << 18;
 };
 
 /// What happened to one patch.

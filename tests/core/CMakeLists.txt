@@ -1,7 +1,7 @@
 target_sources(sdmesh_tests PRIVATE
   predicates_test.cpp
   plane_mesher_test.cpp
-  plane_split_test.cpp
+  patch_split_test.cpp
   plane_grid_test.cpp
   surface_mesher_test.cpp
   bounded_work_test.cpp

@@ -1,6 +1,6 @@
 // One big plane patch in parallel (issue 16, item 4): the domain cut along the
 // corridor of its constrained Delaunay triangles that cross a line
-// (core/plane_split.h). In general position the corridor and Algorithm 2 on each
+// (core/patch_split.h). In general position the corridor and Algorithm 2 on each
 // piece give exactly the whole front's triangles; on lattices (co-circular
 // everywhere) a Delaunay triangulation still, every point a vertex, the Euler
 // count kept; and through mesh() a big patch gives the same bytes at any thread
@@ -17,8 +17,12 @@
 #include <sdmesh/validate.h>
 
 #include "check/quality.h"
-#include "core/plane_split.h"
+#include "core/edge_map.h"
+#include "core/patch_split.h"
+#include "core/surface_checks.h"
+#include "core/surface_mesher.h"
 #include "patches/plane_domain.h"
+#include "patches/surface_domain.h"
 #include "patches/prepared_model.h"
 
 using namespace sdmesh;
@@ -94,18 +98,74 @@ TEST_CASE("on lattices (co-circular everywhere) the cut mesh is still Delaunay a
   }
 }
 
-TEST_CASE("a plane patch big enough to be cut gives the same bytes at 1, 2 and 4 threads", "[plane][split][parallel][slow]") {
-  const Model m = generate_plane_holes(0.0019, 2);  // about 2.7e5 points: cut once
-  REQUIRE(m.n_points() >= (std::size_t{1} << 18));
+TEST_CASE("a plane patch big enough to be cut gives the same bytes at 1, 2 and 4 threads", "[plane][split][parallel]") {
+  const Model m = generate_plane_holes(0.006, 2);  // about 2.7e4 points: cut twice, then its pieces
   Options o;
+  o.split_points = 6000;
   o.threads = 1;
   const MeshResult one = mesh(m, o);
   const ValidationReport v = validate(m, one);
   CHECK(v.ok());
   CHECK(v.n_delaunay_violations == 0);
   CHECK(v.n_lost_points == 0);
+  // In general position the cut changes nothing but the order of the triangles.
+  Options whole = o;
+  whole.split_points = 0;
+  CHECK(canonical(mesh(m, whole).triangles) == canonical(one.triangles));
   for (int threads : {2, 4}) {
     o.threads = threads;
     CHECK(mesh(m, o).triangles == one.triangles);
+  }
+}
+
+TEST_CASE("a surface patch cut along its corridor: the pieces and the corridor make a sound semi-Delaunay mesh",
+          "[surface][split]") {
+  // Each sector of a sphere cap, and a torus patch, cut once: Algorithm 3 on each
+  // piece, the corridor from the walk, the repair pass over the corridor's edges;
+  // then what a patch's mesh must be (every point a vertex, one fan per point,
+  // loops kept) and Definition 4 d) across every interior edge.
+  for (const Model& m : {generate_sphere_cap(0.02), generate_sphere_cap(0.008), generate_torus(0.05)}) {
+    const detail::PreparedModel prepared = detail::prepare_model(m);
+    for (std::size_t p = 0; p < std::min<std::size_t>(m.patches.size(), 3); ++p) {
+      INFO("patch " << p << " of " << m.patches.size() << ", " << m.n_points() << " points");
+      const detail::SurfaceProblem pr = detail::make_surface_patch(prepared, p).problem;
+      detail::SurfaceSplit split;
+      REQUIRE(detail::split_surface(pr, split));
+      CHECK(split.pieces[0].points.size() > pr.points.size() / 4);
+      CHECK(split.pieces[1].points.size() > pr.points.size() / 4);
+      Triangles cut = split.corridor;
+      for (int k = 0; k < 2; ++k)
+        for (const auto& t : detail::mesh_surface(split.pieces[k]))
+          cut.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+      detail::EdgeMap loops;
+      for (const auto& l : pr.loops)
+        for (std::size_t i = 0; i < l.size(); ++i)
+          loops.insert(detail::edge_key(std::min(l[i], l[(i + 1) % l.size()]), std::max(l[i], l[(i + 1) % l.size()])), 1);
+      std::vector<std::uint64_t> suspects;
+      for (const auto& t : split.corridor)
+        for (int c = 0; c < 3; ++c) suspects.push_back(detail::edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
+      std::vector<std::uint32_t> rank(pr.points.size());
+      for (std::uint32_t i = 0; i < rank.size(); ++i) rank[i] = i;
+      detail::repair_by_flips(pr.points, loops, rank, suspects, cut);
+      CHECK(detail::unsound(pr, cut) == "");
+      CHECK(detail::count_d_violations(pr, cut) == 0);
+    }
+  }
+}
+
+TEST_CASE("a surface patch big enough to be cut gives the same bytes at 1, 2 and 4 threads", "[surface][split][parallel]") {
+  for (const Model& m : {generate_sphere_cap(0.01), generate_torus(0.04)}) {
+    Options o;
+    o.split_points = 1500;  // every sector or torus patch cut, and its pieces again
+    o.threads = 1;
+    const MeshResult one = mesh(m, o);
+    const ValidationReport v = validate(m, one);
+    CHECK(v.ok());
+    CHECK(v.n_lost_points == 0);
+    CHECK(v.n_delaunay_violations == 0);
+    for (int threads : {2, 4}) {
+      o.threads = threads;
+      CHECK(mesh(m, o).triangles == one.triangles);
+    }
   }
 }

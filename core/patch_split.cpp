@@ -1,0 +1,243 @@
+#include "core/patch_split.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/edge_map.h"
+#include "core/surface_front.h"
+
+namespace sdmesh::detail {
+namespace {
+
+constexpr std::uint32_t kNo = ~std::uint32_t{0};
+
+}  // namespace
+
+template <class Point>
+bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(std::uint32_t)>& side,
+                        const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,
+                        PatchSplit<Point>& out) {
+  const std::size_t n = pr.points.size();
+  std::vector<char> in_corridor(n, 0), on_loop(n, 0), assigned(n, 0);
+  EdgeMap corridor(3 * out.corridor.size() + 16);
+  for (const auto& t : out.corridor)
+    for (int k = 0; k < 3; ++k) {
+      in_corridor[t[k]] = 1;
+      corridor.insert(edge_key(t[k], t[(k + 1) % 3]), 1);
+    }
+  std::array<std::vector<std::array<std::uint32_t, 2>>, 2> segs;
+  for (const auto& loop : pr.loops)
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+      on_loop[a] = 1;
+      if ((a == from[0] && b == from[1]) || (a == to[0] && b == to[1])) continue;
+      if (side(a) != side(b)) return false;
+      segs[side(a)].push_back({a, b});
+    }
+  // The corridor's boundary, run the other way (the pieces lie beyond it).
+  for (const auto& t : out.corridor)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t x = t[k], y = t[(k + 1) % 3];
+      if (corridor.find(edge_key(y, x)) != EdgeMap::kNone) continue;
+      if ((x == from[0] && y == from[1]) || (x == to[0] && y == to[1])) continue;
+      if (side(x) != side(y)) return false;
+      segs[side(x)].push_back({y, x});
+    }
+  for (int s = 0; s < 2; ++s) {
+    // A loop segment that is also a corridor edge comes with its reverse: neither
+    // bounds the piece.
+    EdgeMap directed(2 * segs[s].size() + 16);
+    for (const auto& e : segs[s]) directed.insert(edge_key(e[0], e[1]), 1);
+    std::vector<std::uint32_t> next(n, kNo);
+    std::size_t kept = 0;
+    for (const auto& e : segs[s]) {
+      if (directed.find(edge_key(e[1], e[0])) != EdgeMap::kNone) continue;
+      if (next[e[0]] != kNo) return false;  // two segments leave one point: not simple
+      next[e[0]] = e[1];
+      ++kept;
+    }
+    if (kept < 3) return false;
+    PatchProblem<Point>& piece = out.pieces[s];
+    std::vector<std::uint32_t>& global = out.global[s];
+    piece = PatchProblem<Point>{};
+    global.clear();
+    std::vector<std::uint32_t> local(n, kNo);
+    // Loops in the order of their first segment (deterministic).
+    std::size_t chained = 0;
+    for (const auto& e : segs[s]) {
+      const std::uint32_t start = e[0];
+      if (next[start] == kNo || local[start] != kNo) continue;
+      std::vector<std::uint32_t> loop;
+      std::uint32_t v = start;
+      do {
+        if (local[v] != kNo || next[v] == kNo) return false;  // runs into another loop, or open
+        local[v] = static_cast<std::uint32_t>(global.size());
+        assigned[v] = 1;
+        global.push_back(v);
+        loop.push_back(local[v]);
+        v = next[v];
+      } while (v != start);
+      chained += loop.size();
+      piece.loops.push_back(std::move(loop));
+    }
+    if (chained != kept) return false;
+    // Interior points: those on this side that the corridor and the loops leave.
+    for (std::uint32_t v = 0; v < n; ++v)
+      if (!in_corridor[v] && !on_loop[v] && side(v) == s) {
+        assigned[v] = 1;
+        local[v] = static_cast<std::uint32_t>(global.size());
+        global.push_back(v);
+      }
+    piece.points.reserve(global.size());
+    for (std::uint32_t v : global) piece.points.push_back(pr.points[v]);
+  }
+  // Every point the corridor does not reach is in a piece.
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!in_corridor[v] && !assigned[v]) return false;
+  return true;
+}
+
+template <class Point>
+std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& pr,
+                                                        const std::function<int(std::uint32_t)>& side) {
+  std::vector<std::array<std::uint32_t, 2>> crossing;
+  int crossed_loops = 0;
+  for (const auto& loop : pr.loops) {
+    const std::size_t before = crossing.size();
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+      if (side(a) != side(b)) crossing.push_back({a, b});
+    }
+    crossed_loops += crossing.size() > before;
+  }
+  if (crossed_loops != 1 || crossing.size() != 2) crossing.clear();
+  return crossing;
+}
+
+template bool cut_along_corridor<Vec2>(const PatchProblem<Vec2>&, const std::function<int(std::uint32_t)>&,
+                                       const std::array<std::uint32_t, 2>&, const std::array<std::uint32_t, 2>&,
+                                       PatchSplit<Vec2>&);
+template bool cut_along_corridor<Vec3>(const PatchProblem<Vec3>&, const std::function<int(std::uint32_t)>&,
+                                       const std::array<std::uint32_t, 2>&, const std::array<std::uint32_t, 2>&,
+                                       PatchSplit<Vec3>&);
+template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec2>(const PatchProblem<Vec2>&,
+                                                                        const std::function<int(std::uint32_t)>&);
+template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec3>(const PatchProblem<Vec3>&,
+                                                                        const std::function<int(std::uint32_t)>&);
+
+namespace {
+
+double coordinate(const Vec2& p, int axis) { return axis == 0 ? p.x : p.y; }
+double coordinate(const Vec3& p, int axis) { return axis == 0 ? p.x : axis == 1 ? p.y : p.z; }
+int n_axes(const Vec2&) { return 2; }
+int n_axes(const Vec3&) { return 3; }
+
+// The cut of split_plane() and split_surface(): a plane (a line in the plane)
+// across the patch's longest box side through the median point, else the 40, 60,
+// 30 or 70 percent point; walk(from, side, to) finds the corridor.
+template <class Point, class Walk>
+bool split_patch(const PatchProblem<Point>& pr, PatchSplit<Point>& out, Walk walk) {
+  const auto& P = pr.points;
+  const std::size_t n = P.size();
+  if (!pr.constraints.empty() || pr.loops.empty() || n < 16) return false;
+  int axis = 0;
+  double widest = -1;
+  for (int k = 0; k < n_axes(P[0]); ++k) {
+    double lo = coordinate(P[0], k), hi = lo;
+    for (const Point& p : P) lo = std::min(lo, coordinate(p, k)), hi = std::max(hi, coordinate(p, k));
+    if (hi - lo > widest) widest = hi - lo, axis = k;
+  }
+  std::vector<double> values(n);
+  for (std::uint32_t v = 0; v < n; ++v) values[v] = coordinate(P[v], axis);
+  std::vector<char> on_loop(n, 0);
+  std::size_t n_loop = 0;
+  for (const auto& loop : pr.loops) {
+    n_loop += loop.size();
+    for (std::uint32_t v : loop) on_loop[v] = 1;
+  }
+  // The walk runs on a band of the points: every loop point and the others within
+  // w of the cut, w from 8 spacings (sqrt(box area / n)) doubling while the walk's
+  // ball queries reach past the band (only then could a point outside it matter).
+  double spacing = widest / std::sqrt(static_cast<double>(n));
+  if (n_axes(P[0]) == 3) {
+    double extent[3];
+    for (int k = 0; k < 3; ++k) {
+      double lo = coordinate(P[0], k), hi = lo;
+      for (const Point& p : P) lo = std::min(lo, coordinate(p, k)), hi = std::max(hi, coordinate(p, k));
+      extent[k] = hi - lo;
+    }
+    std::sort(extent, extent + 3);
+    spacing = std::sqrt(extent[1] * extent[2] / static_cast<double>(n));
+  }
+  std::vector<std::uint32_t> local(n, kNo);
+  for (double q : {0.5, 0.4, 0.6, 0.3, 0.7}) {
+    std::vector<double> sorted = values;
+    const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(n - 1));
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+    const double c = sorted[k];
+    const std::function<int(std::uint32_t)> side = [&](std::uint32_t v) { return values[v] < c ? 0 : 1; };
+    // One loop (in the plane the outer one: a line crossing a hole also crosses the
+    // outer loop) crossed exactly twice.
+    const std::vector<std::array<std::uint32_t, 2>> crossing = cut_crossings(pr, side);
+    if (crossing.empty()) continue;
+    for (double w = 8 * spacing; w < widest; w *= 2) {
+      PatchProblem<Point> band;
+      std::vector<std::uint32_t> global;
+      auto add = [&](std::uint32_t v) {
+        if (local[v] != kNo) return;
+        local[v] = static_cast<std::uint32_t>(global.size());
+        global.push_back(v);
+        band.points.push_back(P[v]);
+      };
+      for (const auto& loop : pr.loops) {
+        band.loops.emplace_back();
+        for (std::uint32_t v : loop) {
+          add(v);
+          band.loops.back().push_back(local[v]);
+        }
+      }
+      for (std::uint32_t v = 0; v < n; ++v)
+        if (!on_loop[v] && std::abs(values[v] - c) < w) add(v);
+      const std::function<int(std::uint32_t)> band_side = [&](std::uint32_t v) { return side(global[v]); };
+      std::array<std::uint32_t, 2> to{};
+      QueryExtent reach;
+      reach.axis = axis;
+      std::vector<std::array<std::uint32_t, 3>> corridor;
+      bool inside = true;
+      try {
+        corridor = walk(band, std::array<std::uint32_t, 2>{local[crossing[0][0]], local[crossing[0][1]]}, band_side,
+                        to, &reach);
+        inside = reach.lo > c - w && reach.hi < c + w;
+      } catch (const FrontError&) {  // no triangle within the band: a wider one
+        inside = false;
+      }
+      const bool ended = !corridor.empty() && to[0] != kNo && global[to[0]] == crossing[1][0] &&
+                         global[to[1]] == crossing[1][1];
+      for (std::uint32_t v : global) local[v] = kNo;
+      if (!inside) continue;  // a wider band
+      if (!ended) break;      // the walk failed: the next cut
+      for (auto& t : corridor)
+        for (auto& v : t) v = global[v];
+      out.corridor = std::move(corridor);
+      if (cut_along_corridor(pr, side, crossing[0], crossing[1], out)) return true;
+      break;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool split_plane(const PlaneProblem& pr, PlaneSplit& out) {
+  return split_patch(pr, out, [](const PlaneProblem& band, std::array<std::uint32_t, 2> from,
+                                 const std::function<int(std::uint32_t)>& side, std::array<std::uint32_t, 2>& to,
+                                 QueryExtent* reach) { return walk_triangles(band, from, side, to, reach); });
+}
+
+bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
+  return split_patch(pr, out, [](const SurfaceProblem& band, std::array<std::uint32_t, 2> from,
+                                 const std::function<int(std::uint32_t)>& side, std::array<std::uint32_t, 2>& to,
+                                 QueryExtent* reach) { return walk_surface_triangles(band, from, side, to, reach); });
+}
+
+}  // namespace sdmesh::detail

@@ -1,0 +1,71 @@
+#pragma once
+/// One big patch in parallel (issue 16, item 4): a patch is cut along the triangles
+/// that cross a plane through its median point (a line in the plane), a corridor
+/// found by walking from one loop segment the plane crosses to the other (each step
+/// the triangle Algorithm 2 or 3 builds on the current edge with every point
+/// available and the loops as the front); the two pieces on either side are patches
+/// of their own whose boundaries are edges of that corridor, meshed on tasks of
+/// their own (parallel/mesh_patch.cpp). The walk runs on a band of the points near
+/// the cut, widened until none of its ball queries reaches past the band, so it
+/// costs O(band), not O(n), and gives what it would on the whole patch.
+///
+/// In the plane the corridor's triangles have circles empty of every visible point,
+/// so with Algorithm 2 on each piece every edge is locally Delaunay (Lee-Lin): the
+/// whole is the constrained Delaunay triangulation, in general position exactly
+/// the whole front's triangles. On a surface the corridor's edges are loop segments
+/// of the pieces, so Definition 4 d) across them is not built in: the repair pass
+/// mends it and the caller checks it, meshing the patch whole where that fails.
+/// The cut depends on the points only, never on the thread count, so the output is
+/// the same at any number of threads; where co-circular points make several
+/// triangulations Delaunay, the cut may pick another of them than the whole front.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "core/plane_mesher.h"
+#include "core/surface_mesher.h"
+#include "core/vec3.h"
+
+namespace sdmesh::detail {
+
+template <class Point>
+struct PatchSplit {
+  std::vector<std::array<std::uint32_t, 3>> corridor;  ///< counter-clockwise, problem indices
+  std::array<PatchProblem<Point>, 2> pieces;           ///< the domain on each side
+  std::array<std::vector<std::uint32_t>, 2> global;    ///< per piece: its index -> problem index
+};
+using PlaneSplit = PatchSplit<Vec2>;
+using SurfaceSplit = PatchSplit<Vec3>;
+
+/// The two pieces of a patch on either side of a corridor (out.corridor, found by a
+/// walk from loop segment `from` to loop segment `to`; side(v) 0 or 1 per problem
+/// point): each bounded by its side's loop segments and the corridor's boundary run
+/// the other way. False where a side's segments do not chain into simple loops (the
+/// corridor touches a loop or itself) or a point would be left out. O(n).
+template <class Point>
+bool cut_along_corridor(const PatchProblem<Point>& problem, const std::function<int(std::uint32_t)>& side,
+                        const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,
+                        PatchSplit<Point>& out);
+
+/// The loop segments that the cut `side` crosses, when exactly one loop is crossed,
+/// exactly twice (else empty).
+template <class Point>
+std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& problem,
+                                                        const std::function<int(std::uint32_t)>& side);
+
+/// Cuts the domain (no constraints; they are not split) at a line across its longer
+/// side through the median point (else the 40, 60, 30 or 70 percent point) that
+/// meets the outer loop twice and no hole, where the corridor's sides are simple
+/// loops. False (out unspecified) where no such cut is found. O(n log n), serial.
+/// Throws FrontError as mesh_plane() does.
+bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
+
+/// The same cut of a surface patch (a plane across its longest box side), the
+/// corridor walked by Algorithm 3 (walk_surface_triangles()). The pieces are surface
+/// patches; the corridor's boundary edges are their loop segments, so Definition 4
+/// d) across them is not built in: the caller mends it (repair_by_flips()) and
+/// checks it. Throws nothing the walk does not.
+bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
+
+}  // namespace sdmesh::detail
