@@ -40,3 +40,9 @@ target_include_directories(bench_patches PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_robustness bench_robustness.cpp)
 target_link_libraries(bench_robustness PRIVATE sdmesh::sdmesh sdmesh_warnings)
 target_include_directories(bench_robustness PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The certificate against the mesh stage (issue 16, item 5): validate() and mesh()
+# on the sphere cap at 10^5 and 10^6 points, 1 and 2 threads, and their ratio.
+add_executable(bench_validate bench_validate.cpp)
+target_link_libraries(bench_validate PRIVATE sdmesh::sdmesh benchmark::benchmark TBB::tbb sdmesh_warnings)
+target_include_directories(bench_validate PRIVATE ${PROJECT_SOURCE_DIR})

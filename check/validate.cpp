@@ -1,11 +1,17 @@
 #include <sdmesh/validate.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <string>
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include "core/predicates.h"
 #include "core/vec3.h"
+#include "check/blocks.h"
 #include "check/quality.h"
 #include "check/self_intersection.h"
 #include "core/tolerances.h"
@@ -13,6 +19,9 @@
 namespace sdmesh {
 namespace detail {
 namespace {
+
+template <class T>
+using BigVector = std::vector<T>;
 
 // kFoldCos (a fold), kSharpCos (a sharp edge, reported), kAreaMatch:
 // core/tolerances.h.
@@ -133,55 +142,87 @@ bool ValidationReport::area_matches() const {
   return std::abs(area_mesh - area_domain) <= detail::kAreaMatch * scale;
 }
 
-ValidationReport validate(const Model& model, const MeshResult& result) {
+ValidationReport validate(const Model& model, const MeshResult& result) { return validate(model, result, {}); }
+
+// The passes, each over fixed blocks whose findings are merged in block order
+// (check/blocks.h), so that every count and message is what one thread going
+// through the items in order finds:
+//  1. triangles: vertices in range, each vertex's number of triangles;
+//  2. triangles: orientation (plane), circumspheres and degeneracy (surface),
+//     foreign points, angles; each vertex's triangles (relaxed atomic places);
+//  3. vertices: lost points, the fans around the vertex, and every edge whose lower
+//     end it is (its triangles are among the vertex's): manifold, oriented, loop
+//     segments and constraints present, Delaunay, folds; per patch its edges and
+//     vertices;
+//  4. the triangle pairs that meet (check/self_intersection.cpp);
+// and on one thread what is small or order-bound: the loops, the plane's areas
+// (long double sums in triangle order), loop segments and constraints missing,
+// the seams within patches, each patch's Euler characteristic, the 1st percentile.
+ValidationReport validate(const Model& model, const MeshResult& result, const ValidateOptions& options) {
+  using detail::BigVector;
   using detail::EdgeUse;
+  using detail::for_blocks;
+  using detail::n_blocks;
+  using detail::Notes;
   using detail::Vec2;
   using detail::Vec3;
+  constexpr std::size_t kTriangleBlock = 1 << 14, kVertexBlock = 1 << 13;
   ValidationReport rep;
-  auto note = [&](const std::string& m) {
-    if (rep.messages.size() < 20) rep.messages.push_back(m);
-  };
   const bool plane = is_plane(model);
-  std::vector<Vec2> P(model.n_points());
-  std::vector<Vec3> Q(model.n_points());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const Point3& m = model.points[i];
-    P[i] = {m.x, m.y};
-    Q[i] = {m.x, m.y, m.z};
-  }
+  const std::size_t n_points = model.n_points(), n_patches = model.patches.size();
   const auto& tris = result.triangles;
-
-  rep.patch_min_angle_deg.assign(model.patches.size(), 0);
-  rep.patch_delaunay_violations.assign(model.patches.size(), 0);
+  const std::size_t n_tris = tris.size();
+  const bool has_patches = n_patches > 0;
+  rep.patch_min_angle_deg.assign(n_patches, 0);
+  rep.patch_delaunay_violations.assign(n_patches, 0);
   auto patch_of = [&](std::uint32_t t) -> std::size_t {
-    return t < result.triangle_patch.size() && result.triangle_patch[t] < model.patches.size()
-               ? result.triangle_patch[t]
-               : 0;
+    return t < result.triangle_patch.size() && result.triangle_patch[t] < n_patches ? result.triangle_patch[t] : 0;
   };
-  std::vector<char> used(model.n_points(), 0);
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    bool in_range = true;
-    for (std::uint32_t v : tris[t]) {
-      if (v >= model.n_points()) in_range = false;
-      else used[v] = 1;
-    }
-    if (!in_range) {
+  // Progress: 1 unit a triangle in passes 1 to 3, about 3 in pass 4.
+  detail::WorkTicker ticker(&options.progress, 6.0 * static_cast<double>(n_tris));
+
+  // Pass 1. degree[v]: then where v's triangles start in `around`, then the next free place.
+  std::unique_ptr<std::atomic<std::uint32_t>[]> degree(new std::atomic<std::uint32_t>[n_points + 1]());
+  {
+    std::vector<std::size_t> first_bad(n_blocks(n_tris, kTriangleBlock), n_tris);
+    for_blocks(n_tris, kTriangleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t) {
+        if (tris[t][0] >= n_points || tris[t][1] >= n_points || tris[t][2] >= n_points) {
+          first_bad[blk] = t;
+          return;
+        }
+        for (std::uint32_t v : tris[t]) degree[v].fetch_add(1, std::memory_order_relaxed);
+      }
+      ticker.add(end - begin);
+    });
+    for (std::size_t t : first_bad) {
+      if (t == n_tris) continue;
       ++rep.n_nonmanifold_edges;
-      note("triangle " + std::to_string(t) + " has a vertex out of range");
+      rep.messages.push_back("triangle " + std::to_string(t) + " has a vertex out of range");
       return rep;
     }
   }
-  for (std::size_t i = 0; i < used.size(); ++i) {
-    if (!used[i]) {
-      ++rep.n_lost_points;
-      note("point " + std::to_string(i) + " is in no triangle");
-    }
+  BigVector<std::uint32_t> first_around(n_points + 1, 0), around(3 * n_tris);
+  for (std::size_t v = 0; v < n_points; ++v) {
+    first_around[v + 1] = first_around[v] + degree[v].load(std::memory_order_relaxed);
+    degree[v].store(first_around[v], std::memory_order_relaxed);
   }
+
+  // The points in 3D, and in the plane for a plane model.
+  std::vector<Vec2> P(plane ? n_points : 0);
+  BigVector<Vec3> Q(n_points);
+  for_blocks(n_points, kVertexBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      const Point3& m = model.points[i];
+      if (plane) P[i] = {m.x, m.y};
+      Q[i] = {m.x, m.y, m.z};
+    }
+  });
 
   // Each patch's triangles run like its loops (counter-clockwise seen from its
   // normal), reversed for the patches mesh() or stitch() flipped to make the seams
   // agree: flip[p].
-  std::vector<char> flip(model.patches.size(), 0);
+  std::vector<char> flip(n_patches, 0);
   for (auto p : result.flipped_patches)
     if (p < flip.size()) flip[p] = 1;
 
@@ -191,17 +232,17 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   // domain far from the origin loses no digits to cancellation.
   std::vector<std::pair<std::uint64_t, bool>> boundary;  // key(lo,hi), forward
   std::vector<detail::PatchSegment> segments;             // per patch, with multiplicity
-  std::vector<long double> loop_area(model.patches.size(), 0);
-  for (std::size_t p = 0; p < model.patches.size(); ++p) {
+  std::vector<long double> loop_area(n_patches, 0);
+  for (std::size_t p = 0; p < n_patches; ++p) {
     const auto loops = patch_loops(model, p);
-    const Vec2 ref = loops.empty() || loops[0].empty() ? Vec2{} : P[loops[0][0]];
+    const Vec3 ref = loops.empty() || loops[0].empty() ? Vec3{} : Q[loops[0][0]];
     for (const auto& loop : loops) {
       for (std::size_t i = 0; i < loop.size(); ++i) {
         const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
         boundary.push_back({detail::edge_key(a, b), (a < b) != (flip[p] != 0)});
         segments.push_back({detail::edge_key(a, b), static_cast<std::uint32_t>(p), 1});
-        const long double ax = P[a].x - ref.x, ay = P[a].y - ref.y;
-        const long double bx = P[b].x - ref.x, by = P[b].y - ref.y;
+        const long double ax = Q[a].x - ref.x, ay = Q[a].y - ref.y;
+        const long double bx = Q[b].x - ref.x, by = Q[b].y - ref.y;
         loop_area[p] += (ax * by - bx * ay) / 2;
       }
     }
@@ -209,7 +250,7 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
   // Constraints inside patches (embedded curves): edges the mesh must contain, with
   // a triangle on each side; no Delaunay test across them.
   std::vector<std::uint64_t> constraints;
-  for (std::size_t p = 0; p < model.patches.size(); ++p)
+  for (std::size_t p = 0; p < n_patches; ++p)
     for (const auto& c : embedded_segments(model, p)) constraints.push_back(detail::edge_key(c[0], c[1]));
   std::sort(constraints.begin(), constraints.end());
   constraints.erase(std::unique(constraints.begin(), constraints.end()), constraints.end());
@@ -230,186 +271,342 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
     const auto it = std::lower_bound(segments.begin(), segments.end(), detail::PatchSegment{key, p, 0});
     return it != segments.end() && it->key == key && it->patch == p ? &*it : nullptr;
   };
+  // Written by the one block that owns the segment's (or constraint's) edge.
   std::vector<char> segment_used(segments.size(), 0);
   long double domain = 0;
   for (auto a : loop_area) domain += a < 0 ? -a : a;
+  std::sort(boundary.begin(), boundary.end());
+  std::vector<char> boundary_met(boundary.size(), 0);
+  std::vector<char> on_loop(n_points, 0), on_constraint(n_points, 0);
+  for (const auto& b : boundary) on_loop[b.first >> 32] = on_loop[b.first & 0xffffffffu] = 1;
+  for (std::uint64_t c : constraints) on_constraint[c >> 32] = on_constraint[c & 0xffffffffu] = 1;
+  // Which way patch p's triangles must turn in the plane (its loops' sign, flipped).
+  auto plane_turn = [&](std::size_t p) {
+    return (p < loop_area.size() && loop_area[p] < 0) != (p < flip.size() && flip[p]) ? -1 : 1;
+  };
 
   long double area = 0;
   if (plane) {
-    for (std::size_t t = 0; t < tris.size(); ++t) {
+    for (std::size_t t = 0; t < n_tris; ++t) {
       const Vec2 &a = P[tris[t][0]], &b = P[tris[t][1]], &c = P[tris[t][2]];
-      const std::size_t p = patch_of(static_cast<std::uint32_t>(t));
-      const int want = (p < loop_area.size() && loop_area[p] < 0) != (p < flip.size() && flip[p])
-                           ? -1 : 1;
-      if (detail::orient2d(a, b, c) * want <= 0) {
-        ++rep.n_bad_orientation;
-        note("triangle " + std::to_string(t) + (want > 0 ? " is not counter-clockwise"
-                                                         : " is not clockwise (its patch's "
-                                                           "normal is -z)"));
-      }
-      area += want * (static_cast<long double>(b.x - a.x) * (c.y - a.y) -
-                      static_cast<long double>(b.y - a.y) * (c.x - a.x)) / 2;
+      area += plane_turn(patch_of(static_cast<std::uint32_t>(t))) *
+              (static_cast<long double>(b.x - a.x) * (c.y - a.y) - static_cast<long double>(b.y - a.y) * (c.x - a.x)) /
+              2;
     }
   }
   rep.area_mesh = static_cast<double>(area);
   rep.area_domain = plane ? static_cast<double>(domain) : 0;
-  std::sort(boundary.begin(), boundary.end());
 
-  // Surface geometry: unit normals, circumcentres and squared circumradii.
-  std::vector<Vec3> normal(plane ? 0 : tris.size()), centre(plane ? 0 : tris.size());
-  std::vector<double> radius2(plane ? 0 : tris.size());
-  for (std::size_t t = 0; t < normal.size(); ++t) {
-    const Vec3 &a = Q[tris[t][0]], &b = Q[tris[t][1]], &c = Q[tris[t][2]];
-    if (!detail::plane_circumsphere(a, b, c, centre[t], radius2[t])) {
-      ++rep.n_degenerate;
-      note("triangle " + std::to_string(t) + " has zero area");
-      continue;
+  // Per-patch sums, one set a thread (integer sums and minima: the same in any order).
+  struct PatchTally {
+    std::vector<long> faces, edges, vertices;
+    std::vector<std::size_t> edge_mismatch, delaunay;
+    std::vector<char> bad_vertex;
+    std::vector<double> min_angle;
+    explicit PatchTally(std::size_t n)
+        : faces(n, 0), edges(n, 0), vertices(n, 0), edge_mismatch(n, 0), delaunay(n, 0), bad_vertex(n, 0),
+          min_angle(n, 180) {}
+  };
+  tbb::enumerable_thread_specific<PatchTally> tallies([n_patches] { return PatchTally(n_patches); });
+
+  // Pass 2.
+  BigVector<double> angles(3 * n_tris);
+  BigVector<char> degenerate(n_tris, 0);  // is_degenerate_triangle(): left out of the pair tests
+  struct TriangleFindings {
+    std::size_t bad_orientation = 0, degenerate = 0, foreign = 0;
+    double min_angle = 180;
+    Notes orientation_notes, degenerate_notes, foreign_notes;
+  };
+  std::vector<TriangleFindings> tri_found(n_blocks(n_tris, kTriangleBlock));
+  for_blocks(n_tris, kTriangleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    TriangleFindings& f = tri_found[blk];
+    PatchTally& tally = tallies.local();
+    for (std::size_t t = begin; t < end; ++t) {
+      const auto tri = tris[t];
+      for (std::uint32_t v : tri) around[degree[v].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(t);
+      const std::size_t p = patch_of(static_cast<std::uint32_t>(t));
+      degenerate[t] = detail::is_degenerate_triangle(Q[tri[0]], Q[tri[1]], Q[tri[2]]) ? 1 : 0;
+      if (plane) {
+        const int want = plane_turn(p);
+        if (detail::orient2d(P[tri[0]], P[tri[1]], P[tri[2]]) * want <= 0) {
+          ++f.bad_orientation;
+          if (f.orientation_notes.wants())
+            f.orientation_notes.add("triangle " + std::to_string(t) +
+                                    (want > 0 ? " is not counter-clockwise"
+                                              : " is not clockwise (its patch's normal is -z)"));
+        }
+      } else {
+        Vec3 centre;
+        double radius2;
+        if (!detail::plane_circumsphere(Q[tri[0]], Q[tri[1]], Q[tri[2]], centre, radius2)) {
+          ++f.degenerate;
+          if (f.degenerate_notes.wants()) f.degenerate_notes.add("triangle " + std::to_string(t) + " has zero area");
+        }
+      }
+      // Interior points belong to their own patch's triangles only.
+      const std::uint32_t own = t < result.triangle_patch.size() ? result.triangle_patch[t] : 0;
+      for (std::uint32_t v : tri) {
+        if (v < model.owner.size() && model.owner[v] >= 0 && static_cast<std::uint32_t>(model.owner[v]) != own) {
+          ++f.foreign;
+          if (f.foreign_notes.wants())
+            f.foreign_notes.add("triangle " + std::to_string(t) + " of patch " + std::to_string(own) + " has point " +
+                                std::to_string(v) + " of patch " + std::to_string(model.owner[v]));
+          break;
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 &a = Q[tri[k]], &b = Q[tri[(k + 1) % 3]], &c = Q[tri[(k + 2) % 3]];
+        const Vec3 u = b - a, v = c - a;
+        const double ang = std::atan2(norm(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
+        angles[3 * t + k] = ang;
+        f.min_angle = std::min(f.min_angle, ang);
+        if (has_patches) tally.min_angle[p] = std::min(tally.min_angle[p], ang);
+      }
+      if (has_patches) ++tally.faces[p];
     }
-    normal[t] = normalized(cross(b - a, c - a));
-  }
-  auto strictly_inside = [&](std::uint32_t t, std::uint32_t v) {
-    return detail::strictly_inside_sphere(Q[tris[t][0]], centre[t], radius2[t], Q[v]);
+    ticker.add(end - begin);
+  });
+  std::unique_ptr<std::atomic<std::uint32_t>[]>().swap(degree);
+  // Pass 4's grid, before pass 3 tests the pairs of triangles that share a corner.
+  std::optional<detail::TriangleGrid> grid(std::in_place, Q.data(), tris, degenerate.data(), &ticker);
+  // A surface triangle's unit normal, circumcentre (relative to its first corner)
+  // and squared circumradius (0: degenerate), made where pass 3 needs them.
+  struct Sphere {
+    Vec3 normal, centre;
+    double radius2 = 0;
+  };
+  auto sphere_of = [&](std::uint32_t t) {
+    Sphere g;
+    const Vec3 &a = Q[tris[t][0]], &b = Q[tris[t][1]], &c = Q[tris[t][2]];
+    if (detail::plane_circumsphere(a, b, c, g.centre, g.radius2)) g.normal = normalized(cross(b - a, c - a));
+    else g.radius2 = 0;
+    return g;
   };
 
-  std::size_t n_edges = 0;
-  std::vector<long> patch_edges(model.patches.size(), 0);
-  std::vector<std::size_t> patch_edge_mismatch(model.patches.size(), 0);
-  const auto uses = detail::sorted_edge_uses(tris);
-  for (std::size_t i = 0; i < uses.size();) {
-    std::size_t j = i;
-    while (j < uses.size() && uses[j].lo == uses[i].lo && uses[j].hi == uses[i].hi) ++j;
-    const EdgeUse& e = uses[i];
-    const std::uint64_t key = (std::uint64_t{e.lo} << 32) | e.hi;
-    auto bit = std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(key, false));
-    const bool on_boundary = bit != boundary.end() && bit->first == key;
-    const auto cit = std::lower_bound(constraints.begin(), constraints.end(), key);
-    const bool constraint = cit != constraints.end() && *cit == key;
-    if (constraint && j - i == 2 && uses[i].forward != uses[i + 1].forward)
-      constraint_met[static_cast<std::size_t>(cit - constraints.begin())] = 1;
-    const std::string name = std::to_string(e.lo) + "-" + std::to_string(e.hi);
-    ++n_edges;
-    // Per patch: its edges, and whether each has the triangles of that patch its
-    // loops call for (one on a loop segment, two inside or on a seam within it).
-    for (std::size_t k = i; k < j && !model.patches.empty(); ++k) {
-      const std::size_t p = patch_of(uses[k].tri);
-      bool seen_before = false;
-      for (std::size_t q = i; q < k && !seen_before; ++q) seen_before = patch_of(uses[q].tri) == p;
-      if (seen_before) continue;
-      std::size_t c = 0;
-      for (std::size_t q = k; q < j; ++q) c += patch_of(uses[q].tri) == p ? 1 : 0;
-      ++patch_edges[p];
-      const detail::PatchSegment* seg = find_segment(key, static_cast<std::uint32_t>(p));
-      if (seg) segment_used[static_cast<std::size_t>(seg - segments.data())] = 1;
-      if (c != (seg && seg->uses == 1 ? 1u : 2u)) ++patch_edge_mismatch[p];
-    }
-    if (j - i == 1) ++rep.n_free_edges;
-    if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
-      ++rep.n_nonmanifold_edges;
-      note("edge " + name + " is used " + std::to_string(j - i) + " times or twice the same way");
-    } else if (j - i == 1) {
-      // A free edge must be a loop segment used by one loop, in its direction.
-      const bool seam = on_boundary && bit + 1 != boundary.end() && (bit + 1)->first == key;
-      if (!on_boundary || seam || bit->second != e.forward) {
-        ++rep.n_open_interior_edges;
-        note("edge " + name + " has one triangle but is not a loop segment in that direction");
+  // Pass 3: per vertex v, its fans, and the edges (v, w), w >= v, in (w, triangle)
+  // order: the edges in (lo, hi) order over the blocks.
+  struct VertexFindings {
+    std::size_t lost = 0, vertices = 0, edges = 0, free_edges = 0, nonmanifold_edges = 0, open_interior = 0;
+    std::size_t delaunay = 0, folds = 0, sharp = 0, nonmanifold_vertices = 0;
+    Notes lost_notes, edge_notes, fan_notes;
+    detail::RankedPairs crossings{detail::kMaxMessages};
+  };
+  std::vector<VertexFindings> vertex_found(n_blocks(n_points, kVertexBlock));
+  for_blocks(n_points, kVertexBlock, [&](std::size_t blk, std::size_t v_begin, std::size_t v_end) {
+    VertexFindings& f = vertex_found[blk];
+    PatchTally& tally = tallies.local();
+    detail::FanCounter fans;
+    std::vector<std::size_t> patches_here;
+    std::vector<EdgeUse> uses;
+    std::vector<Sphere> spheres;  // of the triangles around the vertex (surface)
+    for (std::size_t vi = v_begin; vi < v_end; ++vi) {
+      const auto v = static_cast<std::uint32_t>(vi);
+      std::uint32_t* begin = around.data() + first_around[v];
+      const std::size_t n = first_around[v + 1] - first_around[v];
+      if (n == 0) {
+        ++f.lost;
+        if (f.lost_notes.wants()) f.lost_notes.add("point " + std::to_string(v) + " is in no triangle");
+        continue;
       }
-    } else if (on_boundary || constraint) {
-      // A seam between patches (or within one), or a curve embedded in a patch: a
-      // constraint, like a boundary segment in the plane, so the Delaunay tests do
-      // not apply across it.
-    } else if (plane) {
-      if (detail::breaks_local_delaunay(P, tris[uses[i].tri], uses[i + 1].opposite)) {
-        ++rep.n_delaunay_violations;
-        if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(uses[i].tri)];
-        note("edge " + name + " is not locally Delaunay");
+      ++f.vertices;
+      std::sort(begin, begin + n);  // triangle order, whatever order the places were taken in
+      patches_here.clear();
+      for (std::size_t k = 0; k < n && has_patches; ++k) patches_here.push_back(patch_of(begin[k]));
+      std::sort(patches_here.begin(), patches_here.end());
+      patches_here.erase(std::unique(patches_here.begin(), patches_here.end()), patches_here.end());
+      for (std::size_t p : patches_here) ++tally.vertices[p];
+      // The triangles around each vertex (all patches): one fan each.
+      const std::size_t n_fans = fans.count(v, begin, n, tris, [](std::uint32_t) { return true; });
+      if (n_fans > 1) {
+        ++f.nonmanifold_vertices;
+        for (std::size_t p : patches_here) tally.bad_vertex[p] = 1;
+        if (f.fan_notes.wants())
+          f.fan_notes.add("vertex " + std::to_string(v) + " has " + std::to_string(n_fans) + " fans of triangles");
       }
-    } else if (!normal.empty()) {
-      const std::uint32_t t1 = uses[i].tri, t2 = uses[i + 1].tri;
-      if (radius2[t1] > 0 && radius2[t2] > 0) {
-        // A fold: the two triangles lie nearly on top of each other (normals more
-        // than 150 degrees apart). A sharp apex with few neighbours (a CAD cone's
-        // tip) legitimately bends its facets by up to about 140 degrees.
-        const double cos_normals = dot(normal[t1], normal[t2]);
-        if (cos_normals < detail::kFoldCos) {
-          ++rep.n_folds;
-          note("edge " + name + ": its two triangles fold against each other");
-        }
-        if (cos_normals < detail::kSharpCos) ++rep.n_sharp_edges;
-        if (strictly_inside(t1, uses[i + 1].opposite) && strictly_inside(t2, uses[i].opposite)) {
-          ++rep.n_delaunay_violations;
-          if (!model.patches.empty()) ++rep.patch_delaunay_violations[patch_of(t1)];
-          note("edge " + name + " breaks Definition 4 d)");
+
+      detail::find_adjacent_pairs(v, begin, n, Q.data(), tris, degenerate.data(), plane, *grid, f.crossings);
+      spheres.clear();
+      for (std::size_t k = 0; k < n && !plane; ++k) spheres.push_back(sphere_of(begin[k]));
+      const auto sphere = [&](std::uint32_t t) -> const Sphere& {
+        return spheres[static_cast<std::size_t>(std::lower_bound(begin, begin + n, t) - begin)];
+      };
+
+      // The uses of the edges whose lower end is v, from the triangles around v
+      // (each once), in (hi, triangle) order.
+      uses.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t t = begin[i];
+        if (i > 0 && begin[i - 1] == t) continue;  // v twice in t
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t a = tris[t][k], b = tris[t][(k + 1) % 3], c = tris[t][(k + 2) % 3];
+          if (std::min(a, b) == v) uses.push_back({v, std::max(a, b), t, a < b, c});
         }
       }
+      std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+        return x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri;
+      });
+      for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i;
+        while (j < uses.size() && uses[j].hi == uses[i].hi) ++j;
+        const EdgeUse& e = uses[i];
+        const std::uint64_t key = (std::uint64_t{e.lo} << 32) | e.hi;
+        // Only an edge between two loop points can be a loop segment (likewise constraints).
+        const bool loop_ends = on_loop[e.lo] && on_loop[e.hi];
+        auto bit = loop_ends ? std::lower_bound(boundary.begin(), boundary.end(), std::make_pair(key, false))
+                             : boundary.end();
+        const bool on_boundary = bit != boundary.end() && bit->first == key;
+        for (auto q = bit; q != boundary.end() && q->first == key; ++q)
+          boundary_met[static_cast<std::size_t>(q - boundary.begin())] = 1;
+        const auto cit = on_constraint[e.lo] && on_constraint[e.hi]
+                             ? std::lower_bound(constraints.begin(), constraints.end(), key)
+                             : constraints.end();
+        const bool constraint = cit != constraints.end() && *cit == key;
+        if (constraint && j - i == 2 && uses[i].forward != uses[i + 1].forward)
+          constraint_met[static_cast<std::size_t>(cit - constraints.begin())] = 1;
+        const auto name = [&e] { return std::to_string(e.lo) + "-" + std::to_string(e.hi); };
+        ++f.edges;
+        // Per patch: its edges, and whether each has the triangles of that patch its
+        // loops call for (one on a loop segment, two inside or on a seam within it).
+        for (std::size_t k = i; k < j && has_patches; ++k) {
+          const std::size_t p = patch_of(uses[k].tri);
+          bool seen_before = false;
+          for (std::size_t q = i; q < k && !seen_before; ++q) seen_before = patch_of(uses[q].tri) == p;
+          if (seen_before) continue;
+          std::size_t c = 0;
+          for (std::size_t q = k; q < j; ++q) c += patch_of(uses[q].tri) == p ? 1 : 0;
+          ++tally.edges[p];
+          const detail::PatchSegment* seg = find_segment(key, static_cast<std::uint32_t>(p));
+          if (seg) segment_used[static_cast<std::size_t>(seg - segments.data())] = 1;
+          if (c != (seg && seg->uses == 1 ? 1u : 2u)) ++tally.edge_mismatch[p];
+        }
+        if (j - i == 1) ++f.free_edges;
+        if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
+          ++f.nonmanifold_edges;
+          if (f.edge_notes.wants())
+            f.edge_notes.add("edge " + name() + " is used " + std::to_string(j - i) + " times or twice the same way");
+        } else if (j - i == 1) {
+          // A free edge must be a loop segment used by one loop, in its direction.
+          const bool seam = on_boundary && bit + 1 != boundary.end() && (bit + 1)->first == key;
+          if (!on_boundary || seam || bit->second != e.forward) {
+            ++f.open_interior;
+            if (f.edge_notes.wants())
+              f.edge_notes.add("edge " + name() + " has one triangle but is not a loop segment in that direction");
+          }
+        } else if (on_boundary || constraint) {
+          // A seam between patches (or within one), or a curve embedded in a patch: a
+          // constraint, like a boundary segment in the plane, so the Delaunay tests do
+          // not apply across it.
+        } else if (plane) {
+          if (detail::breaks_local_delaunay(P, tris[uses[i].tri], uses[i + 1].opposite)) {
+            ++f.delaunay;
+            if (has_patches) ++tally.delaunay[patch_of(uses[i].tri)];
+            if (f.edge_notes.wants()) f.edge_notes.add("edge " + name() + " is not locally Delaunay");
+          }
+        } else {
+          const std::uint32_t t1 = uses[i].tri, t2 = uses[i + 1].tri;
+          const Sphere &g1 = sphere(t1), &g2 = sphere(t2);
+          if (g1.radius2 > 0 && g2.radius2 > 0) {
+            // A fold: the two triangles lie nearly on top of each other (normals more
+            // than 150 degrees apart). A sharp apex with few neighbours (a CAD cone's
+            // tip) legitimately bends its facets by up to about 140 degrees.
+            const double cos_normals = dot(g1.normal, g2.normal);
+            if (cos_normals < detail::kFoldCos) {
+              ++f.folds;
+              if (f.edge_notes.wants()) f.edge_notes.add("edge " + name() + ": its two triangles fold against each other");
+            }
+            if (cos_normals < detail::kSharpCos) ++f.sharp;
+            if (detail::strictly_inside_sphere(Q[tris[t1][0]], g1.centre, g1.radius2, Q[uses[i + 1].opposite]) &&
+                detail::strictly_inside_sphere(Q[tris[t2][0]], g2.centre, g2.radius2, Q[uses[i].opposite])) {
+              ++f.delaunay;
+              if (has_patches) ++tally.delaunay[patch_of(t1)];
+              if (f.edge_notes.wants()) f.edge_notes.add("edge " + name() + " breaks Definition 4 d)");
+            }
+          }
+        }
+        i = j;
+      }
     }
-    i = j;
+    ticker.add((first_around[v_end] - first_around[v_begin]) / 3);
+  });
+
+  // The per-patch sums.
+  PatchTally tally(n_patches);
+  for (const PatchTally& t : tallies) {
+    for (std::size_t p = 0; p < n_patches; ++p) {
+      tally.faces[p] += t.faces[p];
+      tally.edges[p] += t.edges[p];
+      tally.vertices[p] += t.vertices[p];
+      tally.edge_mismatch[p] += t.edge_mismatch[p];
+      tally.delaunay[p] += t.delaunay[p];
+      tally.bad_vertex[p] |= t.bad_vertex[p];
+      tally.min_angle[p] = std::min(tally.min_angle[p], t.min_angle[p]);
+    }
   }
+  tallies.clear();
+
+  detail::RankedPairs crossings(detail::kMaxMessages);
+  Notes lost_notes, orientation_notes, degenerate_notes, edge_notes, boundary_notes, constraint_notes, fan_notes,
+      euler_notes, foreign_notes, crossing_notes;
+  std::size_t n_edges = 0, n_vertices = 0;
+  rep.min_angle_deg = n_tris == 0 ? 0 : 180;
+  for (const TriangleFindings& f : tri_found) {
+    rep.n_bad_orientation += f.bad_orientation;
+    rep.n_degenerate += f.degenerate;
+    rep.n_foreign_triangles += f.foreign;
+    rep.min_angle_deg = std::min(rep.min_angle_deg, f.min_angle);
+    orientation_notes.append(f.orientation_notes);
+    degenerate_notes.append(f.degenerate_notes);
+    foreign_notes.append(f.foreign_notes);
+  }
+  for (const VertexFindings& f : vertex_found) {
+    rep.n_lost_points += f.lost;
+    n_vertices += f.vertices;
+    n_edges += f.edges;
+    rep.n_free_edges += f.free_edges;
+    rep.n_nonmanifold_edges += f.nonmanifold_edges;
+    rep.n_open_interior_edges += f.open_interior;
+    rep.n_delaunay_violations += f.delaunay;
+    rep.n_folds += f.folds;
+    rep.n_sharp_edges += f.sharp;
+    rep.n_nonmanifold_vertices += f.nonmanifold_vertices;
+    lost_notes.append(f.lost_notes);
+    edge_notes.append(f.edge_notes);
+    fan_notes.append(f.fan_notes);
+    crossings.merge(f.crossings);
+  }
+  std::vector<TriangleFindings>().swap(tri_found);
+  std::vector<VertexFindings>().swap(vertex_found);
+  for (std::size_t p = 0; p < n_patches; ++p) rep.patch_delaunay_violations[p] = tally.delaunay[p];
+
   // Every loop segment must be an edge.
   for (std::size_t k = 0; k < boundary.size(); ++k) {
+    if (boundary_met[k]) continue;
     const std::uint64_t key = boundary[k].first;
-    const std::uint32_t lo = static_cast<std::uint32_t>(key >> 32), hi = static_cast<std::uint32_t>(key);
-    auto it = std::lower_bound(uses.begin(), uses.end(), std::make_pair(lo, hi),
-                               [](const EdgeUse& u, const std::pair<std::uint32_t, std::uint32_t>& q) {
-                                 return u.lo != q.first ? u.lo < q.first : u.hi < q.second;
-                               });
-    if (it == uses.end() || it->lo != lo || it->hi != hi) {
-      ++rep.n_missing_boundary;
-      note("loop segment " + std::to_string(lo) + "-" + std::to_string(hi) + " is not an edge");
-    }
+    ++rep.n_missing_boundary;
+    if (boundary_notes.wants())
+      boundary_notes.add("loop segment " + std::to_string(key >> 32) + "-" + std::to_string(key & 0xffffffffu) +
+                         " is not an edge");
   }
   for (std::size_t k = 0; k < constraints.size(); ++k) {
     if (constraint_met[k]) continue;
     ++rep.n_missing_constraints;
-    note("embedded segment " + std::to_string(constraints[k] >> 32) + "-" +
-         std::to_string(constraints[k] & 0xffffffffu) + " is not an edge with a triangle on each side");
+    if (constraint_notes.wants())
+      constraint_notes.add("embedded segment " + std::to_string(constraints[k] >> 32) + "-" +
+                           std::to_string(constraints[k] & 0xffffffffu) +
+                           " is not an edge with a triangle on each side");
   }
-  std::size_t n_vertices = 0;
-  for (char u : used) n_vertices += u ? 1 : 0;
-  rep.euler_characteristic = static_cast<long>(n_vertices) - static_cast<long>(n_edges) +
-                             static_cast<long>(tris.size());
-
-  // The triangles around each vertex (all patches): one fan each.
-  std::vector<std::uint32_t> first_around(model.n_points() + 1, 0), around(3 * tris.size());
-  for (const auto& t : tris)
-    for (std::uint32_t v : t) ++first_around[v + 1];
-  for (std::size_t v = 1; v < first_around.size(); ++v) first_around[v] += first_around[v - 1];
-  {
-    std::vector<std::uint32_t> fill(first_around.begin(), first_around.end() - 1);
-    for (std::uint32_t t = 0; t < tris.size(); ++t)
-      for (std::uint32_t v : tris[t]) around[fill[v]++] = t;
-  }
-  detail::FanCounter fans;
-  std::vector<char> patch_bad_vertex(model.patches.size(), 0);
-  std::vector<long> patch_vertices(model.patches.size(), 0);
-  std::vector<std::size_t> patches_here;
-  for (std::uint32_t v = 0; v < model.n_points(); ++v) {
-    const std::uint32_t* begin = around.data() + first_around[v];
-    const std::size_t n = first_around[v + 1] - first_around[v];
-    if (n == 0) continue;
-    patches_here.clear();
-    for (std::size_t k = 0; k < n && !model.patches.empty(); ++k) patches_here.push_back(patch_of(begin[k]));
-    std::sort(patches_here.begin(), patches_here.end());
-    patches_here.erase(std::unique(patches_here.begin(), patches_here.end()), patches_here.end());
-    for (std::size_t p : patches_here) ++patch_vertices[p];
-    const std::size_t n_fans = fans.count(v, begin, n, tris, [](std::uint32_t) { return true; });
-    if (n_fans > 1) {
-      ++rep.n_nonmanifold_vertices;
-      for (std::size_t p : patches_here) patch_bad_vertex[p] = 1;
-      note("vertex " + std::to_string(v) + " has " + std::to_string(n_fans) + " fans of triangles");
-    }
-  }
+  rep.euler_characteristic = static_cast<long>(n_vertices) - static_cast<long>(n_edges) + static_cast<long>(n_tris);
 
   // Each patch's Euler characteristic against its loops: 2 - 2g - L. A curve the
   // patch runs both ways (a seam within it) is cut open first, as its loops draw
   // the patch: each of its edges counts twice, each of its vertices once per fan
   // of the patch's triangles left when those edges no longer join them.
-  if (!model.patches.empty()) {
-    std::vector<long> patch_faces(model.patches.size(), 0);
-    for (std::uint32_t t = 0; t < tris.size(); ++t) ++patch_faces[patch_of(t)];
+  if (has_patches) {
+    detail::FanCounter fans;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> seam_vertices;  // (vertex, patch)
     for (const auto& seg : segments) {
       if (seg.uses < 2) continue;
-      patch_edges[seg.patch] += 1;
+      tally.edges[seg.patch] += 1;
       seam_vertices.push_back({static_cast<std::uint32_t>(seg.key >> 32), seg.patch});
       seam_vertices.push_back({static_cast<std::uint32_t>(seg.key), seg.patch});
     }
@@ -427,73 +624,57 @@ ValidationReport validate(const Model& model, const MeshResult& result) {
         const detail::PatchSegment* seg = find_segment(detail::edge_key(pv, w), pp);
         return !(seg && seg->uses >= 2);
       });
-      patch_vertices[p] += static_cast<long>(cut) - static_cast<long>(whole);
+      tally.vertices[p] += static_cast<long>(cut) - static_cast<long>(whole);
     }
     for (std::size_t k = 0; k < segments.size(); ++k)
-      if (!segment_used[k]) ++patch_edge_mismatch[segments[k].patch];  // a loop segment of none of its triangles
-    rep.patch_euler_characteristic.assign(model.patches.size(), 0);
-    rep.patch_genus.assign(model.patches.size(), -1);
-    for (std::size_t p = 0; p < model.patches.size(); ++p) {
-      const long chi = patch_vertices[p] - patch_edges[p] + patch_faces[p];
+      if (!segment_used[k]) ++tally.edge_mismatch[segments[k].patch];  // a loop segment of none of its triangles
+    rep.patch_euler_characteristic.assign(n_patches, 0);
+    rep.patch_genus.assign(n_patches, -1);
+    for (std::size_t p = 0; p < n_patches; ++p) {
+      const long chi = tally.vertices[p] - tally.edges[p] + tally.faces[p];
       const long gap = 2 - static_cast<long>(model.patches[p].loops.size()) - chi;  // 2g
       rep.patch_euler_characteristic[p] = chi;
       if (gap == 0) {
         rep.patch_genus[p] = 0;
-      } else if (gap > 0 && gap % 2 == 0 && patch_edge_mismatch[p] == 0 && !patch_bad_vertex[p]) {
+      } else if (gap > 0 && gap % 2 == 0 && tally.edge_mismatch[p] == 0 && !tally.bad_vertex[p]) {
         rep.patch_genus[p] = static_cast<int>(gap / 2);
         ++rep.n_patches_with_genus;
       } else {
         ++rep.n_bad_euler;
-        note("patch " + std::to_string(p) + ": Euler characteristic " + std::to_string(chi) + " with " +
-             std::to_string(model.patches[p].loops.size()) + " loop(s) matches no genus");
+        if (euler_notes.wants())
+          euler_notes.add("patch " + std::to_string(p) + ": Euler characteristic " + std::to_string(chi) + " with " +
+                          std::to_string(model.patches[p].loops.size()) + " loop(s) matches no genus");
       }
     }
   }
+  BigVector<std::uint32_t>().swap(around);
+  BigVector<std::uint32_t>().swap(first_around);
 
-  // Interior points belong to their own patch's triangles only.
-  for (std::uint32_t t = 0; t < tris.size(); ++t) {
-    const std::uint32_t p = t < result.triangle_patch.size() ? result.triangle_patch[t] : 0;
-    for (std::uint32_t v : tris[t]) {
-      if (v < model.owner.size() && model.owner[v] >= 0 && static_cast<std::uint32_t>(model.owner[v]) != p) {
-        ++rep.n_foreign_triangles;
-        note("triangle " + std::to_string(t) + " of patch " + std::to_string(p) + " has point " +
-             std::to_string(v) + " of patch " + std::to_string(model.owner[v]));
-        break;
-      }
-    }
-  }
+  // Pass 4. No two triangles meet where they should not: the pairs that share no
+  // corner (those that do, pass 3 tested).
+  grid->find_disjoint_pairs(plane, crossings, &ticker);
+  grid.reset();
+  const detail::SelfIntersections found_crossings = crossings.result();
+  rep.n_intersections = found_crossings.n_pairs;
+  for (const auto& pair : found_crossings.examples)
+    crossing_notes.add("triangles " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) +
+                       " meet where they should not");
 
-  // No two triangles meet where they should not.
-  const detail::SelfIntersections crossings = detail::find_self_intersections(Q, tris, plane);
-  rep.n_intersections = crossings.n_pairs;
-  for (const auto& pair : crossings.examples)
-    note("triangles " + std::to_string(pair[0]) + " and " + std::to_string(pair[1]) + " meet where they should not");
-
-  // Angles: smallest overall and per patch, and the 1st percentile.
-  std::vector<double> angles;
-  angles.reserve(3 * tris.size());
-  rep.min_angle_deg = tris.empty() ? 0 : 180;
-  for (double& m : rep.patch_min_angle_deg) m = 180;
-  for (std::uint32_t t = 0; t < tris.size(); ++t) {
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 &a = Q[tris[t][k]], &b = Q[tris[t][(k + 1) % 3]], &c = Q[tris[t][(k + 2) % 3]];
-      const Vec3 u = b - a, v = c - a;
-      const double ang = std::atan2(norm(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
-      angles.push_back(ang);
-      rep.min_angle_deg = std::min(rep.min_angle_deg, ang);
-      if (!model.patches.empty())
-        rep.patch_min_angle_deg[patch_of(t)] = std::min(rep.patch_min_angle_deg[patch_of(t)], ang);
-    }
-  }
-  std::vector<char> has_triangles(model.patches.size(), 0);
-  for (std::uint32_t t = 0; t < tris.size() && !has_triangles.empty(); ++t) has_triangles[patch_of(t)] = 1;
-  for (std::size_t p = 0; p < model.patches.size(); ++p)
-    if (!has_triangles[p]) rep.patch_min_angle_deg[p] = 0;
+  // Angles: the smallest per patch (0 for a patch without triangles), the 1st percentile.
+  for (std::size_t p = 0; p < n_patches; ++p) rep.patch_min_angle_deg[p] = tally.faces[p] > 0 ? tally.min_angle[p] : 0;
   if (!angles.empty()) {
     auto nth = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 100);
     std::nth_element(angles.begin(), nth, angles.end());
     rep.angle_p01_deg = *nth;
   }
+
+  // The first messages, in the order of the checks.
+  Notes all;
+  for (const Notes* n : {&lost_notes, &orientation_notes, &degenerate_notes, &edge_notes, &boundary_notes,
+                         &constraint_notes, &fan_notes, &euler_notes, &foreign_notes, &crossing_notes})
+    all.append(*n);
+  rep.messages = std::move(all.first);
+  ticker.finish();
   return rep;
 }
 

@@ -9,7 +9,7 @@
 # module is kept from files (core: no <fstream>, <cstdio>, <filesystem>).
 set(_layers_core core)
 set(_layers_patches core patches sdmesh)
-set(_layers_check core patches check sdmesh)
+set(_layers_check core patches check sdmesh tbb)
 set(_layers_generate core patches generate sdmesh)
 set(_layers_io core patches io sdmesh tbb)
 set(_layers_parallel core patches check io parallel sdmesh tbb)

@@ -2,7 +2,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_executable(sdmesh_tests tests_main.cpp)
-target_link_libraries(sdmesh_tests PRIVATE sdmesh::sdmesh Catch2::Catch2 sdmesh_warnings)
+target_link_libraries(sdmesh_tests PRIVATE sdmesh::sdmesh Catch2::Catch2 TBB::tbb sdmesh_warnings)
 # Tests may reach private module headers (core/, io/, ...).
 target_include_directories(sdmesh_tests PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(sdmesh_tests PRIVATE SDMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -1,6 +1,7 @@
 #pragma once
 /// An independent check of a mesh against its model.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -78,11 +79,24 @@ struct ValidationReport {
 /// triangles, each patch's Euler characteristic against its loops, folds and
 /// degenerate triangles, and the Delaunay property of interior edges (exact in the
 /// plane, Definition 4 d) on surfaces). Works on any mesh against its model.
-/// O(T log T) time (expected, for meshes of roughly even density), serial.
-/// Runs against result.flipped_patches: those patches' triangles must run against
-/// their loops (so that every seam is used once each way and closed parts face as
+/// O(T) expected time (for meshes of roughly even density), in parallel on the
+/// caller's TBB arena (a host limits it with tbb::global_control or its own
+/// task_arena); the report is the same at every thread count. Runs against
+/// result.flipped_patches: those patches' triangles must run against their loops
+/// (so that every seam is used once each way and closed parts face as
 /// Options::orientation asked), the others with them.
 ValidationReport validate(const Model& model, const MeshResult& result);
+
+/// Options of validate(); every field documents its default.
+struct ValidateOptions {
+  /// Called with the share of the work done (0..1, never decreasing, by triangles
+  /// checked; about a thousand calls at most, the last with 1), from whichever worker
+  /// thread finished a block, one call at a time; empty = no calls. It must not throw.
+  std::function<void(double)> progress;
+};
+
+/// validate() with options (progress).
+ValidationReport validate(const Model& model, const MeshResult& result, const ValidateOptions& options);
 
 /// One line naming the non-zero counts of the failed properties ("3 lost points, 1
 /// folds", and "mesh area A != domain area B" when the areas differ); "unknown

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "core/predicates.h"
 #include "check/self_intersection.h"
 #include "test_models.h"
@@ -515,4 +517,77 @@ TEST_CASE("self-intersections: the exact pair test on hand-made configurations",
   CHECK_FALSE(meets(base, {15, 7, 8}));  // 1e-300 above the face: apart, exactly
   CHECK(detail::is_degenerate_triangle(P[0], P[6], P[11]));
   CHECK_FALSE(detail::is_degenerate_triangle(P[0], P[1], P[15]));
+}
+
+namespace {
+
+// Every field of the report, messages included, as one comparable text.
+std::string report_text(const ValidationReport& v) {
+  std::string s;
+  for (const ValidationCount& c : validation_counts(v)) s += std::string(c.key) + "=" + std::to_string(c.count) + " ";
+  s += "sharp=" + std::to_string(v.n_sharp_edges) + " genus=" + std::to_string(v.n_patches_with_genus) +
+       " chi=" + std::to_string(v.euler_characteristic) + " free=" + std::to_string(v.n_free_edges) +
+       " min=" + std::to_string(v.min_angle_deg) + " p01=" + std::to_string(v.angle_p01_deg) +
+       " area=" + std::to_string(v.area_mesh) + "/" + std::to_string(v.area_domain) + "\n";
+  for (std::size_t p = 0; p < v.patch_genus.size(); ++p)
+    s += std::to_string(v.patch_euler_characteristic[p]) + "," + std::to_string(v.patch_genus[p]) + "," +
+         std::to_string(v.patch_min_angle_deg[p]) + "," + std::to_string(v.patch_delaunay_violations[p]) + " ";
+  for (const std::string& m : v.messages) s += "\n" + m;
+  return s;
+}
+
+ValidationReport validate_on(int threads, const Model& m, const MeshResult& r, const ValidateOptions& o = {}) {
+  tbb::task_arena arena(threads);
+  ValidationReport v;
+  arena.execute([&] { v = validate(m, r, o); });
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("validate: the same report at 1, 2 and 4 threads, on broken meshes with many findings",
+          "[validate][threads]") {
+  // Enough triangles for many blocks of every pass; broken on purpose in several
+  // ways at once, so that every kind of message competes for the first 20.
+  for (const char* which : {"plane", "surface"}) {
+    CAPTURE(which);
+    const Model m = std::string(which) == "plane" ? generate_plane_holes(0.006, 3)
+                                                  : generate_sphere_cap(sphere_cap_rho_for_triangles(100000));
+    MeshResult r = mesh_of(m);
+    REQUIRE(r.triangles.size() > 50000);
+    REQUIRE(validate(m, r).ok());
+    const std::uint32_t n = static_cast<std::uint32_t>(m.n_points());
+    std::uint64_t seed = 11;
+    auto next = [&seed] { return (seed = seed * 6364136223846793005ull + 1442695040888963407ull) >> 33; };
+    for (std::size_t t = 5; t < r.triangles.size(); t += 97) r.triangles[t][next() % 3] = static_cast<std::uint32_t>(next() % n);
+    for (std::size_t t = 0; t < r.triangles.size(); t += 1013) r.triangles.push_back(r.triangles[t]);
+    r.triangle_patch.resize(r.triangles.size(), 0);
+    r.triangles.erase(r.triangles.begin() + 1000, r.triangles.begin() + 1050);
+    r.triangle_patch.erase(r.triangle_patch.begin() + 1000, r.triangle_patch.begin() + 1050);
+    const ValidationReport one = validate_on(1, m, r);
+    CHECK_FALSE(one.ok());
+    CHECK(one.n_intersections > 100);
+    CHECK(one.messages.size() == 20);
+    CHECK(report_text(validate_on(2, m, r)) == report_text(one));
+    CHECK(report_text(validate_on(4, m, r)) == report_text(one));
+  }
+}
+
+TEST_CASE("validate: progress moves through the passes, never back, and ends at 1", "[validate][progress]") {
+  const Model m = generate_sphere_cap(sphere_cap_rho_for_triangles(100000));
+  const MeshResult r = mesh_of(m);
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    std::vector<double> seen;
+    ValidateOptions o;
+    o.progress = [&seen](double f) { seen.push_back(f); };
+    const ValidationReport v = validate_on(threads, m, r, o);
+    CHECK(v.ok());
+    REQUIRE(seen.size() >= 10);  // some calls between the start and the end
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(seen.front() > 0);
+    CHECK(seen.back() == 1.0);
+    CHECK(std::count_if(seen.begin(), seen.end(), [](double f) { return f > 0.2 && f < 0.8; }) > 0);
+    CHECK(seen.size() <= 1001);
+  }
 }
