@@ -11,6 +11,7 @@
 
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
+#include <sdmesh/validate.h>
 #include <sdmesh/version.h>
 
 #include "apps/cli.h"
@@ -46,7 +47,8 @@ constexpr const char* kUsage =
     "                            or holes; a .node file always is its convex hull\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
     "                            left of it as OBJ line segments over every input point\n"
-    "      On a terminal, stderr shows a progress bar (stage, patches done, seconds).\n";
+    "      On a terminal, stderr shows a progress bar (stage, patches done or triangles\n"
+    "      validated, seconds).\n";
 
 struct MeshArgs {
   MeshFrontEnd front_end;
@@ -222,7 +224,14 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
 
   bar.update("validating", 0);
   stage = Clock::now();
-  const ValidationReport v = validate(model, result);
+  ValidateOptions validate_options;
+  if (bar.enabled()) {
+    const std::string n_triangles = std::to_string(result.triangles.size());
+    validate_options.progress = [&bar, n_triangles](double f) {
+      bar.update("validating", f, n_triangles + " triangles");
+    };
+  }
+  const ValidationReport v = validate(model, result, validate_options);
   t.validate = seconds_since(stage);
   for (std::size_t p = 0; p < result.patches.size(); ++p) {
     result.patches[p].min_angle_deg = v.patch_min_angle_deg[p];
