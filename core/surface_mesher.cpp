@@ -47,8 +47,10 @@ using FrontSegment = SurfaceFront::Slot;
 
 class SurfaceMesher {
  public:
+  // with_normals false (the walk, on a band of the points): the loop segments get no
+  // normal (a zero vector, which folds against nothing); the walk makes its own.
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel,
-                const Layers* layers = nullptr)
+                const Layers* layers = nullptr, bool with_normals = true)
       : layers_(layers ? std::make_unique<Layers>(*layers) : nullptr),
         input_(&problem.points),
         on_loop_(problem.points.size(), 0),
@@ -118,7 +120,7 @@ class SurfaceMesher {
     }
     const LoopNormalInput normal_input{pts_, on_loop_, has_interior_, layers_.get(), nearest_points()};
     for (const auto& loop : loops) {
-      const std::vector<Vec3> normals = loop_normals(normal_input, loop);
+      const std::vector<Vec3> normals = with_normals ? loop_normals(normal_input, loop) : std::vector<Vec3>(loop.size());
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);
     }
   }
@@ -682,7 +684,7 @@ std::vector<std::array<std::uint32_t, 3>> walk_surface_triangles(const SurfacePr
                                                                  std::array<std::uint32_t, 2>& to,
                                                                  QueryExtent* extent) {
   SurfaceStats stats;
-  SurfaceMesher mesher(problem, stats, nullptr);
+  SurfaceMesher mesher(problem, stats, nullptr, nullptr, /*with_normals=*/false);
   return mesher.walk(from, side, to, extent);
 }
 
