@@ -19,6 +19,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
 
 #include "core/huge_pages.h"
 
@@ -78,79 +79,126 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     return std::move(topo);
   };
   if (3 * F >= PatchTopology::kBoundary) return fail();
-  // Slots grouped by start vertex (CSR, slot order kept), each with its end.
-  struct Out {
-    std::uint32_t slot, to;
-  };
-  std::vector<std::uint32_t> start(V + 1, 0);
-  for (const auto& t : local) {
-    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return fail();
-    for (auto v : t) {
-      if (v >= V) return fail();
-      ++start[v + 1];
-    }
-  }
-  for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
-  for (std::size_t v = 0; v < V; ++v)
-    if (topo.global[v] >= points.size()) return fail();
   // A patch much larger than the others is alone on the critical path once they
-  // are done: its per-vertex and per-face passes run in parallel (nested in the
-  // patch's task; serial below kGrain, as most patches are). Each writes only its
-  // own elements, so the result does not depend on the split.
+  // are done: its passes run in parallel (nested in the patch's task; serial below
+  // kGrain, as most patches are). Each writes only its own elements, or places
+  // slots with relaxed atomic counters where the order within a vertex's list does
+  // not matter (the twin search; first_slot is the lowest slot either way), so the
+  // result does not depend on the split.
+  const bool parallel = F >= 4 * kGrain && tbb::this_task_arena::max_concurrency() > 1;
   auto for_range = [](std::size_t n, const auto& body) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
                       [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
   };
+  for (std::size_t v = 0; v < V; ++v)
+    if (topo.global[v] >= points.size()) return fail();
+  // Slots grouped by start vertex (CSR), each with its end.
+  struct Out {
+    std::uint32_t slot, to;
+  };
+  std::vector<std::uint32_t> start(V + 1, 0);
+  std::atomic<bool> bad{false};
+  auto count = [&](std::size_t first, std::size_t last, bool atomic) {
+    for (std::size_t f = first; f < last; ++f) {
+      const auto& t = local[f];
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
+        bad.store(true, std::memory_order_relaxed);
+        continue;
+      }
+      for (auto v : t) {
+        if (atomic) __atomic_fetch_add(&start[v + 1], 1u, __ATOMIC_RELAXED);
+        else ++start[v + 1];
+      }
+    }
+  };
+  if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
+  else count(0, F, false);
+  if (bad.load()) return fail();
+  for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
   topo.normal.resize(F);
   for_range(F, [&](std::size_t b, std::size_t e) {
     for (std::size_t f = b; f < e; ++f) topo.normal[f] = unit_normal(points, topo.global, local[f]);
   });
-  std::vector<Out> out(S);
+  std::unique_ptr<Out[]> out(new Out[S]);  // every element written below, first touched there
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::uint32_t s = 0; s < S; ++s) {
-      const auto& t = local[s / 3];
-      out[fill[t[s % 3]]++] = {s, t[(s % 3 + 1) % 3]};
-    }
+    auto place = [&](std::size_t first, std::size_t last, bool atomic) {
+      for (std::size_t f = first; f < last; ++f)
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          const auto& t = local[f];
+          const std::uint32_t v = t[k];
+          const std::uint32_t at = atomic ? __atomic_fetch_add(&fill[v], 1u, __ATOMIC_RELAXED) : fill[v]++;
+          out[at] = {static_cast<std::uint32_t>(3 * f + k), t[(k + 1) % 3]};
+        }
+    };
+    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { place(b, e, true); });
+    else place(0, F, false);
   }
   topo.first_slot.resize(V);
   topo.degree.resize(V);
-  for (std::size_t v = 0; v < V; ++v) {
-    topo.degree[v] = start[v + 1] - start[v];
-    topo.first_slot[v] = topo.degree[v] ? out[start[v]].slot : PatchTopology::kNone;
-  }
+  for_range(V, [&](std::size_t first, std::size_t last) {
+    for (std::size_t v = first; v < last; ++v) {
+      topo.degree[v] = start[v + 1] - start[v];
+      std::uint32_t lowest = PatchTopology::kNone;
+      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) lowest = std::min(lowest, out[i].slot);
+      topo.first_slot[v] = lowest;
+    }
+  });
   // Twins: a -> b pairs with the one b -> a; an edge run twice one way is no manifold.
-  std::vector<std::uint32_t> twin(S, kNo);
-  std::atomic<bool> bad{false};
+  std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // each slot written once, by its start vertex
   for_range(V, [&](std::size_t first, std::size_t last) {
     for (std::size_t a = first; a < last; ++a) {
       for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
         const std::uint32_t b = out[i].to;
+        std::uint32_t found = kNo;
         for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
           if (out[j].to == b) bad.store(true, std::memory_order_relaxed);
         for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
           if (out[j].to == a) {
-            twin[out[i].slot] = out[j].slot;
+            found = out[j].slot;
             break;
           }
         }
+        twin[out[i].slot] = found;
       }
     }
   });
   if (bad.load()) return fail();
-  out.clear();
-  out.shrink_to_fit();
-  // Edges in slot order: the lower slot of a pair is side 0.
+  out.reset();
+  // Edges in slot order: the lower slot of a pair is side 0. Blocks of slots count
+  // their edges and boundary slots, then number them from their prefix sums.
   topo.slot.resize(S);
-  for (std::uint32_t s = 0; s < S; ++s) {
-    if (twin[s] == kNo) {
-      topo.slot[s] = PatchTopology::kBoundary | static_cast<std::uint32_t>(topo.boundary.size());
-      topo.boundary.push_back(s);
-    } else if (twin[s] > s) {
-      topo.slot[s] = 2 * topo.n_edges;
-      topo.slot[twin[s]] = 2 * topo.n_edges + 1;
-      ++topo.n_edges;
+  {
+    constexpr std::size_t kBlock = std::size_t{1} << 16;
+    const std::size_t n_blocks = (S + kBlock - 1) / kBlock;
+    std::vector<std::uint32_t> edges_before(n_blocks + 1, 0), boundary_before(n_blocks + 1, 0);
+    tbb::parallel_for(std::size_t{0}, n_blocks, [&](std::size_t blk) {
+      std::uint32_t e = 0, bd = 0;
+      for (std::size_t s = blk * kBlock; s < std::min<std::size_t>(S, (blk + 1) * kBlock); ++s) {
+        if (twin[s] == kNo) ++bd;
+        else if (twin[s] > s) ++e;
+      }
+      edges_before[blk + 1] = e, boundary_before[blk + 1] = bd;
+    });
+    for (std::size_t blk = 0; blk < n_blocks; ++blk) {
+      edges_before[blk + 1] += edges_before[blk];
+      boundary_before[blk + 1] += boundary_before[blk];
     }
+    topo.n_edges = edges_before[n_blocks];
+    topo.boundary.resize(boundary_before[n_blocks]);
+    tbb::parallel_for(std::size_t{0}, n_blocks, [&](std::size_t blk) {
+      std::uint32_t e = edges_before[blk], bd = boundary_before[blk];
+      for (std::size_t s = blk * kBlock; s < std::min<std::size_t>(S, (blk + 1) * kBlock); ++s) {
+        if (twin[s] == kNo) {
+          topo.slot[s] = PatchTopology::kBoundary | bd;
+          topo.boundary[bd++] = static_cast<std::uint32_t>(s);
+        } else if (twin[s] > s) {
+          topo.slot[s] = 2 * e;
+          topo.slot[twin[s]] = 2 * e + 1;
+          ++e;
+        }
+      }
+    });
   }
   // Fans: turning around v (the slot into v in the same face, then its twin) either
   // meets every face at v and comes back (closed), or reaches the patch boundary
