@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <set>
+#include <string>
 #include <vector>
 
 #include <sdmesh/generate.h>
@@ -18,6 +19,7 @@
 
 #include "check/quality.h"
 #include "core/edge_map.h"
+#include "generate/hard_clouds.h"
 #include "core/patch_split.h"
 #include "core/surface_checks.h"
 #include "core/surface_mesher.h"
@@ -168,4 +170,38 @@ TEST_CASE("a surface patch big enough to be cut gives the same bytes at 1, 2 and
       CHECK(mesh(m, o).triangles == one.triangles);
     }
   }
+}
+
+TEST_CASE("hard clouds cut into small pieces stay valid: noisy, curved, anisotropic, graded", "[surface][split][robust]") {
+  // split_points far below the patch sizes cuts every patch of these clouds (where a
+  // cut exists), and the pieces again: whatever the cut gives must pass the
+  // certificate, since a cut that breaks d) falls back to the whole patch.
+  std::vector<Model> clouds;
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    clouds.push_back(detail::noisy_paper_surface("torus", 0.08, 0.4, 0.3, seed));
+    clouds.push_back(detail::noisy_paper_surface("sphere-cap", 0.03, 0.5, 0.3, seed));
+    clouds.push_back(detail::noisy_paper_surface("cylinder-cuboid", 0.06, 0.3, 0.2, seed));
+    clouds.push_back(detail::height_field(60, 12, 0.3, seed));
+    clouds.push_back(detail::saddle(0.02, 60, 1.0, 0.3, seed));
+    clouds.push_back(detail::anisotropic_sheet(8, 0.3, seed));
+    clouds.push_back(detail::graded_sheet(20, seed));
+  }
+  std::size_t n_cut = 0;
+  for (std::size_t i = 0; i < clouds.size(); ++i) {
+    INFO("cloud " << i);
+    Options o;
+    o.split_points = 0;
+    const auto whole = canonical(mesh(clouds[i], o).triangles);
+    o.split_points = 400;
+    o.threads = 2;
+    const MeshResult r = mesh(clouds[i], o);
+    const ValidationReport v = validate(clouds[i], r);
+    CAPTURE(v.messages.empty() ? std::string() : v.messages.front());
+    CHECK(v.ok());
+    CHECK(v.n_lost_points == 0);
+    o.threads = 1;
+    CHECK(mesh(clouds[i], o).triangles == r.triangles);
+    n_cut += canonical(r.triangles) != whole;  // a cut kept (not fallen back to the whole patch)
+  }
+  CHECK(n_cut >= clouds.size() / 2);
 }
