@@ -41,7 +41,7 @@ int projection_axis(const Vec3& a, const Vec3& b, const Vec3& c) {
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&m](int i, int j) { return m[i] > m[j]; });
   for (int k : order)
-    if (orient2d(project(a, k), project(b, k), project(c, k)) != 0) return k;
+    if (orient2d_inline(project(a, k), project(b, k), project(c, k)) != 0) return k;
   return -1;
 }
 
@@ -53,8 +53,8 @@ bool within(const Vec2& p, const Vec2& q, const Vec2& u) {
 
 /// Closed segments pq and uv share a point.
 bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
-  const int d1 = orient2d(p, q, u), d2 = orient2d(p, q, v);
-  const int d3 = orient2d(u, v, p), d4 = orient2d(u, v, q);
+  const int d1 = orient2d_inline(p, q, u), d2 = orient2d_inline(p, q, v);
+  const int d3 = orient2d_inline(u, v, p), d4 = orient2d_inline(u, v, q);
   if (d1 * d2 < 0 && d3 * d4 < 0) return true;
   return (d1 == 0 && within(p, q, u)) || (d2 == 0 && within(p, q, v)) || (d3 == 0 && within(u, v, p)) ||
          (d4 == 0 && within(u, v, q));
@@ -62,12 +62,12 @@ bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
 
 /// p lies in the closed triangle a, b, c of orientation turn (+1 or -1).
 bool in_triangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, int turn) {
-  return orient2d(a, b, p) * turn >= 0 && orient2d(b, c, p) * turn >= 0 && orient2d(c, a, p) * turn >= 0;
+  return orient2d_inline(a, b, p) * turn >= 0 && orient2d_inline(b, c, p) * turn >= 0 && orient2d_inline(c, a, p) * turn >= 0;
 }
 
 /// The closed segment pq meets the closed, non-degenerate triangle abc, all in one plane.
 bool segment_meets_triangle_2d(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, const Vec2& c) {
-  const int turn = orient2d(a, b, c);
+  const int turn = orient2d_inline(a, b, c);
   return in_triangle(p, a, b, c, turn) || in_triangle(q, a, b, c, turn) || segments_meet(p, q, a, b) ||
          segments_meet(p, q, b, c) || segments_meet(p, q, c, a);
 }
@@ -143,7 +143,7 @@ bool triangles_meet_improperly(const Vec3* P, const std::array<std::uint32_t, 3>
     if (!planar && orient3d(u, v, c, d) != 0) return false;
     const int k = planar ? 2 : projection_axis(u, v, c);
     const Vec2 pu = project(u, k), pv = project(v, k);
-    return orient2d(pu, pv, project(c, k)) * orient2d(pu, pv, project(d, k)) > 0;
+    return orient2d_inline(pu, pv, project(c, k)) * orient2d_inline(pu, pv, project(d, k)) > 0;
   }
   if (n_shared == 1) {
     // They share a: they meet elsewhere exactly when the edge of one opposite a

@@ -119,7 +119,7 @@ double min_angle_deg(const std::vector<Vec2>& P,
 // exactly; independent of t's orientation (incircle's sign flips with its turn).
 bool breaks_local_delaunay(const std::vector<Vec2>& P, const std::array<std::uint32_t, 3>& t,
                            std::uint32_t opposite) {
-  const int turn = orient2d(P[t[0]], P[t[1]], P[t[2]]);
+  const int turn = orient2d_inline(P[t[0]], P[t[1]], P[t[2]]);
   return turn != 0 && incircle(P[t[0]], P[t[1]], P[t[2]], P[opposite]) * turn > 0;
 }
 
@@ -328,7 +328,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
       degenerate[t] = detail::is_degenerate_triangle(Q[tri[0]], Q[tri[1]], Q[tri[2]]) ? 1 : 0;
       if (plane) {
         const int want = plane_turn(p);
-        if (detail::orient2d(P[tri[0]], P[tri[1]], P[tri[2]]) * want <= 0) {
+        if (detail::orient2d_inline(P[tri[0]], P[tri[1]], P[tri[2]]) * want <= 0) {
           ++f.bad_orientation;
           if (f.orientation_notes.wants())
             f.orientation_notes.add("triangle " + std::to_string(t) +

@@ -27,6 +27,11 @@ inline int orient2d_inline(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double bound = kFilterUlps * (std::abs(left) + std::abs(right)) + 0x1p-1000;
   if (det > bound) return 1;
   if (-det > bound) return -1;
+  // Both products exactly zero (a difference of doubles is 0 only for equal ones):
+  // a corner repeated, or collinear along an axis. Common in the certificate's
+  // tests of triangles that share corners; exact without the slow stages.
+  const bool left_zero = b.x == a.x || c.y == a.y, right_zero = b.y == a.y || c.x == a.x;
+  if (left_zero && right_zero) return 0;
   return orient2d(a, b, c);
 }
 
