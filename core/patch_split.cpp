@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/edge_map.h"
+#include "core/surface_checks.h"
 #include "core/surface_front.h"
 
 namespace sdmesh::detail {
@@ -238,6 +239,44 @@ bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
   return split_patch(pr, out, [](const SurfaceProblem& band, std::array<std::uint32_t, 2> from,
                                  const std::function<int(std::uint32_t)>& side, std::array<std::uint32_t, 2>& to,
                                  QueryExtent* reach) { return walk_surface_triangles(band, from, side, to, reach); });
+}
+
+bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
+                         const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces,
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips) {
+  out = split.corridor;
+  for (int k = 0; k < 2; ++k)
+    for (const auto& t : pieces[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+  const std::size_t n = problem.points.size();
+  std::vector<char> ring(n, 0);
+  for (const auto& t : split.corridor)
+    for (std::uint32_t v : t) ring[v] = 1;
+  for (int r = 0; r < 2; ++r) {
+    std::vector<char> wider = ring;
+    for (const auto& t : out)
+      if (ring[t[0]] || ring[t[1]] || ring[t[2]]) wider[t[0]] = wider[t[1]] = wider[t[2]] = 1;
+    ring.swap(wider);
+  }
+  std::vector<std::uint32_t> near;
+  std::vector<std::array<std::uint32_t, 3>> local;
+  for (std::uint32_t f = 0; f < out.size(); ++f)
+    if (ring[out[f][0]] && ring[out[f][1]] && ring[out[f][2]]) near.push_back(f), local.push_back(out[f]);
+  std::size_t n_loop = 0;
+  for (const auto& l : problem.loops) n_loop += l.size();
+  EdgeMap loop_segments(2 * n_loop + 16);
+  for (const auto& l : problem.loops)
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
+      loop_segments.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+    }
+  std::vector<std::uint64_t> suspects;
+  for (const auto& t : split.corridor)
+    for (int c = 0; c < 3; ++c) suspects.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
+  std::vector<std::uint32_t> rank(n);
+  for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
+  flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
+  for (std::size_t k = 0; k < near.size(); ++k) out[near[k]] = local[k];
+  return count_d_violations(problem, local) == 0;
 }
 
 }  // namespace sdmesh::detail

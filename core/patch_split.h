@@ -68,4 +68,14 @@ bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
 /// checks it. Throws nothing the walk does not.
 bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
 
+/// The corridor and the pieces' triangles (pieces[k] in piece k's indices) as one
+/// mesh of the patch, in problem indices, into out; then the repair pass over the
+/// triangles within two rings of the corridor (loop segments never flipped; flips
+/// counts them) and Definition 4 d) checked there. False where d) still fails (the
+/// caller then meshes the patch whole). The whole is sound by construction: each
+/// piece is, and its loops meet the corridor edge for edge.
+bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
+                         const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces,
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips);
+
 }  // namespace sdmesh::detail

@@ -20,8 +20,6 @@
 #include "check/quality.h"
 #include "core/plane_mesher.h"
 #include "core/patch_split.h"
-#include "core/edge_map.h"
-#include "core/surface_checks.h"
 #include "core/surface_mesher.h"
 #include "patches/plane_domain.h"
 #include "patches/surface_domain.h"
@@ -103,55 +101,16 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
   if (!failed[0] && !failed[1]) {
-    Triangles out = split.corridor;
-    for (int k = 0; k < 2; ++k)
-      for (const auto& t : part[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
-    // The repair pass on the corridor's edges, loop segments never flipped, over the
-    // triangles within two rings of the corridor (the rest is the pieces' own, done),
-    // then Definition 4 d) there. The whole is sound by construction: each piece is,
-    // and its loops meet the corridor edge for edge.
-    const std::size_t n = problem.points.size();
-    std::vector<char> ring(n, 0);
-    for (const auto& t : split.corridor)
-      for (std::uint32_t v : t) ring[v] = 1;
-    for (int r = 0; r < 2; ++r) {
-      std::vector<char> wider = ring;
-      for (const auto& t : out)
-        if (ring[t[0]] || ring[t[1]] || ring[t[2]]) wider[t[0]] = wider[t[1]] = wider[t[2]] = 1;
-      ring.swap(wider);
-    }
-    std::vector<std::uint32_t> near;
-    Triangles local;
-    for (std::uint32_t f = 0; f < out.size(); ++f)
-      if (ring[out[f][0]] && ring[out[f][1]] && ring[out[f][2]]) near.push_back(f), local.push_back(out[f]);
-    std::size_t n_loop = 0;
-    for (const auto& l : problem.loops) n_loop += l.size();
-    EdgeMap loop_segments(2 * n_loop + 16);
-    for (const auto& l : problem.loops)
-      for (std::size_t i = 0; i < l.size(); ++i) {
-        const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
-        loop_segments.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
-      }
-    std::vector<std::uint64_t> suspects;
-    for (const auto& t : split.corridor)
-      for (int c = 0; c < 3; ++c) {
-        const std::uint32_t a = t[c], b = t[(c + 1) % 3];
-        suspects.push_back(edge_key(std::min(a, b), std::max(a, b)));
-      }
-    std::vector<std::uint32_t> rank(n);
-    for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
-    const std::size_t flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
-    for (std::size_t k = 0; k < near.size(); ++k) out[near[k]] = local[k];
-    if (count_d_violations(problem, local) == 0) {
+    Triangles out;
+    std::size_t flips = 0;
+    if (join_surface_pieces(problem, split, part, out, flips)) {
       stats = piece_stats[0];
-      for (const SurfaceStats* s : {&piece_stats[1]}) {
-        stats.n_steps += s->n_steps, stats.n_singular += s->n_singular, stats.n_rejected += s->n_rejected;
-        stats.n_radius_growths += s->n_radius_growths, stats.n_deferred += s->n_deferred;
-        stats.n_flips += s->n_flips, stats.n_reach_growths += s->n_reach_growths;
-        stats.n_recovered_regions += s->n_recovered_regions, stats.n_recovered_points += s->n_recovered_points;
-        stats.n_suspects += s->n_suspects;
-      }
-      stats.n_flips += flips;
+      const SurfaceStats& s = piece_stats[1];
+      stats.n_steps += s.n_steps, stats.n_singular += s.n_singular, stats.n_rejected += s.n_rejected;
+      stats.n_radius_growths += s.n_radius_growths, stats.n_deferred += s.n_deferred;
+      stats.n_flips += s.n_flips + flips, stats.n_reach_growths += s.n_reach_growths;
+      stats.n_recovered_regions += s.n_recovered_regions, stats.n_recovered_points += s.n_recovered_points;
+      stats.n_suspects += s.n_suspects;
       return out;
     }
   }

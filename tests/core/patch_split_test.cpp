@@ -135,20 +135,10 @@ TEST_CASE("a surface patch cut along its corridor: the pieces and the corridor m
       REQUIRE(detail::split_surface(pr, split));
       CHECK(split.pieces[0].points.size() > pr.points.size() / 4);
       CHECK(split.pieces[1].points.size() > pr.points.size() / 4);
-      Triangles cut = split.corridor;
-      for (int k = 0; k < 2; ++k)
-        for (const auto& t : detail::mesh_surface(split.pieces[k]))
-          cut.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
-      detail::EdgeMap loops;
-      for (const auto& l : pr.loops)
-        for (std::size_t i = 0; i < l.size(); ++i)
-          loops.insert(detail::edge_key(std::min(l[i], l[(i + 1) % l.size()]), std::max(l[i], l[(i + 1) % l.size()])), 1);
-      std::vector<std::uint64_t> suspects;
-      for (const auto& t : split.corridor)
-        for (int c = 0; c < 3; ++c) suspects.push_back(detail::edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
-      std::vector<std::uint32_t> rank(pr.points.size());
-      for (std::uint32_t i = 0; i < rank.size(); ++i) rank[i] = i;
-      detail::repair_by_flips(pr.points, loops, rank, suspects, cut);
+      const std::array<Triangles, 2> pieces{detail::mesh_surface(split.pieces[0]), detail::mesh_surface(split.pieces[1])};
+      Triangles cut;
+      std::size_t flips = 0;
+      CHECK(detail::join_surface_pieces(pr, split, pieces, cut, flips));
       CHECK(detail::unsound(pr, cut) == "");
       CHECK(detail::count_d_violations(pr, cut) == 0);
     }
