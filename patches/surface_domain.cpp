@@ -1,6 +1,8 @@
 #include "patches/surface_domain.h"
 
 #include <algorithm>
+#include <cstring>
+#include <vector>
 #include <string>
 #include <tuple>
 
@@ -115,8 +117,37 @@ SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
 
   refuse_crossing_curves(model, p, out);
 
-  // Distinct points: the mesher needs every point to be a place of its own.
+  // Distinct points: the mesher needs every point to be a place of its own. First
+  // an open-addressing table of 64-bit hashes of the coordinates (equal points hash
+  // alike; coordinates compared only where hashes match), O(n); only where two
+  // points are equal does the sort by coordinates run that names the pair (the
+  // first in coordinate order, as before).
   const auto& P = out.problem.points;
+  auto bits = [](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return v == 0 ? std::uint64_t{0} : b;  // -0 and +0 are one place
+  };
+  std::size_t capacity = 16;
+  while (capacity < 2 * P.size()) capacity *= 2;
+  constexpr std::uint32_t kEmpty = ~std::uint32_t{0};
+  std::vector<std::uint32_t> table(capacity, kEmpty);
+  std::vector<std::uint64_t> hash_of(P.size());
+  bool any_equal = false;
+  for (std::uint32_t i = 0; i < P.size() && !any_equal; ++i) {
+    std::uint64_t h = bits(P[i].x) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ bits(P[i].y)) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 31) ^ bits(P[i].z)) * 0x94D049BB133111EBull;
+    h ^= h >> 32;
+    hash_of[i] = h;
+    std::size_t at = h & (capacity - 1);
+    for (; table[at] != kEmpty; at = (at + 1) & (capacity - 1)) {
+      const std::uint32_t j = table[at];
+      if (hash_of[j] == h && P[j].x == P[i].x && P[j].y == P[i].y && P[j].z == P[i].z) any_equal = true;
+    }
+    table[at] = i;
+  }
+  if (!any_equal) return out;
   std::vector<std::uint32_t> order(P.size());
   for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
   auto key = [&](std::uint32_t i) { return std::make_tuple(P[i].x, P[i].y, P[i].z, i); };
