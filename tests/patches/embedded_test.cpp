@@ -19,6 +19,7 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
+#include "core/predicates.h"
 #include "generate/splitmix.h"
 #include "temp_dir.h"
 
@@ -101,6 +102,48 @@ const std::vector<std::vector<Point3>> kChains = {
     {{3.3, 3.3, 0}, {4, 4, 0}},                                // from a boundary corner inward
 };
 
+// The constrained Delaunay property by brute force, independent of validate(): no
+// point strictly inside a triangle's circumcircle is visible from the triangle (the
+// segment from its centroid to the point crosses no loop or embedded segment).
+// Exact incircle and orientation signs; O(T n S), for small domains.
+std::size_t brute_force_cdt_violations(const Model& m, const MeshResult& r) {
+  using detail::Vec2;
+  std::vector<Vec2> P;
+  for (const auto& q : m.points) P.push_back({q.x, q.y});
+  // Walls: the curves the patches' loops run and those embedded in them.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> walls;
+  auto add = [&](std::uint32_t curve) {
+    const auto& c = m.curves[curve].points;
+    for (std::size_t k = 0; k + 1 < c.size(); ++k) walls.push_back({c[k], c[k + 1]});
+  };
+  for (const Patch& p : m.patches) {
+    for (const Loop& l : p.loops)
+      for (const CurveRef& ref : l.curves) add(ref.curve);
+    for (std::uint32_t c : p.embedded) add(c);
+  }
+  auto blocked = [&](const Vec2& from, std::uint32_t q) {
+    for (const auto& [a, b] : walls) {
+      if (a == q || b == q) continue;
+      const int s1 = detail::orient2d(P[a], P[b], from), s2 = detail::orient2d(P[a], P[b], P[q]);
+      const int s3 = detail::orient2d(from, P[q], P[a]), s4 = detail::orient2d(from, P[q], P[b]);
+      if (s1 * s2 < 0 && s3 * s4 <= 0) return true;
+    }
+    return false;
+  };
+  std::size_t bad = 0;
+  for (const auto& t : r.triangles) {
+    const Vec2 &A = P[t[0]], &B = P[t[1]], &C = P[t[2]];
+    const Vec2 centroid{(A.x + B.x + C.x) / 3, (A.y + B.y + C.y) / 3};
+    const int turn = detail::orient2d(A, B, C);
+    for (std::uint32_t q = 0; q < P.size(); ++q) {
+      if (q == t[0] || q == t[1] || q == t[2]) continue;
+      if (detail::incircle(A, B, C, P[q]) * turn <= 0) continue;  // not strictly inside
+      if (!blocked(centroid, q)) ++bad;
+    }
+  }
+  return bad;
+}
+
 }  // namespace
 
 TEST_CASE("curves embedded in a plane patch are edges of its constrained Delaunay triangulation",
@@ -117,6 +160,7 @@ TEST_CASE("curves embedded in a plane patch are edges of its constrained Delauna
       CHECK(v.n_lost_points == 0);
       // Euler: a polygon with n points, b of them on its boundary, has 2n - b - 2 triangles.
       CHECK(r.triangles.size() == 2 * m.n_points() - 12 - 2);
+      if (grid <= 13) CHECK(brute_force_cdt_violations(m, r) == 0);
       const auto edges = inner_edges(r);
       for (const auto& c : m.curves)
         if (&c != &m.curves[0])
@@ -144,6 +188,11 @@ TEST_CASE("the certificate misses no constraint: the unconstrained mesh fails it
   CHECK(describe_failures(v).find("1 missing embedded segments") != std::string::npos);
   const MeshResult constrained = mesh(m);
   CHECK(validate(m, constrained).ok());
+  // The brute-force oracle: the constrained mesh passes with the crack as a wall,
+  // and fails without it (the points across the crack lie in its triangles'
+  // circles and are then visible), so the oracle can tell the two apart.
+  CHECK(brute_force_cdt_violations(m, constrained) == 0);
+  CHECK(brute_force_cdt_violations(free, constrained) > 0);
 }
 
 TEST_CASE("embedded curves survive MPC write and read", "[embedded][io][mpc]") {
