@@ -195,3 +195,24 @@ TEST_CASE("hard clouds cut into small pieces stay valid: noisy, curved, anisotro
   }
   CHECK(n_cut >= clouds.size() / 2);
 }
+
+TEST_CASE("plane domains cut into small pieces stay constrained Delaunay: holes, lattices, hexagons", "[plane][split]") {
+  std::vector<Model> domains;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) domains.push_back(generate_plane_holes(0.02, seed));
+  domains.push_back(generate_square_lattice(40, 1.0));
+  domains.push_back(generate_square_lattice(25, 0.001));
+  domains.push_back(generate_hex_lattice(25, 1.0));
+  for (std::size_t i = 0; i < domains.size(); ++i) {
+    INFO("domain " << i);
+    Options o;
+    o.split_points = 300;
+    o.threads = 2;
+    const MeshResult r = mesh(domains[i], o);
+    const ValidationReport v = validate(domains[i], r);
+    CHECK(v.ok());
+    CHECK(v.n_delaunay_violations == 0);
+    CHECK(v.n_lost_points == 0);
+    o.threads = 1;
+    CHECK(mesh(domains[i], o).triangles == r.triangles);
+  }
+}
