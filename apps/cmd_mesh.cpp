@@ -47,8 +47,10 @@ constexpr const char* kUsage =
     "                            or holes; a .node file always is its convex hull\n"
     "      --debug-front FILE.obj  when the front cannot close (exit 3), write what is\n"
     "                            left of it as OBJ line segments over every input point\n"
-    "      On a terminal, stderr shows a progress bar (stage, patches done or triangles\n"
-    "      validated, seconds).\n";
+    "      On a terminal, stderr shows a progress bar: the stage (reading by bytes,\n"
+    "      meshing by points placed, validating by triangles, writing by points and\n"
+    "      triangles), its share done, seconds in the stage, an estimate of those\n"
+    "      left, seconds in all.\n";
 
 struct MeshArgs {
   MeshFrontEnd front_end;
@@ -189,6 +191,14 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   bar.update("reading", 0);
   ReadOptions read_options;
   read_options.convex_hull = a.convex_hull;
+  if (bar.enabled()) {
+    read_options.progress = [&bar](const ReadProgress& r) {
+      const double total = static_cast<double>(r.n_bytes), mb = 1e-6;
+      bar.update("reading", r.fraction,
+                 r.bytes_parsed > 0 ? fixed(r.bytes_parsed * mb, 1) + "/" + fixed(total * mb, 1) + " MB parsed"
+                                    : fixed(r.bytes_loaded * mb, 1) + "/" + fixed(total * mb, 1) + " MB loaded");
+    };
+  }
   const Model model = read_input(a.input, read_options);
   t.read = seconds_since(start);
 
@@ -207,6 +217,7 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   const std::string n_patches = std::to_string(model.patches.size());
   bar.update("meshing", 0, "0/" + n_patches + " patches");
   if (bar.enabled()) {
+    // Points placed: inside a patch too (the meshers' counters, polled).
     options.progress = [&bar, &n_patches](const Progress& p) {
       bar.update("meshing", p.fraction, std::to_string(p.patches_done) + "/" + n_patches + " patches");
     };
@@ -243,9 +254,15 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
     return kExitMeshFailed;
   }
 
-  bar.update("writing", 0);
+  const std::string n_written = std::to_string(result.triangles.size()) + " triangles";
+  bar.update("writing", 0, n_written);
   stage = Clock::now();
-  write_mesh(output, model, result);
+  WriteOptions write_options;
+  if (bar.enabled())
+    write_options.progress = [&bar, &n_written](std::size_t done, std::size_t total) {
+      bar.update("writing", total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 1.0, n_written);
+    };
+  write_mesh(output, model, result, write_options);
   t.write = seconds_since(stage);
   t.total = seconds_since(start);
   bar.finish();

@@ -1,8 +1,12 @@
 #pragma once
 // A one-line progress bar on stderr for the CLI's long commands (mesh, batch),
-// drawn only when stderr is a terminal: "sdmesh: meshing [=======>    ] 63%  5/8
-// patches  2.4 s". A ticker thread redraws it every quarter second so that the
-// elapsed time moves while one large patch is meshed. Thread safe.
+// drawn only when stderr is a terminal: "sdmesh: meshing [=======>    ]  63%  5/8
+// patches  2.4 s, about 1.4 s left (6.0 s in all)": the stage's share done, its
+// note, the seconds in the stage, an estimate of those left in it (from the pace
+// so far, once it has run half a second and done 2%) and the seconds since the bar
+// began. An update redraws it when the stage or the percentage changes (a new note
+// alone: at most every 0.1 s), and a ticker thread every quarter second so that the
+// times move between updates. The line is cut to the terminal's width. Thread safe.
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -11,6 +15,16 @@
 #include <thread>
 
 namespace sdmesh::cli {
+
+/// The bar's line for a stage (without the leading "\r" and line clearing): name,
+/// share done (clamped to 0..1), note, seconds in the stage and since the start.
+std::string progress_line(const std::string& stage, double fraction, const std::string& note,
+                          double stage_seconds, double total_seconds);
+
+/// The estimate of the seconds left in a stage that has run `seconds` and done
+/// `fraction` at a steady pace; negative (no estimate) before half a second or 2%,
+/// or when it is done.
+double seconds_left(double seconds, double fraction);
 
 class ProgressBar {
  public:
@@ -31,6 +45,8 @@ class ProgressBar {
 
  private:
   void draw_locked();
+  std::chrono::steady_clock::time_point stage_start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point drawn_{};  // the last draw
   void clear_locked();
 
   bool enabled_;

@@ -44,6 +44,7 @@ class AdvancingFront {
     grid_ = std::move(grid);
     assign_huge(first_, n_points, kNone);
     ever_.assign(n_points, 0);
+    n_met_ = 0;
     slots_.clear();
     slots_.reserve(n_hint);
     stamp_.clear();
@@ -70,6 +71,7 @@ class AdvancingFront {
     static_cast<Extra&>(s) = extra;
     s.a = a, s.b = b, s.next_a = first_[a], s.next_b = first_[b];
     first_[a] = first_[b] = slot;
+    n_met_ += 2u - ever_[a] - ever_[b];
     ever_[a] = ever_[b] = 1;
     ++size_;
     stacks_[stack].push_back(edge_key(a, b));
@@ -131,7 +133,12 @@ class AdvancingFront {
   /// Whether v was ever an end of a front segment.
   bool ever(std::uint32_t v) const { return ever_[v] != 0; }
   /// Marks v as met by the front (a triangle's new corner whose edges closed).
-  void mark(std::uint32_t v) { ever_[v] = 1; }
+  void mark(std::uint32_t v) {
+    n_met_ += 1u - ever_[v];
+    ever_[v] = 1;
+  }
+  /// Points ever met by the front (ever() or marked): the points it has placed.
+  std::size_t n_met() const { return n_met_; }
   /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
   bool available(std::uint32_t v) const { return !ever_[v] || first_[v] != kNone; }
   /// Segments at v.
@@ -191,6 +198,7 @@ class AdvancingFront {
   Grid grid_;
   std::vector<std::uint32_t> first_;  // per point: the latest segment at it
   std::vector<std::uint8_t> ever_;    // per point: ever an end of a segment
+  std::size_t n_met_ = 0;             // points with ever_ set
   std::vector<Slot> slots_;
   std::vector<std::uint32_t> free_;
   std::vector<std::uint32_t> stamp_;  // per slot, for de-duplicating grid queries
@@ -232,6 +240,8 @@ class Front {
   std::uint32_t n_incident(std::uint32_t v) const { return front_.n_incident(v); }
   /// Whether v may still be a candidate (Sigma^i): never on the front, or on it now.
   bool available(std::uint32_t v) const { return front_.available(v); }
+  /// Points ever on the front: the points it has placed.
+  std::size_t n_met() const { return front_.n_met(); }
   /// Calls f(Segment) once for every front segment registered in a grid cell that
   /// meets the box [lo, hi] (a superset of the segments meeting the box).
   template <class F>

@@ -23,11 +23,13 @@ namespace {
 
 class PlaneMesher {
  public:
-  PlaneMesher(const PlaneProblem& problem, PlaneStats& stats, const std::atomic<bool>* cancel)
+  PlaneMesher(const PlaneProblem& problem, PlaneStats& stats, const std::atomic<bool>* cancel,
+              std::atomic<std::size_t>* placed = nullptr)
       : pts_(order_points(problem.points, grid_, original_)),
         front_(pts_, 64 + 4 * static_cast<std::size_t>(std::sqrt(pts_.size()))),
         stats_(stats),
-        cancel_(cancel) {
+        cancel_(cancel),
+        placed_(placed) {
     // Work in the grid's cell order, or the k-d tree's leaf order where the points
     // are too clumped for the grid (queries then read neighbouring memory);
     // original_ maps back, and ties are broken by the original index.
@@ -98,19 +100,31 @@ class PlaneMesher {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     Segment s;
     while (front_.next(s)) {
-      if ((++stats_.n_steps & 255) == 0 && cancel_ && cancel_->load(std::memory_order_relaxed))
-        throw CancelledError();
+      if ((++stats_.n_steps & 255) == 0) {
+        if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw CancelledError();
+        report_placed();
+      }
       step(s.a, s.b);
       if (triangles_.size() > max_triangles)
         throw FrontError(original_[s.a], original_[s.b],
                          "more triangles than a triangulation of the points can have", front_left());
     }
+    report_placed();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
     return std::move(triangles_);
   }
 
  private:
+  // The points the front met since the last report, added to the caller's counter
+  // (relaxed: a progress figure, read by another thread while this one meshes).
+  void report_placed() {
+    if (!placed_) return;
+    const std::size_t met = front_.n_met();
+    placed_->fetch_add(met - reported_, std::memory_order_relaxed);
+    reported_ = met;
+  }
+
   // What is left of the front, in the problem's indices (for --debug-front).
   std::vector<std::array<std::uint32_t, 2>> front_left() const {
     std::vector<std::array<std::uint32_t, 2>> out;
@@ -305,6 +319,8 @@ class PlaneMesher {
   Front front_;
   PlaneStats& stats_;
   const std::atomic<bool>* cancel_;
+  std::atomic<std::size_t>* placed_;  // points placed, for progress (may be null)
+  std::size_t reported_ = 0;          // front_.n_met() when last added to placed_
   double diameter_ = 0, tiny_ = 0;
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
@@ -325,9 +341,10 @@ std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& pro
 
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats,
-                                                     const std::atomic<bool>* cancel) {
+                                                     const std::atomic<bool>* cancel,
+                                                     std::atomic<std::size_t>* placed) {
   PlaneStats local;
-  PlaneMesher mesher(problem, stats ? *stats : local, cancel);
+  PlaneMesher mesher(problem, stats ? *stats : local, cancel, placed);
   return mesher.run();
 }
 

@@ -41,10 +41,12 @@ class CancelledError : public std::runtime_error {
 /// Meshes the domain; returns counter-clockwise triangles in local indices.
 /// Preconditions (checked by the caller): distinct points, loops that neither
 /// cross nor touch, holes inside the outer loop, interior points inside the domain.
-/// Cost O(log n) per triangle for well-spread points.
+/// Cost O(log n) per triangle for well-spread points. placed (may be null) grows,
+/// relaxed, every 256 front steps and at the end by the points the front met since
+/// (n in all: the loops' points at the first report): progress for another thread.
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats = nullptr,
-    const std::atomic<bool>* cancel = nullptr);
+    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr);
 
 /// The triangles of the domain's constrained Delaunay triangulation that a line
 /// crosses, found by walking: from loop segment `from` (a -> b, problem indices,

@@ -31,7 +31,8 @@ std::vector<std::array<std::uint32_t, 3>> projected_patch(const SurfaceProblem& 
 
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats,
-                                                       const std::atomic<bool>* cancel) {
+                                                       const std::atomic<bool>* cancel,
+                                                       std::atomic<std::size_t>* placed) {
   SurfaceStats local;
   SurfaceStats& out = stats ? *stats : local;
   // A rerun's triangles and stats, with the first run's deferrals and growths.
@@ -44,7 +45,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
   std::string failure;
   FrontError first(0, 0, "");
   try {
-    std::vector<std::array<std::uint32_t, 3>> triangles = run_front(problem, out, cancel);
+    std::vector<std::array<std::uint32_t, 3>> triangles = run_front(problem, out, cancel, nullptr, placed);
     // A front that closed over a point it never reached, or closed into more than
     // one fan at a point, failed like a stalled one.
     // A run that never departed from the paper (no deferral, no repair, no
@@ -100,7 +101,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     if (find_layers(problem, layers, fold_why)) {
       SurfaceStats folded;
       try {
-        std::vector<std::array<std::uint32_t, 3>> tris = run_front(problem, folded, cancel, &layers);
+        std::vector<std::array<std::uint32_t, 3>> tris = run_front(problem, folded, cancel, &layers, placed);
         fold_why = unsound(problem, tris);
         if (fold_why.empty() && count_d_violations(problem, tris) > 0) fold_why = "Definition 4 d) fails";
         if (fold_why.empty()) {

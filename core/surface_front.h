@@ -15,9 +15,11 @@ namespace sdmesh::detail {
 
 /// Algorithm 3's front over the patch, then the refill of lost points and the
 /// repair pass; layers (may be null) keeps a folded patch's two layers apart.
+/// placed (may be null) grows by the points the front meets, as mesh_plane()'s.
 /// Throws FrontError where the front cannot close and the recovery cannot fill it.
 std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
-                                                    const std::atomic<bool>* cancel, const Layers* layers = nullptr);
+                                                    const std::atomic<bool>* cancel, const Layers* layers = nullptr,
+                                                    std::atomic<std::size_t>* placed = nullptr);
 
 /// The whole patch by Algorithm 2 in its projection onto its best-fit plane (or in
 /// `unfolded`, the patch's points mapped into a plane by unfold()), every point

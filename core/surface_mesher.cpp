@@ -48,13 +48,14 @@ using FrontSegment = SurfaceFront::Slot;
 class SurfaceMesher {
  public:
   SurfaceMesher(const SurfaceProblem& problem, SurfaceStats& stats, const std::atomic<bool>* cancel,
-                const Layers* layers = nullptr)
+                const Layers* layers = nullptr, std::atomic<std::size_t>* placed = nullptr)
       : layers_(layers ? std::make_unique<Layers>(*layers) : nullptr),
         input_(&problem.points),
         on_loop_(problem.points.size(), 0),
         closed_(problem.points.size()),
         stats_(stats),
-        cancel_(cancel) {
+        cancel_(cancel),
+        placed_(placed) {
     const std::vector<Vec3>& input = problem.points;
     Vec3 lo = input.empty() ? Vec3{} : input[0], hi = lo;
     for (const Vec3& p : input) {
@@ -176,8 +177,10 @@ class SurfaceMesher {
     for (;;) {
       std::uint64_t key;
       if (front_.pop(key)) {
-        if ((stats_.n_steps & 255) == 255 && cancel_ && cancel_->load(std::memory_order_relaxed))
-          throw CancelledError();
+        if ((stats_.n_steps & 255) == 255) {
+          if (cancel_ && cancel_->load(std::memory_order_relaxed)) throw CancelledError();
+          report_placed();
+        }
         if (++stats_.n_steps > max_steps) {
           std::string why;
           if (recover(why)) break;
@@ -230,6 +233,7 @@ class SurfaceMesher {
       front_.stack(0).insert(front_.stack(0).end(), deferred_.rbegin(), deferred_.rend());
       deferred_.clear();
     }
+    report_placed();
     refill_lost_points();
     stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
@@ -238,6 +242,15 @@ class SurfaceMesher {
   }
 
  private:
+  // The points the front met since the last report, added to the caller's counter
+  // (relaxed: a progress figure, read by another thread while this one meshes).
+  void report_placed() {
+    if (!placed_) return;
+    const std::size_t met = front_.n_met();
+    placed_->fetch_add(met - reported_, std::memory_order_relaxed);
+    reported_ = met;
+  }
+
   // What we add where the front stalls (docs/algorithm3.md, Recovery): what is left
   // of the front and the points it never reached are filled region by region by
   // Algorithm 2 in a best-fit plane (core/front_recovery.h). All or nothing: on
@@ -664,6 +677,8 @@ class SurfaceMesher {
   ClosedEdges closed_;                     // edges that left the front
   SurfaceStats& stats_;
   const std::atomic<bool>* cancel_;
+  std::atomic<std::size_t>* placed_;       // points placed, for progress (may be null)
+  std::size_t reported_ = 0;               // front_.n_met() when last added to placed_
   SurfaceFront front_;                     // the advancing front (core/front.h)
   std::vector<std::uint64_t> deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
@@ -687,8 +702,9 @@ std::vector<std::array<std::uint32_t, 3>> walk_surface_triangles(const SurfacePr
 }
 
 std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
-                                                    const std::atomic<bool>* cancel, const Layers* layers) {
-  SurfaceMesher mesher(problem, stats, cancel, layers);
+                                                    const std::atomic<bool>* cancel, const Layers* layers,
+                                                    std::atomic<std::size_t>* placed) {
+  SurfaceMesher mesher(problem, stats, cancel, layers, placed);
   return mesher.run();
 }
 

@@ -29,8 +29,11 @@ struct SurfaceStats : FrontStats {
 /// the surface normal. Throws FrontError (with the stuck segment) when the front
 /// cannot close. The work is bounded: R grows to at most the patch's diameter, and
 /// deferred segments are retried only while a pass makes progress or R can grow.
+/// placed (may be null) grows, relaxed, every 256 front steps by the points the
+/// front met since (progress for another thread; an attempt after a failed front
+/// adds its own, so the sum may pass n: callers clamp).
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats = nullptr,
-    const std::atomic<bool>* cancel = nullptr);
+    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr);
 
 }  // namespace sdmesh::detail

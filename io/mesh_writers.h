@@ -11,18 +11,21 @@
 #include <sdmesh/model.h>
 
 #include "io/msh_layout.h"  // put_xyz
+#include "io/progress_ticker.h"
 #include "io/write_file_atomic.h"
 
 namespace sdmesh::detail {
 
-using MeshWriter = void (*)(TextWriter& out, const Model& model, const MeshResult& result);
+/// Each writer reports its records to tick: a point or a triangle line, one unit
+/// each, tick.at(records so far) (WriteOptions::progress; its total is the caller's).
+using MeshWriter = void (*)(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);
 
-void write_obj(TextWriter& out, const Model& model, const MeshResult& result);  ///< Wavefront .obj
-void write_off(TextWriter& out, const Model& model, const MeshResult& result);  ///< .off
-void write_ply(TextWriter& out, const Model& model, const MeshResult& result);  ///< ASCII .ply, patch tag per face
-void write_stl(TextWriter& out, const Model& model, const MeshResult& result);  ///< ASCII .stl
-void write_vtk(TextWriter& out, const Model& model, const MeshResult& result);  ///< legacy ASCII .vtk, patch_tag cell data
-void write_msh(TextWriter& out, const Model& model, const MeshResult& result);  ///< Gmsh .msh 4.1 ASCII
+void write_obj(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< Wavefront .obj
+void write_off(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< .off
+void write_ply(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< ASCII .ply, patch tag per face
+void write_stl(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< ASCII .stl
+void write_vtk(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< legacy ASCII .vtk, patch_tag cell data
+void write_msh(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick);  ///< Gmsh .msh 4.1 ASCII
 
 inline void put_point(TextWriter& out, const Point3& p) {
   put_xyz(out, p);

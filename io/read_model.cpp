@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <string>
 #include <system_error>
@@ -10,6 +11,7 @@
 #include <sdmesh/error.h>
 #include <sdmesh/io.h>
 
+#include "io/progress_ticker.h"
 #include "io/read_file.h"
 #include "io/read_msh.h"
 #include "io/write_file_atomic.h"
@@ -20,9 +22,11 @@ namespace sdmesh {
 
 namespace detail {
 
+Model read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options, bool node_file);
+
 std::string error_text(int err) { return std::system_category().message(err); }
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string& path, const std::function<void(std::size_t, std::size_t)>& loaded) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw IoError(path, "cannot open: " + error_text(errno));
   struct stat st {};
@@ -37,12 +41,16 @@ std::string read_file(const std::string& path) {
   }
   std::string text;
   // st_size is only a hint (0 for pipes and /proc files); read until the end.
-  std::size_t capacity = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) + 1 : 65536;
+  const std::size_t size = st.st_size > 0 ? static_cast<std::size_t>(st.st_size) : 0;
+  std::size_t capacity = size > 0 ? size + 1 : 65536;
   std::size_t used = 0;
   text.resize(capacity);
+  // With a progress callback, 8 MiB a read, so that loading a big file moves too.
+  constexpr std::size_t kBlock = std::size_t{8} << 20;
   for (;;) {
     if (used == text.size()) text.resize(text.size() * 2);
-    const ssize_t n = ::read(fd, &text[used], text.size() - used);
+    const std::size_t ask = loaded ? std::min(kBlock, text.size() - used) : text.size() - used;
+    const ssize_t n = ::read(fd, &text[used], ask);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int err = errno;
@@ -51,6 +59,7 @@ std::string read_file(const std::string& path) {
     }
     if (n == 0) break;
     used += static_cast<std::size_t>(n);
+    if (loaded) loaded(used, size);
   }
   ::close(fd);
   text.resize(used);
@@ -92,10 +101,24 @@ Model read_model(const std::string& path, const ReadOptions& options) {
   if (ext != ".mpc" && ext != ".poly" && ext != ".node" && ext != ".msh") {
     throw InputError(path, 0, "unknown input format '" + ext + "' (expected .mpc, .poly, .node or .msh)");
   }
-  const std::string text = detail::read_file(path);
+  std::function<void(std::size_t, std::size_t)> loaded;
+  if (options.progress) {
+    loaded = [&options](std::size_t used, std::size_t size) {
+      if (size == 0) return;  // a pipe: the size is known once it is read
+      ReadProgress r;
+      r.bytes_loaded = std::min(used, size);
+      r.n_bytes = size;
+      r.fraction = 0.5 * static_cast<double>(r.bytes_loaded) / static_cast<double>(size);
+      if (r.bytes_loaded < size) options.progress(r);  // the parse's first call says all are in
+    };
+  }
+  const std::string text = detail::read_file(path, loaded);
   if (ext == ".msh") {
     bool binary = false;
-    Model model = detail::read_msh(text, path, binary);
+    const detail::ProgressTicker::Report report = detail::parse_report(options.progress);
+    detail::ProgressTicker ticker(&report, text.size());
+    Model model = detail::read_msh(text, path, binary, &ticker);
+    ticker.finish();
     if (binary) {
       check_binary_msh(model);
     } else {
@@ -103,8 +126,10 @@ Model read_model(const std::string& path, const ReadOptions& options) {
     }
     return model;
   }
-  Model model = ext == ".mpc"    ? read_mpc_string(text, path)
-                : ext == ".node" ? read_node_string(text, path)
+  ReadOptions node_options = options;  // a .node file is its convex hull
+  node_options.convex_hull = true;
+  Model model = ext == ".mpc"    ? read_mpc_string(text, path, options)
+                : ext == ".node" ? detail::read_poly_text(text, path, node_options, /*node_file=*/true)
                                  : read_poly_string(text, path, options);
   check_model(model);
   return model;

@@ -97,7 +97,8 @@ std::size_t read_inner_count(TextScanner& s, const char* what, const char* noun,
 // leaves the model as it was, when the text is laid out otherwise or a record is not
 // plain and in range: the token reader then reads the section, and names any
 // problem at its line. O(n) time, two passes over the section's bytes.
-bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t n, Model& model) {
+bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t n, Model& model,
+                             detail::ProgressTicker* ticker) {
   const char* const data = text.data();
   const std::size_t size = text.size();
   std::size_t pos = s.position();
@@ -122,6 +123,7 @@ bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t 
   model.points.resize(n);
   model.owner.resize(n);
   model.source.point_line.resize(n);
+  if (ticker) ticker->at(pos);
   std::atomic<bool> plain{true};
   auto blank = [](char c) { return c == ' ' || c == '\t'; };
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunk_start.size() - 1, 1),
@@ -156,6 +158,7 @@ bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t 
         model.owner[i] = static_cast<int>(o);
         model.source.point_line[i] = first_line + static_cast<long>(i);
       }
+      if (ticker) ticker->add(chunk_start[c + 1] - chunk_start[c]);
     }
   });
   if (!plain.load()) {
@@ -168,10 +171,10 @@ bool read_points_in_parallel(TextScanner& s, std::string_view text, std::size_t 
   return true;
 }
 
-}  // namespace
-
-Model read_mpc_string(const std::string& text, const std::string& name) {
+// The reader; ticker (may be null) hears the bytes parsed.
+Model read_mpc_text(const std::string& text, const std::string& name, detail::ProgressTicker* ticker) {
   TextScanner s(text, name);
+  s.set_progress(ticker);
   Model model;
   model.source.file = name;
 
@@ -190,7 +193,7 @@ Model read_mpc_string(const std::string& text, const std::string& name) {
   // points N, then N records `x y z o`.
   const std::size_t n_points =
       read_section_header(s, "points", nullptr, 0, std::size_t{UINT32_MAX} - 1);
-  const bool read_plain = read_points_in_parallel(s, text, n_points, model);
+  const bool read_plain = read_points_in_parallel(s, text, n_points, model, ticker);
   const std::size_t n_reserve = read_plain ? 0 : reservable(s, n_points, 4);
   model.points.reserve(n_reserve);
   model.owner.reserve(n_reserve);
@@ -312,6 +315,18 @@ Model read_mpc_string(const std::string& text, const std::string& name) {
                  " is out of range [-1, " + std::to_string(n_patches) + ")");
     }
   }
+  return model;
+}
+
+}  // namespace
+
+Model read_mpc_string(const std::string& text, const std::string& name) { return read_mpc_text(text, name, nullptr); }
+
+Model read_mpc_string(const std::string& text, const std::string& name, const ReadOptions& options) {
+  const detail::ProgressTicker::Report report = detail::parse_report(options.progress);
+  detail::ProgressTicker ticker(&report, text.size());
+  Model model = read_mpc_text(text, name, &ticker);
+  ticker.finish();
   return model;
 }
 

@@ -56,6 +56,7 @@ class AsciiSource {
     check_not_marker(what);
     return s_.read_double(what);
   }
+  void tick() { s_.tick(); }  // the progress ticker hears where the scanner stands
   long last() const { return s_.line(); }
   bool fits(unsigned long long count, std::size_t min_tokens, std::size_t /*min_bytes*/) const {
     return count <= s_.max_remaining_tokens() / min_tokens;
@@ -98,7 +99,12 @@ class AsciiSource {
 // text. Locations are byte offsets.
 class BinarySource {
  public:
-  BinarySource(std::string_view data, std::string file) : d_(data), file_(std::move(file)) {}
+  BinarySource(std::string_view data, std::string file, detail::ProgressTicker* ticker)
+      : d_(data), file_(std::move(file)), ticker_(ticker) {}
+
+  void tick() {  // the progress ticker hears where the reader stands
+    if (ticker_) ticker_->at(pos_);
+  }
 
   // Reads "$MeshFormat 4.1 1 8\n" and the endianness check, up to $EndMeshFormat included.
   void header() {
@@ -242,6 +248,7 @@ class BinarySource {
 
   std::string_view d_;
   std::string file_;
+  detail::ProgressTicker* ticker_ = nullptr;
   std::size_t pos_ = 0;
   long last_ = 0;
   bool swap_ = false;
@@ -520,6 +527,7 @@ class MshParser {
         model_.owner.push_back(owner);
         model_.source.point_line.push_back(where);
         if (point && point->node == kNone) point->node = index;
+        s_.tick();
       }
     }
     if (total != n_nodes) {
@@ -630,6 +638,7 @@ class MshParser {
           if (seg[0] == seg[1]) s_.fail("a line element of curve entity " + std::to_string(tag) + " has length zero");
           curve->segments.push_back({seg[0], seg[1]});
         }
+        s_.tick();
       }
     }
     if (total != n_elements) {
@@ -825,9 +834,10 @@ class MshParser {
 
 namespace detail {
 
-Model read_msh(const std::string& bytes, const std::string& name, bool& binary) {
+Model read_msh(const std::string& bytes, const std::string& name, bool& binary, ProgressTicker* ticker) {
   binary = false;
   TextScanner t(bytes, name);
+  t.set_progress(ticker);
   if (t.at_end()) t.fail(1, "empty file; expected '$MeshFormat'");
   const std::string_view magic = t.next("'$MeshFormat'");
   if (magic != "$MeshFormat") {
@@ -851,7 +861,7 @@ Model read_msh(const std::string& bytes, const std::string& name, bool& binary) 
     t.fail("MSH file type " + std::to_string(file_type) + " is not 0 (ASCII) or 1 (binary)");
   }
   binary = true;
-  BinarySource src(bytes, name);
+  BinarySource src(bytes, name, ticker);
   src.header();
   return MshParser<BinarySource>(src, name).run();
 }

@@ -111,7 +111,10 @@ Model read_poly_string(const std::string& text, const std::string& name, const R
 
 Model detail::read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options,
                              bool node_file) {
+  const ProgressTicker::Report report = parse_report(options.progress);
+  ProgressTicker ticker(&report, text.size());
   TextScanner s(text, name);
+  s.set_progress(&ticker);
   Model model;
   model.source.file = name;
   if (s.at_end()) s.fail(1, std::string("empty file; expected the vertex header of a ") + (node_file ? ".node" : ".poly") + " file");
@@ -587,6 +590,7 @@ Model detail::read_poly_text(const std::string& text, const std::string& name, c
     }
     model.owner[v] = patch_of[static_cast<std::size_t>(l)];
   }
+  ticker.finish();
   return model;
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "io/progress_ticker.h"
+
 namespace sdmesh::detail {
 
 /// Splits a text into tokens, tracking the 1-based line of each, and parses
@@ -46,8 +48,18 @@ class TextScanner {
 
   /// Names the section being read, for "unexpected end of file" messages.
   void set_section(const char* name, std::size_t n_declared);
-  /// Records how many records of the current section are complete.
-  void set_records_read(std::size_t n) { n_read_ = n; }
+  /// Records how many records of the current section are complete (and tells the
+  /// progress ticker where the scanner stands).
+  void set_records_read(std::size_t n) {
+    n_read_ = n;
+    tick();
+  }
+  /// Reports the position to the progress ticker, if any (ReadOptions::progress).
+  void tick() {
+    if (ticker_) ticker_->at(pos_);
+  }
+  /// The ticker that tick() reports to (may be null; must outlive the scanner's use).
+  void set_progress(ProgressTicker* ticker) { ticker_ = ticker; }
   /// Leaves the current section (end-of-file messages name the token instead).
   void clear_section() { section_ = nullptr; }
 
@@ -85,6 +97,7 @@ class TextScanner {
   const char* section_ = nullptr;
   std::size_t n_declared_ = 0;
   std::size_t n_read_ = 0;
+  ProgressTicker* ticker_ = nullptr;
 };
 
 }  // namespace sdmesh::detail

@@ -7,6 +7,7 @@
 #include <sdmesh/io.h>
 
 #include "io/mesh_writers.h"
+#include "io/progress_ticker.h"
 #include "io/write_file_atomic.h"
 
 namespace sdmesh {
@@ -18,6 +19,10 @@ const char* const kSupported = "expected .obj, .off, .ply, .stl, .msh or .vtk";
 }  // namespace
 
 void write_mesh(const std::string& path, const Model& model, const MeshResult& result) {
+  write_mesh(path, model, result, WriteOptions{});
+}
+
+void write_mesh(const std::string& path, const Model& model, const MeshResult& result, const WriteOptions& options) {
   const std::string ext = detail::lowercase_extension(path);
   detail::MeshWriter writer = nullptr;
   bool needs_patches = true;
@@ -65,10 +70,14 @@ void write_mesh(const std::string& path, const Model& model, const MeshResult& r
     }
   }
 
+  // Records: every point (but in STL) and every triangle, as the writers count them.
+  const std::size_t records = (ext == ".stl" ? 0 : n_points) + result.triangles.size();
+  detail::ProgressTicker tick(&options.progress, records);
   detail::AtomicFile file(path);
   detail::TextWriter out(file);
-  writer(out, model, result);
+  writer(out, model, result, tick);
   out.flush();
+  tick.finish();
   file.commit();
 }
 

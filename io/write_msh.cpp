@@ -27,7 +27,7 @@ void put_counts(TextWriter& out, std::size_t blocks, std::size_t items) {
 
 }  // namespace
 
-void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
+void write_msh(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
   const std::size_t n = model.points.size();
   const std::size_t m = result.triangles.size();
   const std::size_t n_curves = model.curves.size();
@@ -158,6 +158,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
   for (const auto& b : curve_nodes) node_blocks += b.empty() ? 0 : 1;
   for (const auto& b : surface_nodes) node_blocks += b.empty() ? 0 : 1;
   put_counts(out, node_blocks, n);
+  std::size_t done = 0;
   auto put_node_block = [&](int dim, std::size_t entity, const std::vector<std::uint32_t>& block) {
     if (block.empty()) return;
     out.put_integer(dim);
@@ -170,7 +171,10 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
       out.put_integer(static_cast<long long>(v) + 1);
       out.put('\n');
     }
-    for (std::uint32_t v : block) put_point(out, model.points[v]);
+    for (std::uint32_t v : block) {
+      put_point(out, model.points[v]);
+      tick.at(++done);
+    }
   };
   for (std::size_t c = 0; c < n_curves; ++c) put_node_block(1, c + 1, curve_nodes[c]);
   for (std::size_t p = 0; p < n_entities; ++p) put_node_block(2, p + 1, surface_nodes[p]);
@@ -196,6 +200,7 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result) {
       out.put_integer(element++);
       out.put(' ');
       put_triangle(out, result.triangles[t], 1);
+      tick.at(++done);
     }
   }
   // Each curve's segments in order (line elements, type 1), tags after the triangles.

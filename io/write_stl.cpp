@@ -29,8 +29,9 @@ Point3 unit_normal(const Point3& a, const Point3& b, const Point3& c) {
 
 }  // namespace
 
-void write_stl(TextWriter& out, const Model& model, const MeshResult& result) {
+void write_stl(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
   out.put("solid sdmesh\n");
+  std::size_t done = 0;
   for (const auto& t : result.triangles) {
     const Point3& a = model.points[t[0]];
     const Point3& b = model.points[t[1]];
@@ -43,6 +44,7 @@ void write_stl(TextWriter& out, const Model& model, const MeshResult& result) {
       put_point(out, *p);
     }
     out.put("  endloop\nendfacet\n");
+    tick.at(++done);
   }
   out.put("endsolid sdmesh\n");
 }

@@ -3,20 +3,25 @@
 
 namespace sdmesh::detail {
 
-void write_vtk(TextWriter& out, const Model& model, const MeshResult& result) {
+void write_vtk(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
   const std::size_t m = result.triangles.size();
   out.put("# vtk DataFile Version 3.0\nsdmesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
   out.put_integer(count(model.points.size()));
   out.put(" double\n");
-  for (const Point3& p : model.points) put_point(out, p);
+  std::size_t done = 0;
+  for (const Point3& p : model.points) {
+    put_point(out, p);
+    tick.at(++done);
+  }
   out.put("CELLS ");
   out.put_integer(count(m));
   out.put(' ');
   out.put_integer(4 * count(m));
   out.put('\n');
-  for (const auto& t : result.triangles) {
+  for (const auto& t : result.triangles) {  // a triangle counts here; its type and tag follow
     out.put("3 ");
     put_triangle(out, t, 0);
+    tick.at(++done);
   }
   out.put("CELL_TYPES ");
   out.put_integer(count(m));

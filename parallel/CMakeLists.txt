@@ -3,6 +3,7 @@
 sdmesh_module_library(sdmesh_parallel
   mesh.cpp
   mesh_patch.cpp
+  mesh_progress.cpp
   half_edges.cpp
   orient.cpp
   stitch.cpp

@@ -6,7 +6,6 @@
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <mutex>
 #include <string>
 #include <utility>
 
@@ -23,6 +22,7 @@
 #include "core/edge_map.h"
 #include "core/surface_checks.h"
 #include "core/surface_mesher.h"
+#include "parallel/mesh_progress.h"
 #include "patches/plane_domain.h"
 #include "patches/surface_domain.h"
 
@@ -61,14 +61,15 @@ FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) 
 // Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
 // least split_points points (Options::split_points; core/patch_split.h): 10^6
 // points make four pieces by default.
-Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel) {
+Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel,
+                            std::atomic<std::size_t>* placed) {
   PlaneSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split))
-    return mesh_plane(problem, nullptr, cancel);
+    return mesh_plane(problem, nullptr, cancel, placed);
   std::array<Triangles, 2> part;
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel);
+      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed);
     } catch (const FrontError& e) {
       throw in_problem(e, split.global[k]);
     }
@@ -87,16 +88,16 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
 // pieces fail, or the mended whole is not sound or still breaks d), the patch is
 // meshed whole (a choice that depends on the points only, not on the threads).
 Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
-                              const std::atomic<bool>* cancel) {
+                              const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed) {
   SurfaceSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split))
-    return mesh_surface(problem, &stats, cancel);
+    return mesh_surface(problem, &stats, cancel, placed);
   std::array<Triangles, 2> part;
   std::array<SurfaceStats, 2> piece_stats;
   std::array<bool, 2> failed{false, false};
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel);
+      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed);
     } catch (const FrontError&) {
       failed[k] = true;
     }
@@ -155,17 +156,17 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
       return out;
     }
   }
-  return mesh_surface(problem, &stats, cancel);
+  return mesh_surface(problem, &stats, cancel, placed);
 }
 
 // What the two algorithms differ in, each returning the patch's triangles over its
 // local points, as its loops run, and the local -> model map.
 Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
-                    std::vector<std::uint32_t>& global) {
+                    std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed) {
   PlanePatch patch = make_plane_patch(prepared, p);
   Triangles local;
   try {
-    local = mesh_plane_pieces(patch.problem, options.split_points, options.cancel);
+    local = mesh_plane_pieces(patch.problem, options.split_points, options.cancel, placed);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, 0.0);
@@ -181,12 +182,12 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
 }
 
 Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
-                      std::vector<std::uint32_t>& global) {
+                      std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed) {
   SurfacePatch patch = make_surface_patch(prepared, p);
   Triangles local;
   SurfaceStats stats;
   try {
-    local = mesh_surface_pieces(patch.problem, options.split_points, stats, options.cancel);
+    local = mesh_surface_pieces(patch.problem, options.split_points, stats, options.cancel, placed);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, A.z);
@@ -202,11 +203,12 @@ Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Option
 
 }  // namespace
 
-void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot) {
+void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot,
+                std::atomic<std::size_t>* placed) {
   const auto t0 = Clock::now();
   std::vector<std::uint32_t> global;
-  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global)
-                                         : run_surface(prepared, p, options, slot.report, global);
+  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed)
+                                         : run_surface(prepared, p, options, slot.report, global, placed);
   // Nothing lost: every point of the patch is a vertex of its triangles.
   std::vector<char> used(global.size(), 0);
   for (const auto& t : local)
@@ -230,21 +232,10 @@ std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::ve
                                     const Options& options) {
   std::vector<PatchMesh> slots(prepared.n_patches());
   const auto cancelled = [&] { return options.cancel && options.cancel->load(std::memory_order_relaxed); };
-  // Progress: the share of the model's points in finished patches, one call at a time.
-  std::mutex progress_mutex;
-  std::size_t done = 0, points_done = 0;
-  const auto report_progress = [&](std::size_t p) {
-    if (!options.progress) return;
-    const std::lock_guard<std::mutex> lock(progress_mutex);
-    ++done;
-    points_done += prepared.interior[p].size();
-    Progress pr;
-    pr.patches_done = done;
-    pr.n_patches = which.size();
-    pr.fraction = prepared.n_owned ? static_cast<double>(points_done) / prepared.n_owned
-                                   : static_cast<double>(done) / which.size();
-    options.progress(pr);
-  };
+  // Progress: points placed, after each patch and polled while they run.
+  std::vector<std::size_t> points(prepared.n_patches(), 0);
+  for (std::uint32_t p : which) points[p] = prepared.size(p);
+  MeshProgress progress(options, std::move(points), which.size());
   // Largest patch first (points, then index: deterministic), handed out one at a
   // time from a shared counter, so that the last patch to start is a small one
   // (longest-processing-time-first list scheduling). Each patch writes its own
@@ -266,8 +257,8 @@ std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::ve
           const std::uint32_t p = order[rank[k]];
           try {
             if (cancelled()) return;
-            mesh_patch(prepared, p, options, slots[p]);
-            report_progress(p);
+            mesh_patch(prepared, p, options, slots[p], progress.placed(p));
+            progress.finished(p);
           } catch (...) {
             // Never let an exception escape a task: it becomes the patch's result.
             slots[p].error = std::current_exception();
@@ -275,6 +266,7 @@ std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::ve
         }
       },
       tbb::simple_partitioner());
+  progress.stop();
   return slots;
 }
 

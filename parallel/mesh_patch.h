@@ -3,6 +3,7 @@
 /// in parallel (one task a patch), and what a front-end that meshes some patches
 /// only (the MPI ranks) runs for each of its patches before assemble_patches().
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <exception>
 #include <vector>
@@ -26,13 +27,16 @@ struct PatchMesh {
 /// Meshes patch p (Algorithm 2 when the model is plane, else Algorithm 3), checks
 /// that every point of the patch is a vertex, fills slot's triangles, report (and
 /// the plane figures with Options::validate) and, with Options::stitch, its
-/// half-edges. Throws MeshError (the patch named) or Cancelled.
-void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot);
+/// half-edges. placed (may be null): the points the fronts place are added to it
+/// (parallel/mesh_progress.h). Throws MeshError (the patch named) or Cancelled.
+void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot,
+                std::atomic<std::size_t>* placed = nullptr);
 
 /// Meshes the patches `which` (any subset, any order) on the caller's arena, largest
 /// first (points, then index), one task a patch; a patch's exception is kept in its
 /// slot. Returns one slot per patch of the model (those not in `which` empty).
-/// Options::progress is called after each patch, one call at a time.
+/// Options::progress is called after each patch and while they run (points placed;
+/// parallel/mesh_progress.h), one call at a time.
 std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::vector<std::uint32_t>& which,
                                     const Options& options);
 

@@ -1,7 +1,9 @@
 #pragma once
 /// Reading models and writing meshes; the format follows the file extension.
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,13 +12,40 @@
 
 namespace sdmesh {
 
-/// What changes the meaning of an input file (Triangle's command-line switches).
+/// Where read_model() stands, passed to ReadOptions::progress: the file is loaded,
+/// then parsed, each counted in bytes.
+struct ReadProgress {
+  std::size_t bytes_loaded = 0;  ///< bytes of the file in memory so far
+  std::size_t bytes_parsed = 0;  ///< bytes of it parsed so far (0 until all are loaded)
+  std::size_t n_bytes = 0;       ///< the file's size (0 while loading a file of unknown size, a pipe)
+  double fraction = 0;           ///< (bytes_loaded + bytes_parsed) / (2 n_bytes), 0..1
+};
+
+/// How read_model() reads: what changes the meaning of an input file (Triangle's
+/// command-line switches), and its progress.
 struct ReadOptions {
   /// Triangle's -c: a .poly domain is the convex hull of its vertices: the hull's
   /// sides join the segments (the region between the hull and the loops is meshed
   /// too; loops inside are regions or, by their seed points, holes). A .node file
   /// (vertices only) always is.
   bool convex_hull = false;
+  /// Called while the file is loaded (every 8 MiB) and parsed (about every
+  /// thousandth of its bytes), never going back; the last call has bytes_parsed ==
+  /// n_bytes, fraction 1, once the text is parsed (the model's checks follow). From
+  /// the calling thread or, while MPC points are parsed in parallel, the worker that
+  /// finished a chunk, one call at a time; empty = no calls. It must not throw.
+  std::function<void(const ReadProgress&)> progress;
+};
+
+/// How write_mesh() writes: its progress.
+struct WriteOptions {
+  /// Called with (records written, records in all) about every thousandth of the
+  /// file, never going back, the last call (total, total) once everything is
+  /// written (before the rename); a record is a point (each vertex line; STL has
+  /// none) or a triangle (each face, cell or facet line; VTK's cell types and tags
+  /// count with their cells), so total is n_points + n_triangles (STL:
+  /// n_triangles). From the calling thread; empty = no calls. It must not throw.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 /// Reads .mpc (MPC 1), .poly (Triangle), .node (Triangle: vertices only, meshed
@@ -28,6 +57,8 @@ Model read_model(const std::string& path, const ReadOptions& options);
 
 /// Reads MPC 1 text from memory; name is used in messages.
 Model read_mpc_string(const std::string& text, const std::string& name);
+/// The same, calling options.progress as read_model() does (bytes_loaded = n_bytes).
+Model read_mpc_string(const std::string& text, const std::string& name, const ReadOptions& options);
 /// Reads Triangle .poly text from memory; name is used in messages.
 Model read_poly_string(const std::string& text, const std::string& name);
 Model read_poly_string(const std::string& text, const std::string& name, const ReadOptions& options);
@@ -83,6 +114,8 @@ MeshResult read_mesh(const std::string& path, const Model& model);
 /// point; for .ply, .msh and .vtk, triangle_patch not one valid patch index per
 /// triangle).
 void write_mesh(const std::string& path, const Model& model, const MeshResult& result);
+/// write_mesh() with options (progress).
+void write_mesh(const std::string& path, const Model& model, const MeshResult& result, const WriteOptions& options);
 
 /// Writes a picture of the mesh as SVG (800 x 800 viewBox), atomically: an
 /// orthographic view from azimuth 30 and elevation 25 degrees (looking towards

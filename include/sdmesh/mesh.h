@@ -14,11 +14,19 @@ namespace sdmesh {
 
 class TriMesh;  // sdmesh/trimesh.h (OpenMesh)
 
-/// Where a mesh() call stands, passed to Options::progress.
+/// Where a mesh() call stands, passed to Options::progress. Every field only grows
+/// from one call to the next.
 struct Progress {
-  double fraction = 0;            ///< share of the model's points in finished patches, 0..1
-  std::size_t patches_done = 0;
-  std::size_t n_patches = 0;
+  /// points_placed / n_points, 0..1: the share of the patches' points placed (1
+  /// once every patch is done).
+  double fraction = 0;
+  std::size_t patches_done = 0;   ///< patches finished
+  std::size_t n_patches = 0;      ///< patches being meshed
+  /// Points placed: every point of a finished patch, and of a running one those its
+  /// front has met so far (updated every 256 front steps; at most its points). A
+  /// point on a seam counts once for each patch it bounds.
+  std::size_t points_placed = 0;
+  std::size_t n_points = 0;       ///< the patches' points summed (loop + interior, seams once per patch)
 };
 
 /// Which way the triangles of each connected part face (Options::orientation).
@@ -32,9 +40,15 @@ enum class Orientation {
 struct Options {
   int threads = 0;                ///< worker threads; 0 = all cores (a task_arena of this many)
   bool validate = true;           ///< fill each PatchReport's angle and Delaunay figures (plane)
-  /// Called after each patch finishes, from a worker thread, one call at a time
-  /// (serialized by mesh()); empty = no calls. It must not throw.
+  /// Called after each patch finishes, and every progress_seconds while patches
+  /// are meshed when more points were placed (so that one big patch moves too),
+  /// from a worker thread or mesh()'s own progress thread, one call at a time
+  /// (serialized by mesh()), never going back; empty = no calls (and no thread).
+  /// It must not throw.
   std::function<void(const Progress&)> progress;
+  /// How often progress is polled while patches are meshed, seconds; 0 = after each
+  /// patch only. The counters behind it cost a relaxed add every 256 front steps.
+  double progress_seconds = 0.1;
   /// When set to true (from any thread), mesh() stops within a few hundred front
   /// steps and throws Cancelled; nullptr = never. The flag must outlive the call.
   const std::atomic<bool>* cancel = nullptr;

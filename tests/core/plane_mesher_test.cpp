@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <set>
 
 #include <sdmesh/error.h>
@@ -11,6 +12,9 @@
 #include <sdmesh/validate.h>
 
 #include "test_models.h"
+#include "core/plane_mesher.h"
+#include "patches/plane_domain.h"
+#include "patches/prepared_model.h"
 
 using namespace sdmesh;
 using sdmesh::test::XY;
@@ -198,5 +202,19 @@ TEST_CASE("the result does not depend on the input order (non-degenerate input)"
     const MeshResult rs = mesh(s);
     require_cdt(s, rs);
     REQUIRE(canonical(r) == canonical(rs, &perm));
+  }
+}
+
+TEST_CASE("mesh_plane counts the points its front places, and the count changes nothing", "[plane][progress]") {
+  for (double rho : {0.05, 0.01}) {
+    CAPTURE(rho);
+    const Model m = generate_plane_holes(rho, 3);
+    const detail::PreparedModel prepared = detail::prepare_model(m);
+    const detail::PlaneProblem problem = detail::make_plane_patch(prepared, 0).problem;
+    std::atomic<std::size_t> placed{0};
+    const auto counted = detail::mesh_plane(problem, nullptr, nullptr, &placed);
+    // Every point becomes a vertex, so the front meets each once.
+    CHECK(placed.load() == problem.points.size());
+    CHECK(counted == detail::mesh_plane(problem));
   }
 }

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <set>
 
@@ -12,6 +13,9 @@
 #include <sdmesh/validate.h>
 
 #include "test_models.h"
+#include "core/surface_mesher.h"
+#include "patches/prepared_model.h"
+#include "patches/surface_domain.h"
 
 using namespace sdmesh;
 
@@ -199,5 +203,19 @@ TEST_CASE("a cloud far from any surface ends with a MeshError, not a hang", "[su
   } catch (const MeshError& e) {
     CHECK(e.patch() == 0);
     CHECK(!e.front().empty());
+  }
+}
+
+TEST_CASE("mesh_surface counts the points its front places, and the count changes nothing", "[surface][progress]") {
+  const Model m = generate_sphere_cap(0.05);
+  const detail::PreparedModel prepared = detail::prepare_model(m);
+  for (std::size_t p = 0; p < m.patches.size(); ++p) {
+    CAPTURE(p);
+    const detail::SurfaceProblem problem = detail::make_surface_patch(prepared, p).problem;
+    std::atomic<std::size_t> placed{0};
+    const auto counted = detail::mesh_surface(problem, nullptr, nullptr, &placed);
+    // A clean cloud: one front, which meets every point once.
+    CHECK(placed.load() == problem.points.size());
+    CHECK(counted == detail::mesh_surface(problem));
   }
 }

@@ -4,6 +4,7 @@ target_sources(sdmesh_tests PRIVATE
   read_msh_test.cpp
   read_mesh_test.cpp
   write_mesh_test.cpp
+  progress_ticker_test.cpp
   roundtrip_test.cpp
   cad_msh_test.cpp
   msh_embedded_test.cpp

@@ -3,6 +3,7 @@
 // processes does).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <thread>
 #include <vector>
@@ -24,15 +25,106 @@ TEST_CASE("progress is reported once per patch and reaches 1", "[api]") {
   std::vector<Progress> seen;
   Options o;
   o.progress = [&](const Progress& p) { seen.push_back(p); };
+  o.progress_seconds = 0;  // no polling: exactly one call per patch
   const MeshResult r = mesh(m, o);
   REQUIRE(seen.size() == m.patches.size());
+  std::size_t n_points = 0;
+  for (const PatchReport& p : r.patches) n_points += p.n_points;
   for (std::size_t i = 0; i < seen.size(); ++i) {
     CHECK(seen[i].patches_done == i + 1);
     CHECK(seen[i].n_patches == m.patches.size());
+    CHECK(seen[i].n_points == n_points);
     if (i > 0) CHECK(seen[i].fraction >= seen[i - 1].fraction);
+    if (i > 0) CHECK(seen[i].points_placed > seen[i - 1].points_placed);
   }
-  CHECK(seen.back().fraction == Approx(1.0));
+  CHECK(seen.back().fraction == 1.0);
+  CHECK(seen.back().points_placed == n_points);
   CHECK(validate(m, r).ok());
+}
+
+namespace {
+
+// Every call's fields never go back; the last says everything is done.
+void check_progress_sequence(const std::vector<Progress>& seen, std::size_t n_patches) {
+  REQUIRE(!seen.empty());
+  for (std::size_t i = 1; i < seen.size(); ++i) {
+    CAPTURE(i, seen[i - 1].points_placed, seen[i].points_placed);
+    CHECK(seen[i].fraction >= seen[i - 1].fraction);
+    CHECK(seen[i].points_placed >= seen[i - 1].points_placed);
+    CHECK(seen[i].patches_done >= seen[i - 1].patches_done);
+    CHECK(seen[i].n_points == seen[0].n_points);
+  }
+  for (const Progress& p : seen) {
+    CHECK(p.points_placed <= p.n_points);
+    CHECK(p.fraction == Approx(static_cast<double>(p.points_placed) / static_cast<double>(p.n_points)));
+  }
+  CHECK(seen.back().patches_done == n_patches);
+  CHECK(seen.back().fraction == 1.0);
+}
+
+// Whether some call came while no patch had finished, with 0 < fraction < 1.
+bool moved_inside_a_patch(const std::vector<Progress>& seen) {
+  return std::any_of(seen.begin(), seen.end(), [](const Progress& p) {
+    return p.patches_done == 0 && p.fraction > 0 && p.fraction < 1 && p.points_placed > 0 &&
+           p.points_placed < p.n_points;
+  });
+}
+
+}  // namespace
+
+TEST_CASE("progress moves inside one big plane patch, and changes nothing", "[api][progress]") {
+  // About 2e5 points, one patch, below Options::split_points: one front. Polled every
+  // millisecond, the callback must see the points placed while that front advances
+  // (it takes far longer than a millisecond: 2e5 points, 4e5 triangles).
+  const Model m = generate_plane_holes(0.0022, 1);
+  REQUIRE(m.patches.size() == 1);
+  REQUIRE(m.n_points() > 150000);
+  REQUIRE(m.n_points() < Options{}.split_points);
+  for (int threads : {1, 2}) {
+    CAPTURE(threads);
+    std::vector<Progress> seen;
+    Options o;
+    o.threads = threads;
+    o.progress_seconds = 0.001;
+    o.progress = [&](const Progress& p) { seen.push_back(p); };
+    const MeshResult r = mesh(m, o);
+    check_progress_sequence(seen, 1);
+    CHECK(moved_inside_a_patch(seen));
+    CHECK(seen.back().n_points == m.n_points());
+    // The counters do not touch the result.
+    Options plain;
+    plain.threads = threads;
+    const MeshResult q = mesh(m, plain);
+    CHECK(r.triangles == q.triangles);
+  }
+}
+
+TEST_CASE("progress moves inside a surface patch and through a cut patch", "[api][progress]") {
+  SECTION("sphere cap, one thread: the first patch's front is seen before it ends") {
+    const Model m = generate_sphere_cap(sphere_cap_rho_for_triangles(200000));
+    std::vector<Progress> seen;
+    Options o;
+    o.threads = 1;
+    o.progress_seconds = 0.001;
+    o.progress = [&](const Progress& p) { seen.push_back(p); };
+    const MeshResult r = mesh(m, o);
+    check_progress_sequence(seen, m.patches.size());
+    CHECK(moved_inside_a_patch(seen));
+    CHECK(validate(m, r).ok());
+  }
+  SECTION("a plane patch cut into pieces (small split_points): the pieces' counters add up, at most n") {
+    const Model m = generate_plane_holes(0.004, 1);  // about 6e4 points
+    std::vector<Progress> seen;
+    Options o;
+    o.split_points = 5000;
+    o.progress_seconds = 0.001;
+    o.progress = [&](const Progress& p) { seen.push_back(p); };
+    const MeshResult r = mesh(m, o);
+    check_progress_sequence(seen, 1);
+    Options plain;
+    plain.split_points = 5000;
+    CHECK(mesh(m, plain).triangles == r.triangles);
+  }
 }
 
 TEST_CASE("a raised cancel flag stops mesh() with Cancelled", "[api]") {
