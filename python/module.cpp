@@ -254,8 +254,9 @@ py::dict mesh_model(const PointsRef& points, const py::list& curves, const py::l
   CallState state;
   options.cancel = &state.cancel;
   if (!progress.is_none()) {
-    // Options::progress runs on a TBB worker, one call at a time: take the GIL for
-    // the Python callback; an exception there stops the mesh and is raised later.
+    // Options::progress runs on a TBB worker or mesh()'s progress thread, one call at
+    // a time: take the GIL for the Python callback; an exception there stops the
+    // mesh and is raised later.
     options.progress = [&state, &progress](const Progress& pr) {
       if (state.cancel.load()) return;
       py::gil_scoped_acquire gil;
@@ -450,12 +451,16 @@ PYBIND11_MODULE(_sdmesh, m) {
   register_errors();
 
   py::class_<Progress>(m, "Progress", "Where a mesh() call stands, passed to its progress callback.")
-      .def_readonly("fraction", &Progress::fraction, "Share of the model's points in finished patches, 0..1.")
+      .def_readonly("fraction", &Progress::fraction, "points_placed / n_points, 0..1 (1 once every patch is done).")
       .def_readonly("patches_done", &Progress::patches_done, "Patches finished so far.")
       .def_readonly("n_patches", &Progress::n_patches, "Patches of the model.")
+      .def_readonly("points_placed", &Progress::points_placed,
+                    "Points placed: those of finished patches, and those the fronts of running ones have met.")
+      .def_readonly("n_points", &Progress::n_points, "The patches' points summed (a seam point once per patch).")
       .def("__repr__", [](const Progress& p) {
         return "Progress(fraction=" + std::to_string(p.fraction) + ", patches_done=" + std::to_string(p.patches_done) +
-               ", n_patches=" + std::to_string(p.n_patches) + ")";
+               ", n_patches=" + std::to_string(p.n_patches) + ", points_placed=" + std::to_string(p.points_placed) +
+               ", n_points=" + std::to_string(p.n_points) + ")";
       });
 
   m.def(

@@ -90,10 +90,13 @@ def mesh(model, threads=0, orientation="outward", keep_going=False, progress=Non
     parts' normals point out), "inward" or "loops" (seams agree, no volume rule).
     ``keep_going``: a failing patch keeps its error in its report and contributes
     no triangles instead of raising MeshError. ``progress``: called as
-    ``progress(p)`` (p: a Progress: ``fraction``, ``patches_done``, ``n_patches``)
-    after each patch, from a worker thread with the GIL held, one call at a time;
-    returning False stops the mesh (Cancelled); an exception it raises stops the
-    mesh and is raised here.
+    ``progress(p)`` (p: a Progress: ``fraction``, ``patches_done``, ``n_patches``,
+    ``points_placed``, ``n_points``; fraction = points_placed / n_points, never
+    going back) after each patch and every 0.1 s while patches are meshed (the
+    points their fronts have placed, so one big patch moves too), from a thread
+    other than the caller's with the GIL held, one call at a time; returning False
+    stops the mesh (Cancelled); an exception it raises stops the mesh and is raised
+    here.
 
     The GIL is released while meshing, so other Python threads run meanwhile;
     Ctrl-C (KeyboardInterrupt) stops the mesh within a fraction of a second.

@@ -14,8 +14,8 @@ import sdmesh
 
 def test_the_main_thread_runs_python_while_a_mesh_is_in_progress():
     # A Python thread meshes 8 patches one after the other (threads=1); its progress
-    # callback, called between patches with the GIL, reads a counter the main thread
-    # keeps incrementing. Held GIL: the main thread could not run between two
+    # callback, called after each patch (and polled between) with the GIL, reads a
+    # counter the main thread keeps incrementing. Held GIL: the main thread could not run between two
     # callbacks, and the counter would not move from the first to the last.
     model = sdmesh.generate.torus(0.08)
     counter = [0]
@@ -36,19 +36,31 @@ def test_the_main_thread_runs_python_while_a_mesh_is_in_progress():
     while not done.is_set():
         counter[0] += 1
     t.join()
-    assert [s[0] for s in seen] == list(range(1, 9))
+    done_counts = [s[0] for s in seen]
+    assert sorted(set(done_counts) - {0}) == list(range(1, 9))
+    assert done_counts == sorted(done_counts)
     assert all(s[2] != threading.get_ident() for s in seen)  # from a worker thread
     assert seen[-1][1] > seen[0][1], seen
 
 
-def test_progress_is_called_with_the_gil_once_per_patch():
+def test_progress_is_called_with_the_gil_after_each_patch():
     model = sdmesh.generate.cylinder_cuboid(0.15)
-    calls = []
-    sdmesh.mesh(model, threads=2, progress=lambda p: calls.append((p.fraction, p.patches_done, p.n_patches)))
-    assert [c[1] for c in calls] == list(range(1, 11))
+    calls, last = [], []
+
+    def progress(p):
+        calls.append((p.fraction, p.patches_done, p.n_patches, p.points_placed, p.n_points))
+        last[:] = [repr(p)]
+
+    sdmesh.mesh(model, threads=2, progress=progress)
+    # One call as each patch finishes; polls between them repeat a count.
+    assert sorted(set(c[1] for c in calls) - {0}) == list(range(1, 11))
     assert all(c[2] == 10 for c in calls)
-    assert calls[-1][0] == pytest.approx(1.0)
-    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    assert calls[-1][0] == 1.0
+    assert calls[-1][3] == calls[-1][4] >= len(model.points)
+    for a, b in zip(calls, calls[1:]):
+        assert a[0] <= b[0] and a[1] <= b[1] and a[3] <= b[3]
+    assert all(c[0] == pytest.approx(c[3] / c[4]) for c in calls)
+    assert f"points_placed={calls[-1][3]}, n_points={calls[-1][4]})" in last[0]
 
 
 class Stop(Exception):
@@ -65,7 +77,7 @@ def test_an_exception_in_progress_cancels_and_is_raised():
 
     with pytest.raises(Stop, match="from the callback"):
         sdmesh.mesh(model, threads=1, progress=progress)
-    assert calls == [1]  # no call after the one that raised
+    assert len(calls) == 1  # no call after the one that raised
     # The library is unharmed: the same model meshes afterwards.
     assert sdmesh.check(model, sdmesh.mesh(model))["ok"]
 

@@ -35,7 +35,8 @@ TEST_CASE("progress is reported once per patch and reaches 1", "[api]") {
     CHECK(seen[i].n_patches == m.patches.size());
     CHECK(seen[i].n_points == n_points);
     if (i > 0) CHECK(seen[i].fraction >= seen[i - 1].fraction);
-    if (i > 0) CHECK(seen[i].points_placed > seen[i - 1].points_placed);
+    // A patch whose front met all its points counted whole before it finished.
+    if (i > 0) CHECK(seen[i].points_placed >= seen[i - 1].points_placed);
   }
   CHECK(seen.back().fraction == 1.0);
   CHECK(seen.back().points_placed == n_points);
