@@ -7,6 +7,7 @@
 #include <sdmesh/error.h>
 
 #include "core/edge_map.h"
+#include "patches/local_segments.h"
 #include "core/plane_grid.h"
 #include "core/tolerances.h"
 
@@ -101,19 +102,7 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   const std::uint32_t n_loop_points = static_cast<std::uint32_t>(out.global.size());
   // The embedded curves' points (once each, where chains meet or close), then the
   // constraints in local indices.
-  for (const auto& c : embedded) {
-    std::array<std::uint32_t, 2> local{};
-    for (int k = 0; k < 2; ++k) {
-      std::uint32_t at = on_loop.find(c[k]);
-      if (at == EdgeMap::kNone) {
-        at = static_cast<std::uint32_t>(out.global.size());
-        on_loop.insert(c[k], at);
-        add_point(c[k]);
-      }
-      local[k] = at;
-    }
-    prob.constraints.push_back(local);
-  }
+  prob.constraints = local_segments(embedded, on_loop, out.global, add_point);
   const std::uint32_t n_curve_points = static_cast<std::uint32_t>(out.global.size());
   for (std::uint32_t g : prepared.interior[p]) add_point(g);
   const auto& P = prob.points;

@@ -9,6 +9,7 @@
 #include <sdmesh/error.h>
 
 #include "core/edge_map.h"
+#include "patches/local_segments.h"
 #include "core/predicates.h"
 #include "core/vec3.h"
 
@@ -99,19 +100,7 @@ SurfacePatch make_surface_patch(const PreparedModel& prepared, std::size_t p) {
   }
   // The embedded curves' points (once each, where chains meet, close or touch a
   // loop), and the curves' segments as constraints in local indices.
-  for (const auto& c : prepared.embedded[p]) {
-    std::array<std::uint32_t, 2> local{};
-    for (int k = 0; k < 2; ++k) {
-      std::uint32_t v = local_of.find(c[k]);
-      if (v == EdgeMap::kNone) {
-        v = static_cast<std::uint32_t>(out.global.size());
-        local_of.insert(c[k], v);
-        add(c[k]);
-      }
-      local[k] = v;
-    }
-    out.problem.constraints.push_back(local);
-  }
+  out.problem.constraints = local_segments(prepared.embedded[p], local_of, out.global, add);
   // Interior points are never on a curve (check_model: a curve point has owner -1).
   for (std::uint32_t g : prepared.interior[p]) add(g);
 
