@@ -141,35 +141,29 @@ bool split_patch(const PatchProblem<Point>& pr, PatchSplit<Point>& out, Walk wal
   const auto& P = pr.points;
   const std::size_t n = P.size();
   if (!pr.constraints.empty() || pr.loops.empty() || n < 16) return false;
-  int axis = 0;
-  double widest = -1;
-  for (int k = 0; k < n_axes(P[0]); ++k) {
+  // The box's sides: the cut goes across the longest; the spacing is the longest
+  // over sqrt(n) in the plane, sqrt(area / n) over the two longest on a surface.
+  double extent[3] = {0, 0, 0};
+  const int axes = n_axes(P[0]);
+  for (int k = 0; k < axes; ++k) {
     double lo = coordinate(P[0], k), hi = lo;
     for (const Point& p : P) lo = std::min(lo, coordinate(p, k)), hi = std::max(hi, coordinate(p, k));
-    if (hi - lo > widest) widest = hi - lo, axis = k;
+    extent[k] = hi - lo;
   }
+  const int axis = static_cast<int>(std::max_element(extent, extent + axes) - extent);
+  const double widest = extent[axis];
+  double sides[3] = {extent[0], extent[1], extent[2]};
+  std::sort(sides, sides + 3);
+  const double spacing = axes == 2 ? widest / std::sqrt(static_cast<double>(n))
+                                   : std::sqrt(sides[1] * sides[2] / static_cast<double>(n));
   std::vector<double> values(n);
   for (std::uint32_t v = 0; v < n; ++v) values[v] = coordinate(P[v], axis);
   std::vector<char> on_loop(n, 0);
-  std::size_t n_loop = 0;
-  for (const auto& loop : pr.loops) {
-    n_loop += loop.size();
+  for (const auto& loop : pr.loops)
     for (std::uint32_t v : loop) on_loop[v] = 1;
-  }
   // The walk runs on a band of the points: every loop point and the others within
-  // w of the cut, w from 8 spacings (sqrt(box area / n)) doubling while the walk's
-  // ball queries reach past the band (only then could a point outside it matter).
-  double spacing = widest / std::sqrt(static_cast<double>(n));
-  if (n_axes(P[0]) == 3) {
-    double extent[3];
-    for (int k = 0; k < 3; ++k) {
-      double lo = coordinate(P[0], k), hi = lo;
-      for (const Point& p : P) lo = std::min(lo, coordinate(p, k)), hi = std::max(hi, coordinate(p, k));
-      extent[k] = hi - lo;
-    }
-    std::sort(extent, extent + 3);
-    spacing = std::sqrt(extent[1] * extent[2] / static_cast<double>(n));
-  }
+  // w of the cut, w from 8 spacings doubling while the walk's ball queries reach
+  // past the band (only then could a point outside it matter).
   std::vector<std::uint32_t> local(n, kNo);
   for (double q : {0.5, 0.4, 0.6, 0.3, 0.7}) {
     std::vector<double> sorted = values;
@@ -244,9 +238,7 @@ bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips) {
-  out = split.corridor;
-  for (int k = 0; k < 2; ++k)
-    for (const auto& t : pieces[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+  out = join_pieces(split, pieces);
   const std::size_t n = problem.points.size();
   std::vector<char> ring(n, 0);
   for (const auto& t : split.corridor)
@@ -261,14 +253,7 @@ bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& spli
   std::vector<std::array<std::uint32_t, 3>> local;
   for (std::uint32_t f = 0; f < out.size(); ++f)
     if (ring[out[f][0]] && ring[out[f][1]] && ring[out[f][2]]) near.push_back(f), local.push_back(out[f]);
-  std::size_t n_loop = 0;
-  for (const auto& l : problem.loops) n_loop += l.size();
-  EdgeMap loop_segments(2 * n_loop + 16);
-  for (const auto& l : problem.loops)
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
-      loop_segments.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
-    }
+  const EdgeMap loop_segments = fixed_edges(problem);  // the loops' (a cut patch has no constraints)
   std::vector<std::uint64_t> suspects;
   for (const auto& t : split.corridor)
     for (int c = 0; c < 3; ++c) suspects.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));

@@ -69,7 +69,19 @@ bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
 bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
 
 /// The corridor and the pieces' triangles (pieces[k] in piece k's indices) as one
-/// mesh of the patch, in problem indices, into out; then the repair pass over the
+/// list in problem indices: the corridor first, then piece 0's, then piece 1's.
+template <class Point>
+std::vector<std::array<std::uint32_t, 3>> join_pieces(
+    const PatchSplit<Point>& split, const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces) {
+  std::vector<std::array<std::uint32_t, 3>> out;
+  out.reserve(split.corridor.size() + pieces[0].size() + pieces[1].size());
+  out.insert(out.end(), split.corridor.begin(), split.corridor.end());
+  for (int k = 0; k < 2; ++k)
+    for (const auto& t : pieces[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+  return out;
+}
+
+/// join_pieces() for a surface patch into out; then the repair pass over the
 /// triangles within two rings of the corridor (loop segments never flipped; flips
 /// counts them) and Definition 4 d) checked there. False where d) still fails (the
 /// caller then meshes the patch whole). The whole is sound by construction: each

@@ -87,6 +87,19 @@ std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<
   return {};
 }
 
+EdgeMap fixed_edges(const SurfaceProblem& problem) {
+  std::size_t n_loop = 0;
+  for (const auto& l : problem.loops) n_loop += l.size();
+  EdgeMap fixed(2 * (n_loop + problem.constraints.size()) + 16);
+  for (const auto& l : problem.loops)
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
+      fixed.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
+    }
+  for (const auto& c : problem.constraints) fixed.insert(edge_key(std::min(c[0], c[1]), std::max(c[0], c[1])), 1);
+  return fixed;
+}
+
 // The interior edges (not loop or embedded segments) whose two triangles break Definition 4 d)
 // (each one's sphere, centred in its plane, holds the other's far corner). O(T).
 std::size_t count_d_violations(const SurfaceProblem& problem,
@@ -94,15 +107,7 @@ std::size_t count_d_violations(const SurfaceProblem& problem,
   EdgeMap directed(3 * tris.size() + 16);
   for (std::uint32_t t = 0; t < tris.size(); ++t)
     for (std::uint32_t k = 0; k < 3; ++k) directed.insert(edge_key(tris[t][k], tris[t][(k + 1) % 3]), 3 * t + k);
-  std::size_t n_loop = 0;
-  for (const auto& l : problem.loops) n_loop += l.size();
-  EdgeMap loop(2 * (n_loop + problem.constraints.size()) + 16);  // loop and embedded segments
-  for (const auto& l : problem.loops)
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      const std::uint32_t a = l[i], b = l[(i + 1) % l.size()];
-      loop.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
-    }
-  for (const auto& c : problem.constraints) loop.insert(edge_key(std::min(c[0], c[1]), std::max(c[0], c[1])), 1);
+  const EdgeMap loop = fixed_edges(problem);  // loop and embedded segments
   const auto& P = problem.points;
   auto holds = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t q) {
     return sphere_holds(P[a], P[b], P[c], P[q]);

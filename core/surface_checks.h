@@ -21,6 +21,10 @@ namespace sdmesh::detail {
 std::string unsound(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& tris,
                     std::array<std::uint32_t, 2>* segment = nullptr);
 
+/// The edges no flip may take and Definition 4 d) does not test: the patch's loop
+/// and embedded segments, keyed edge_key(min, max).
+EdgeMap fixed_edges(const SurfaceProblem& problem);
+
 /// The interior edges (not loop or embedded segments) whose two triangles break
 /// Definition 4 d): each one's sphere, centred in its own plane, holds the other's far corner.
 std::size_t count_d_violations(const SurfaceProblem& problem,

@@ -23,6 +23,15 @@ struct SurfaceStats : FrontStats {
   std::size_t n_recovered_regions = 0;  ///< regions of a stalled front filled by the recovery
   std::size_t n_recovered_points = 0;   ///< points of those regions
   std::size_t n_suspects = 0;           ///< interior edges that broke Definition 4 d) when closed
+
+  /// Adds another run's counters (the pieces of a cut patch).
+  SurfaceStats& operator+=(const SurfaceStats& s) {
+    n_steps += s.n_steps, n_singular += s.n_singular, n_rejected += s.n_rejected;
+    n_radius_growths += s.n_radius_growths, n_deferred += s.n_deferred, n_flips += s.n_flips;
+    n_reach_growths += s.n_reach_growths, n_recovered_regions += s.n_recovered_regions;
+    n_recovered_points += s.n_recovered_points, n_suspects += s.n_suspects;
+    return *this;
+  }
 };
 
 /// Meshes the patch; returns triangles in local indices, counter-clockwise seen from

@@ -73,11 +73,7 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
     }
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  Triangles out = std::move(split.corridor);
-  out.reserve(out.size() + part[0].size() + part[1].size());
-  for (int k = 0; k < 2; ++k)
-    for (const auto& t : part[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
-  return out;
+  return join_pieces(split, part);
 }
 
 // Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
@@ -106,12 +102,8 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
     std::size_t flips = 0;
     if (join_surface_pieces(problem, split, part, out, flips)) {
       stats = piece_stats[0];
-      const SurfaceStats& s = piece_stats[1];
-      stats.n_steps += s.n_steps, stats.n_singular += s.n_singular, stats.n_rejected += s.n_rejected;
-      stats.n_radius_growths += s.n_radius_growths, stats.n_deferred += s.n_deferred;
-      stats.n_flips += s.n_flips + flips, stats.n_reach_growths += s.n_reach_growths;
-      stats.n_recovered_regions += s.n_recovered_regions, stats.n_recovered_points += s.n_recovered_points;
-      stats.n_suspects += s.n_suspects;
+      stats += piece_stats[1];
+      stats.n_flips += flips;
       return out;
     }
   }

@@ -44,11 +44,7 @@ std::set<std::array<std::uint32_t, 3>> canonical(const Triangles& tris) {
 
 // The corridor and each piece meshed by Algorithm 2, in the problem's indices.
 Triangles mesh_split(const detail::PlaneSplit& split) {
-  Triangles out = split.corridor;
-  for (int k = 0; k < 2; ++k)
-    for (const auto& t : detail::mesh_plane(split.pieces[k]))
-      out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
-  return out;
+  return detail::join_pieces(split, {detail::mesh_plane(split.pieces[0]), detail::mesh_plane(split.pieces[1])});
 }
 
 PlaneProblem problem_of(const Model& m) {
