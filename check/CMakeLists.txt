@@ -5,5 +5,6 @@ sdmesh_module_library(sdmesh_check
   validate.cpp
   validation_summary.cpp
   self_intersection.cpp
+  projection_certificate.cpp
 )
 target_link_libraries(sdmesh_check PRIVATE TBB::tbb)

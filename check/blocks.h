@@ -70,6 +70,9 @@ class WorkTicker {
     last_ = fraction;
     (*report_)(fraction);
   }
+  /// A new total, between passes (no add() running): the work ahead turned out
+  /// smaller or larger. The share reported never goes back.
+  void set_total(double total) { total_ = total; }
   /// The final 1.0 (once), from the calling thread after the parallel passes.
   void finish() {
     if (!report_ || !*report_) return;

@@ -45,21 +45,6 @@ int projection_axis(const Vec3& a, const Vec3& b, const Vec3& c) {
   return -1;
 }
 
-/// u lies in the box of p, q; for u collinear with p, q: u on the closed segment.
-bool within(const Vec2& p, const Vec2& q, const Vec2& u) {
-  return std::min(p.x, q.x) <= u.x && u.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= u.y &&
-         u.y <= std::max(p.y, q.y);
-}
-
-/// Closed segments pq and uv share a point.
-bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
-  const int d1 = orient2d_inline(p, q, u), d2 = orient2d_inline(p, q, v);
-  const int d3 = orient2d_inline(u, v, p), d4 = orient2d_inline(u, v, q);
-  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
-  return (d1 == 0 && within(p, q, u)) || (d2 == 0 && within(p, q, v)) || (d3 == 0 && within(u, v, p)) ||
-         (d4 == 0 && within(u, v, q));
-}
-
 /// p lies in the closed triangle a, b, c of orientation turn (+1 or -1).
 bool in_triangle(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, int turn) {
   return orient2d_inline(a, b, p) * turn >= 0 && orient2d_inline(b, c, p) * turn >= 0 && orient2d_inline(c, a, p) * turn >= 0;
@@ -117,6 +102,20 @@ constexpr int kRadixBits = 11;
 constexpr double kScanFactor = 2;
 
 }  // namespace
+
+bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v) {
+  // u lies in the box of p, q; for u collinear with p, q: u on the closed segment.
+  const auto within = [](const Vec2& p, const Vec2& q, const Vec2& u) {
+    return std::min(p.x, q.x) <= u.x && u.x <= std::max(p.x, q.x) && std::min(p.y, q.y) <= u.y &&
+           u.y <= std::max(p.y, q.y);
+  };
+  const int d1 = orient2d_inline(p, q, u), d2 = orient2d_inline(p, q, v);
+  const int d3 = orient2d_inline(u, v, p), d4 = orient2d_inline(u, v, q);
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  return (d1 == 0 && within(p, q, u)) || (d2 == 0 && within(p, q, v)) || (d3 == 0 && within(u, v, p)) ||
+         (d4 == 0 && within(u, v, q));
+}
+
 
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return projection_axis(a, b, c) < 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/predicates.h"
 #include "core/vec3.h"
 
 namespace sdmesh::detail {
@@ -93,6 +94,9 @@ inline bool triangles_meet_improperly(const std::vector<Vec3>& points, const std
                                       const std::array<std::uint32_t, 3>& t, bool planar) {
   return triangles_meet_improperly(points.data(), s, t, planar);
 }
+
+/// Closed segments pq and uv (in a plane) share a point. Exact (orient2d).
+bool segments_meet(const Vec2& p, const Vec2& q, const Vec2& u, const Vec2& v);
 
 /// True when a, b, c are collinear (exactly): zero area in every axis projection.
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c);

@@ -12,6 +12,7 @@
 #include "core/predicates.h"
 #include "core/vec3.h"
 #include "check/blocks.h"
+#include "check/projection_certificate.h"
 #include "check/quality.h"
 #include "check/self_intersection.h"
 #include "core/tolerances.h"
@@ -219,6 +220,10 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     }
   });
 
+  // The coordinate plane that may prove the mesh meets itself nowhere
+  // (check/projection_certificate.h): (x, y) for a plane model.
+  detail::AxisProjection proj = plane ? detail::AxisProjection{0, 1} : detail::dominant_projection(Q.data(), tris);
+
   // Each patch's triangles run like its loops (counter-clockwise seen from its
   // normal), reversed for the patches mesh() or stitch() flipped to make the seams
   // agree: flip[p].
@@ -314,6 +319,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
   BigVector<char> degenerate(n_tris, 0);  // is_degenerate_triangle(): left out of the pair tests
   struct TriangleFindings {
     std::size_t bad_orientation = 0, degenerate = 0, foreign = 0;
+    std::size_t turns_ccw = 0, turns_cw = 0;  // in proj
     double min_angle = 180;
     Notes orientation_notes, degenerate_notes, foreign_notes;
   };
@@ -326,9 +332,12 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
       for (std::uint32_t v : tri) around[degree[v].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(t);
       const std::size_t p = patch_of(static_cast<std::uint32_t>(t));
       degenerate[t] = detail::is_degenerate_triangle(Q[tri[0]], Q[tri[1]], Q[tri[2]]) ? 1 : 0;
+      const int turn = detail::orient2d_inline(proj(Q[tri[0]]), proj(Q[tri[1]]), proj(Q[tri[2]]));
+      f.turns_ccw += turn > 0 ? 1 : 0;
+      f.turns_cw += turn < 0 ? 1 : 0;
       if (plane) {
         const int want = plane_turn(p);
-        if (detail::orient2d_inline(P[tri[0]], P[tri[1]], P[tri[2]]) * want <= 0) {
+        if (turn * want <= 0) {  // proj is (x, y): turn is orient2d of P
           ++f.bad_orientation;
           if (f.orientation_notes.wants())
             f.orientation_notes.add("triangle " + std::to_string(t) +
@@ -367,8 +376,20 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     ticker.add(end - begin);
   });
   std::unique_ptr<std::atomic<std::uint32_t>[]>().swap(degree);
-  // Pass 4's grid, before pass 3 tests the pairs of triangles that share a corner.
-  std::optional<detail::TriangleGrid> grid(std::in_place, Q.data(), tris, degenerate.data(), &ticker);
+  // The projection proves the mesh meets itself nowhere if every triangle turns one
+  // way in it, pass 3 finds every edge used once or twice opposite ways, and pass
+  // 4b the free curves as they must be; until then no pair of triangles is tested. Otherwise pass 4's grid comes
+  // now, before pass 3 tests the pairs of triangles that share a corner.
+  std::size_t n_ccw = 0, n_cw = 0;
+  for (const TriangleFindings& f : tri_found) {
+    n_ccw += f.turns_ccw;
+    n_cw += f.turns_cw;
+  }
+  const bool certify = n_tris > 0 && (n_ccw == n_tris || n_cw == n_tris);
+  if (n_cw == n_tris) proj = proj.mirrored();
+  std::optional<detail::TriangleGrid> grid;
+  if (certify) ticker.set_total(3.0 * static_cast<double>(n_tris));
+  else grid.emplace(Q.data(), tris, degenerate.data(), &ticker);
   // A surface triangle's unit normal, circumcentre (relative to its first corner)
   // and squared circumradius (0: degenerate), made where pass 3 needs them.
   struct Sphere {
@@ -390,6 +411,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     std::size_t delaunay = 0, folds = 0, sharp = 0, nonmanifold_vertices = 0;
     Notes lost_notes, edge_notes, fan_notes;
     detail::RankedPairs crossings{detail::kMaxMessages};
+    std::vector<std::array<std::uint32_t, 2>> free_curve;  // free edges as their triangles run them (certify)
   };
   std::vector<VertexFindings> vertex_found(n_blocks(n_points, kVertexBlock));
   for_blocks(n_points, kVertexBlock, [&](std::size_t blk, std::size_t v_begin, std::size_t v_end) {
@@ -424,7 +446,8 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
           f.fan_notes.add("vertex " + std::to_string(v) + " has " + std::to_string(n_fans) + " fans of triangles");
       }
 
-      detail::find_adjacent_pairs(v, begin, n, Q.data(), tris, degenerate.data(), plane, *grid, f.crossings);
+      if (!certify)
+        detail::find_adjacent_pairs(v, begin, n, Q.data(), tris, degenerate.data(), plane, *grid, f.crossings);
       spheres.clear();
       for (std::size_t k = 0; k < n && !plane; ++k) spheres.push_back(sphere_of(begin[k]));
       const auto sphere = [&](std::uint32_t t) -> const Sphere& {
@@ -479,7 +502,11 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
           if (seg) segment_used[static_cast<std::size_t>(seg - segments.data())] = 1;
           if (c != (seg && seg->uses == 1 ? 1u : 2u)) ++tally.edge_mismatch[p];
         }
-        if (j - i == 1) ++f.free_edges;
+        if (j - i == 1) {
+          ++f.free_edges;
+          if (certify) f.free_curve.push_back(e.forward ? std::array<std::uint32_t, 2>{e.lo, e.hi}
+                                                        : std::array<std::uint32_t, 2>{e.hi, e.lo});
+        }
         if (j - i > 2 || (j - i == 2 && uses[i].forward == uses[i + 1].forward)) {
           ++f.nonmanifold_edges;
           if (f.edge_notes.wants())
@@ -575,7 +602,29 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     crossings.merge(f.crossings);
   }
   std::vector<TriangleFindings>().swap(tri_found);
+  // Pass 4b: the free curves, and whether the proof stands. If it does not, the
+  // pairs that share a corner are tested now (pass 3 did not), around their least
+  // shared corner as there.
+  bool certified = certify && rep.n_nonmanifold_edges == 0 && rep.n_nonmanifold_vertices == 0;
+  if (certified) {
+    std::vector<std::array<std::uint32_t, 2>> free_curve;
+    for (const VertexFindings& f : vertex_found)
+      free_curve.insert(free_curve.end(), f.free_curve.begin(), f.free_curve.end());
+    certified = certified && detail::free_curves_bound_once(free_curve, Q.data(), proj);
+  }
   std::vector<VertexFindings>().swap(vertex_found);
+  if (certify && !certified) {
+    ticker.set_total(6.0 * static_cast<double>(n_tris));
+    grid.emplace(Q.data(), tris, degenerate.data(), &ticker);
+    std::vector<detail::RankedPairs> found(n_blocks(n_points, kVertexBlock), detail::RankedPairs(detail::kMaxMessages));
+    for_blocks(n_points, kVertexBlock, [&](std::size_t blk, std::size_t v_begin, std::size_t v_end) {
+      for (std::size_t v = v_begin; v < v_end; ++v)
+        detail::find_adjacent_pairs(static_cast<std::uint32_t>(v), around.data() + first_around[v],
+                                    first_around[v + 1] - first_around[v], Q.data(), tris, degenerate.data(), plane,
+                                    *grid, found[blk]);
+    });
+    for (const detail::RankedPairs& f : found) crossings.merge(f);
+  }
   for (std::size_t p = 0; p < n_patches; ++p) rep.patch_delaunay_violations[p] = tally.delaunay[p];
 
   // Every loop segment must be an edge.
@@ -652,8 +701,10 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
 
   // Pass 4. No two triangles meet where they should not: the pairs that share no
   // corner (those that do, pass 3 tested).
-  grid->find_disjoint_pairs(plane, crossings, &ticker);
-  grid.reset();
+  if (!certified) {
+    grid->find_disjoint_pairs(plane, crossings, &ticker);
+    grid.reset();
+  }
   const detail::SelfIntersections found_crossings = crossings.result();
   rep.n_intersections = found_crossings.n_pairs;
   for (const auto& pair : found_crossings.examples)
