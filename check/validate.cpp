@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,7 @@ class FanCounter {
   template <class Joins>
   std::size_t count(std::uint32_t v, const std::uint32_t* around, std::size_t n, const Triangles& tris,
                     Joins&& joins) {
+    if (n <= 32) return count_few(v, around, n, tris, joins);
     parent_.resize(n);
     for (std::uint32_t i = 0; i < n; ++i) parent_[i] = i;
     spokes_.clear();
@@ -57,6 +59,45 @@ class FanCounter {
   }
 
  private:
+  // The same count for a few triangles: every pair compared (no sort), the fans
+  // grown as bit sets. Two triangles with two corners w != v in common (a spoke
+  // listed twice, or v twice in one) are joined where one shared w joins.
+  template <class Joins>
+  std::size_t count_few(std::uint32_t v, const std::uint32_t* around, std::size_t n, const Triangles& tris,
+                        Joins&& joins) {
+    std::uint32_t other[32][3], joined[32];
+    std::size_t n_other[32];
+    for (std::size_t i = 0; i < n; ++i) {
+      n_other[i] = 0;
+      for (std::uint32_t w : tris[around[i]])
+        if (w != v) other[i][n_other[i]++] = w;
+      joined[i] = std::uint32_t{1} << i;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        bool join = false;
+        for (std::size_t a = 0; a < n_other[i] && !join; ++a)
+          for (std::size_t b = 0; b < n_other[j] && !join; ++b)
+            join = other[i][a] == other[j][b] && joins(other[i][a]);
+        if (join) {
+          joined[i] |= std::uint32_t{1} << j;
+          joined[j] |= std::uint32_t{1} << i;
+        }
+      }
+    std::size_t fans = 0;
+    std::uint32_t left = n == 32 ? ~std::uint32_t{0} : (std::uint32_t{1} << n) - 1;
+    while (left) {
+      ++fans;
+      std::uint32_t fan = left & (~left + 1), grown = 0;
+      while (fan != grown) {
+        grown = fan;
+        for (std::uint32_t bits = fan; bits; bits &= bits - 1) fan |= joined[__builtin_ctz(bits)];
+      }
+      left &= ~fan;
+    }
+    return fans;
+  }
+
   std::uint32_t find(std::uint32_t i) {
     while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
     return i;
@@ -99,6 +140,9 @@ std::vector<EdgeUse> sorted_edge_uses(const std::vector<std::array<std::uint32_t
   });
   return uses;
 }
+
+/// The angle in degrees (0 to 180) whose cotangent is cot (+-infinity: 0 or 180).
+double cot_degrees(double cot) { return std::atan2(1.0, cot) * 180.0 / M_PI; }
 
 }  // namespace
 
@@ -307,20 +351,22 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     std::vector<long> faces, edges, vertices;
     std::vector<std::size_t> edge_mismatch, delaunay;
     std::vector<char> bad_vertex;
-    std::vector<double> min_angle;
+    std::vector<double> max_cot;  // of the smallest angle (cot_degrees())
     explicit PatchTally(std::size_t n)
         : faces(n, 0), edges(n, 0), vertices(n, 0), edge_mismatch(n, 0), delaunay(n, 0), bad_vertex(n, 0),
-          min_angle(n, 180) {}
+          max_cot(n, -INFINITY) {}
   };
   tbb::enumerable_thread_specific<PatchTally> tallies([n_patches] { return PatchTally(n_patches); });
 
   // Pass 2.
-  BigVector<double> angles(3 * n_tris);
+  // Each corner's angle as its cotangent (a float: the 1st percentile needs no more);
+  // the smallest angles as the largest cotangents, in degrees at the end.
+  BigVector<float> corner_cot(3 * n_tris);
   BigVector<char> degenerate(n_tris, 0);  // is_degenerate_triangle(): left out of the pair tests
   struct TriangleFindings {
     std::size_t bad_orientation = 0, degenerate = 0, foreign = 0;
     std::size_t turns_ccw = 0, turns_cw = 0;  // in proj
-    double min_angle = 180;
+    double max_cot = -INFINITY;  // of the smallest angle
     Notes orientation_notes, degenerate_notes, foreign_notes;
   };
   std::vector<TriangleFindings> tri_found(n_blocks(n_tris, kTriangleBlock));
@@ -331,8 +377,9 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
       const auto tri = tris[t];
       for (std::uint32_t v : tri) around[degree[v].fetch_add(1, std::memory_order_relaxed)] = static_cast<std::uint32_t>(t);
       const std::size_t p = patch_of(static_cast<std::uint32_t>(t));
-      degenerate[t] = detail::is_degenerate_triangle(Q[tri[0]], Q[tri[1]], Q[tri[2]]) ? 1 : 0;
       const int turn = detail::orient2d_inline(proj(Q[tri[0]]), proj(Q[tri[1]]), proj(Q[tri[2]]));
+      // A triangle that turns in one projection is not collinear (exactly).
+      degenerate[t] = turn == 0 && detail::is_degenerate_triangle(Q[tri[0]], Q[tri[1]], Q[tri[2]]) ? 1 : 0;
       f.turns_ccw += turn > 0 ? 1 : 0;
       f.turns_cw += turn < 0 ? 1 : 0;
       if (plane) {
@@ -343,13 +390,6 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
             f.orientation_notes.add("triangle " + std::to_string(t) +
                                     (want > 0 ? " is not counter-clockwise"
                                               : " is not clockwise (its patch's normal is -z)"));
-        }
-      } else {
-        Vec3 centre;
-        double radius2;
-        if (!detail::plane_circumsphere(Q[tri[0]], Q[tri[1]], Q[tri[2]], centre, radius2)) {
-          ++f.degenerate;
-          if (f.degenerate_notes.wants()) f.degenerate_notes.add("triangle " + std::to_string(t) + " has zero area");
         }
       }
       // Interior points belong to their own patch's triangles only.
@@ -363,14 +403,23 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
           break;
         }
       }
+      double largest_cot = -INFINITY;
       for (int k = 0; k < 3; ++k) {
         const Vec3 &a = Q[tri[k]], &b = Q[tri[(k + 1) % 3]], &c = Q[tri[(k + 2) % 3]];
-        const Vec3 u = b - a, v = c - a;
-        const double ang = std::atan2(norm(cross(u, v)), dot(u, v)) * 180.0 / M_PI;
-        angles[3 * t + k] = ang;
-        f.min_angle = std::min(f.min_angle, ang);
-        if (has_patches) tally.min_angle[p] = std::min(tally.min_angle[p], ang);
+        const Vec3 u = b - a, v = c - a, n = cross(u, v);
+        const double n2 = dot(n, n);
+        // Zero area (plane_circumsphere()'s test: the same cross product at corner 0).
+        if (k == 0 && !plane && !(n2 > 0)) {
+          ++f.degenerate;
+          if (f.degenerate_notes.wants()) f.degenerate_notes.add("triangle " + std::to_string(t) + " has zero area");
+        }
+        const double sine = std::sqrt(n2), cosine = dot(u, v);
+        const double cot = sine > 0 ? cosine / sine : cosine >= 0 ? INFINITY : -INFINITY;
+        corner_cot[3 * t + k] = static_cast<float>(cot);
+        largest_cot = std::max(largest_cot, cot);
       }
+      f.max_cot = std::max(f.max_cot, largest_cot);
+      if (has_patches) tally.max_cot[p] = std::max(tally.max_cot[p], largest_cot);
       if (has_patches) ++tally.faces[p];
     }
     ticker.add(end - begin);
@@ -421,6 +470,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
     std::vector<std::size_t> patches_here;
     std::vector<EdgeUse> uses;
     std::vector<Sphere> spheres;  // of the triangles around the vertex (surface)
+    std::vector<char> sphere_made;
     for (std::size_t vi = v_begin; vi < v_end; ++vi) {
       const auto v = static_cast<std::uint32_t>(vi);
       std::uint32_t* begin = around.data() + first_around[v];
@@ -448,10 +498,16 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
 
       if (!certify)
         detail::find_adjacent_pairs(v, begin, n, Q.data(), tris, degenerate.data(), plane, *grid, f.crossings);
-      spheres.clear();
-      for (std::size_t k = 0; k < n && !plane; ++k) spheres.push_back(sphere_of(begin[k]));
+      // Made when an edge needs them: a triangle's at its lowest two corners only.
+      spheres.assign(plane ? 0 : n, Sphere{});
+      sphere_made.assign(plane ? 0 : n, 0);
       const auto sphere = [&](std::uint32_t t) -> const Sphere& {
-        return spheres[static_cast<std::size_t>(std::lower_bound(begin, begin + n, t) - begin)];
+        const auto k = static_cast<std::size_t>(std::lower_bound(begin, begin + n, t) - begin);
+        if (!sphere_made[k]) {
+          spheres[k] = sphere_of(t);
+          sphere_made[k] = 1;
+        }
+        return spheres[k];
       };
 
       // The uses of the edges whose lower end is v, from the triangles around v
@@ -498,7 +554,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
           std::size_t c = 0;
           for (std::size_t q = k; q < j; ++q) c += patch_of(uses[q].tri) == p ? 1 : 0;
           ++tally.edges[p];
-          const detail::PatchSegment* seg = find_segment(key, static_cast<std::uint32_t>(p));
+          const detail::PatchSegment* seg = loop_ends ? find_segment(key, static_cast<std::uint32_t>(p)) : nullptr;
           if (seg) segment_used[static_cast<std::size_t>(seg - segments.data())] = 1;
           if (c != (seg && seg->uses == 1 ? 1u : 2u)) ++tally.edge_mismatch[p];
         }
@@ -566,7 +622,7 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
       tally.edge_mismatch[p] += t.edge_mismatch[p];
       tally.delaunay[p] += t.delaunay[p];
       tally.bad_vertex[p] |= t.bad_vertex[p];
-      tally.min_angle[p] = std::min(tally.min_angle[p], t.min_angle[p]);
+      tally.max_cot[p] = std::max(tally.max_cot[p], t.max_cot[p]);
     }
   }
   tallies.clear();
@@ -575,12 +631,12 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
   Notes lost_notes, orientation_notes, degenerate_notes, edge_notes, boundary_notes, constraint_notes, fan_notes,
       euler_notes, foreign_notes, crossing_notes;
   std::size_t n_edges = 0, n_vertices = 0;
-  rep.min_angle_deg = n_tris == 0 ? 0 : 180;
+  double max_cot = -INFINITY;
   for (const TriangleFindings& f : tri_found) {
     rep.n_bad_orientation += f.bad_orientation;
     rep.n_degenerate += f.degenerate;
     rep.n_foreign_triangles += f.foreign;
-    rep.min_angle_deg = std::min(rep.min_angle_deg, f.min_angle);
+    max_cot = std::max(max_cot, f.max_cot);
     orientation_notes.append(f.orientation_notes);
     degenerate_notes.append(f.degenerate_notes);
     foreign_notes.append(f.foreign_notes);
@@ -712,11 +768,14 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
                        " meet where they should not");
 
   // Angles: the smallest per patch (0 for a patch without triangles), the 1st percentile.
-  for (std::size_t p = 0; p < n_patches; ++p) rep.patch_min_angle_deg[p] = tally.faces[p] > 0 ? tally.min_angle[p] : 0;
-  if (!angles.empty()) {
-    auto nth = angles.begin() + static_cast<std::ptrdiff_t>(angles.size() / 100);
-    std::nth_element(angles.begin(), nth, angles.end());
-    rep.angle_p01_deg = *nth;
+  rep.min_angle_deg = n_tris == 0 ? 0 : detail::cot_degrees(max_cot);
+  for (std::size_t p = 0; p < n_patches; ++p)
+    rep.patch_min_angle_deg[p] = tally.faces[p] > 0 ? detail::cot_degrees(tally.max_cot[p]) : 0;
+  if (!corner_cot.empty()) {
+    // The angle of rank 1% from the smallest: the cotangent of that rank from the largest.
+    auto nth = corner_cot.begin() + static_cast<std::ptrdiff_t>(corner_cot.size() / 100);
+    std::nth_element(corner_cot.begin(), nth, corner_cot.end(), std::greater<float>());
+    rep.angle_p01_deg = detail::cot_degrees(static_cast<double>(*nth));
   }
 
   // The first messages, in the order of the checks.
