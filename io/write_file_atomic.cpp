@@ -81,7 +81,18 @@ void AtomicFile::write(std::string_view data) {
     if (n == 0) fail(EIO);
     p += n;
     left -= static_cast<std::size_t>(n);
+    written_ += static_cast<std::size_t>(n);
   }
+#ifdef __linux__
+  // Start the device writes of each full stretch now (without waiting), so that
+  // they overlap the formatting of what follows and commit()'s fsync has less
+  // left to wait for: a 10^7-point mesh is a gigabyte of text.
+  if (!temp_.empty() && written_ - synced_ >= kSyncStretch) {
+    const std::size_t end = written_ - written_ % kSyncStretch;
+    ::sync_file_range(fd_, static_cast<off_t>(synced_), static_cast<off_t>(end - synced_), SYNC_FILE_RANGE_WRITE);
+    synced_ = end;  // a failure here shows again at fsync
+  }
+#endif
 }
 
 void AtomicFile::commit() {
@@ -106,8 +117,18 @@ void TextWriter::put(std::string_view s) {
 }
 
 void TextWriter::flush() {
-  file_.write(std::string_view(buffer_.data(), used_));
+  if (!file_) {
+    buffer_.resize(2 * buffer_.size());
+    return;
+  }
+  file_->write(std::string_view(buffer_.data(), used_));
   used_ = 0;
+}
+
+void TextWriter::append(std::string_view s) {
+  if (!file_ || s.size() < kBlock / 4) return put(s);
+  flush();
+  file_->write(s);
 }
 
 }  // namespace detail

@@ -167,14 +167,14 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result, Pr
     out.put(" 0 ");
     out.put_integer(count(block.size()));
     out.put('\n');
-    for (std::uint32_t v : block) {
-      out.put_integer(static_cast<long long>(v) + 1);
-      out.put('\n');
-    }
-    for (std::uint32_t v : block) {
-      put_point(out, model.points[v]);
-      tick.at(++done);
-    }
+    out.put_each(block.size(), [&](TextWriter& w, std::size_t i) {
+      w.put_integer(static_cast<long long>(block[i]) + 1);
+      w.put('\n');
+    });
+    const std::size_t before = done;
+    out.put_each(
+        block.size(), [&](TextWriter& w, std::size_t i) { put_point(w, model.points[block[i]]); },
+        [&](std::size_t k) { tick.at(done = before + k); });
   };
   for (std::size_t c = 0; c < n_curves; ++c) put_node_block(1, c + 1, curve_nodes[c]);
   for (std::size_t p = 0; p < n_entities; ++p) put_node_block(2, p + 1, surface_nodes[p]);
@@ -196,12 +196,18 @@ void write_msh(TextWriter& out, const Model& model, const MeshResult& result, Pr
     out.put(" 2 ");
     out.put_integer(count(by_patch[p].size()));
     out.put('\n');
-    for (std::size_t t : by_patch[p]) {
-      out.put_integer(element++);
-      out.put(' ');
-      put_triangle(out, result.triangles[t], 1);
-      tick.at(++done);
-    }
+    const auto& block = by_patch[p];
+    const long long first = element;
+    const std::size_t before = done;
+    out.put_each(
+        block.size(),
+        [&](TextWriter& w, std::size_t i) {
+          w.put_integer(first + static_cast<long long>(i));
+          w.put(' ');
+          put_triangle(w, result.triangles[block[i]], 1);
+        },
+        [&](std::size_t k) { tick.at(done = before + k); });
+    element += static_cast<long long>(block.size());
   }
   // Each curve's segments in order (line elements, type 1), tags after the triangles.
   for (std::size_t c = 0; c < n_curves; ++c) {

@@ -4,17 +4,21 @@
 namespace sdmesh::detail {
 
 void write_obj(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
-  std::size_t done = 0;
-  for (const Point3& p : model.points) {
-    out.put("v ");
-    put_point(out, p);
-    tick.at(++done);
-  }
-  for (const auto& t : result.triangles) {
-    out.put("f ");
-    put_triangle(out, t, 1);
-    tick.at(++done);
-  }
+  const std::size_t n = model.points.size();
+  out.put_each(
+      n,
+      [&](TextWriter& w, std::size_t i) {
+        w.put("v ");
+        put_point(w, model.points[i]);
+      },
+      [&](std::size_t k) { tick.at(k); });
+  out.put_each(
+      result.triangles.size(),
+      [&](TextWriter& w, std::size_t t) {
+        w.put("f ");
+        put_triangle(w, result.triangles[t], 1);
+      },
+      [&](std::size_t k) { tick.at(n + k); });
 }
 
 }  // namespace sdmesh::detail

@@ -9,16 +9,16 @@ void write_off(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put(' ');
   out.put_integer(count(result.triangles.size()));
   out.put(" 0\n");
-  std::size_t done = 0;
-  for (const Point3& p : model.points) {
-    put_point(out, p);
-    tick.at(++done);
-  }
-  for (const auto& t : result.triangles) {
-    out.put("3 ");
-    put_triangle(out, t, 0);
-    tick.at(++done);
-  }
+  const std::size_t n = model.points.size();
+  out.put_each(
+      n, [&](TextWriter& w, std::size_t i) { put_point(w, model.points[i]); }, [&](std::size_t k) { tick.at(k); });
+  out.put_each(
+      result.triangles.size(),
+      [&](TextWriter& w, std::size_t t) {
+        w.put("3 ");
+        put_triangle(w, result.triangles[t], 0);
+      },
+      [&](std::size_t k) { tick.at(n + k); });
 }
 
 }  // namespace sdmesh::detail

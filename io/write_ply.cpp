@@ -9,19 +9,19 @@ void write_ply(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put("\nproperty double x\nproperty double y\nproperty double z\nelement face ");
   out.put_integer(count(result.triangles.size()));
   out.put("\nproperty list uchar int vertex_indices\nproperty int patch\nend_header\n");
-  std::size_t done = 0;
-  for (const Point3& p : model.points) {
-    put_point(out, p);
-    tick.at(++done);
-  }
-  for (std::size_t t = 0; t < result.triangles.size(); ++t) {
-    out.put("3 ");
-    put_indices(out, result.triangles[t], 0);
-    out.put(' ');
-    out.put_integer(tag_of(model, result, t));
-    out.put('\n');
-    tick.at(++done);
-  }
+  const std::size_t n = model.points.size();
+  out.put_each(
+      n, [&](TextWriter& w, std::size_t i) { put_point(w, model.points[i]); }, [&](std::size_t k) { tick.at(k); });
+  out.put_each(
+      result.triangles.size(),
+      [&](TextWriter& w, std::size_t t) {
+        w.put("3 ");
+        put_indices(w, result.triangles[t], 0);
+        w.put(' ');
+        w.put_integer(tag_of(model, result, t));
+        w.put('\n');
+      },
+      [&](std::size_t k) { tick.at(n + k); });
 }
 
 }  // namespace sdmesh::detail

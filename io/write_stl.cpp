@@ -31,21 +31,23 @@ Point3 unit_normal(const Point3& a, const Point3& b, const Point3& c) {
 
 void write_stl(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
   out.put("solid sdmesh\n");
-  std::size_t done = 0;
-  for (const auto& t : result.triangles) {
-    const Point3& a = model.points[t[0]];
-    const Point3& b = model.points[t[1]];
-    const Point3& c = model.points[t[2]];
-    out.put("facet normal ");
-    put_point(out, unit_normal(a, b, c));
-    out.put("  outer loop\n");
-    for (const Point3* p : {&a, &b, &c}) {
-      out.put("    vertex ");
-      put_point(out, *p);
-    }
-    out.put("  endloop\nendfacet\n");
-    tick.at(++done);
-  }
+  out.put_each(
+      result.triangles.size(),
+      [&](TextWriter& w, std::size_t i) {
+        const auto& t = result.triangles[i];
+        const Point3& a = model.points[t[0]];
+        const Point3& b = model.points[t[1]];
+        const Point3& c = model.points[t[2]];
+        w.put("facet normal ");
+        put_point(w, unit_normal(a, b, c));
+        w.put("  outer loop\n");
+        for (const Point3* p : {&a, &b, &c}) {
+          w.put("    vertex ");
+          put_point(w, *p);
+        }
+        w.put("  endloop\nendfacet\n");
+      },
+      [&](std::size_t k) { tick.at(k); });
   out.put("endsolid sdmesh\n");
 }
 

@@ -8,21 +8,21 @@ void write_vtk(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put("# vtk DataFile Version 3.0\nsdmesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
   out.put_integer(count(model.points.size()));
   out.put(" double\n");
-  std::size_t done = 0;
-  for (const Point3& p : model.points) {
-    put_point(out, p);
-    tick.at(++done);
-  }
+  const std::size_t n = model.points.size();
+  out.put_each(
+      n, [&](TextWriter& w, std::size_t i) { put_point(w, model.points[i]); }, [&](std::size_t k) { tick.at(k); });
   out.put("CELLS ");
   out.put_integer(count(m));
   out.put(' ');
   out.put_integer(4 * count(m));
   out.put('\n');
-  for (const auto& t : result.triangles) {  // a triangle counts here; its type and tag follow
-    out.put("3 ");
-    put_triangle(out, t, 0);
-    tick.at(++done);
-  }
+  out.put_each(  // a triangle counts here; its type and tag follow
+      m,
+      [&](TextWriter& w, std::size_t t) {
+        w.put("3 ");
+        put_triangle(w, result.triangles[t], 0);
+      },
+      [&](std::size_t k) { tick.at(n + k); });
   out.put("CELL_TYPES ");
   out.put_integer(count(m));
   out.put('\n');
@@ -30,10 +30,10 @@ void write_vtk(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put("CELL_DATA ");
   out.put_integer(count(m));
   out.put("\nSCALARS patch_tag int 1\nLOOKUP_TABLE default\n");
-  for (std::size_t t = 0; t < m; ++t) {
-    out.put_integer(tag_of(model, result, t));
-    out.put('\n');
-  }
+  out.put_each(m, [&](TextWriter& w, std::size_t t) {
+    w.put_integer(tag_of(model, result, t));
+    w.put('\n');
+  });
 }
 
 }  // namespace sdmesh::detail

@@ -22,6 +22,8 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/model.h>
 
+#include <tbb/task_arena.h>
+
 #include "io/write_file_atomic.h"
 
 using namespace sdmesh;
@@ -267,6 +269,56 @@ TEST_CASE("AtomicFile removes its temporary unless committed", "[io][write]") {
   CHECK(detail::lowercase_extension("/a.b/c.OBJ") == ".obj");
   CHECK(detail::lowercase_extension("/a.b/c").empty());
   CHECK(detail::lowercase_extension("/a/.off").empty());
+  remove_dir(dir);
+}
+
+TEST_CASE("TextWriter::put_each puts the serial loop's text, in order, at any thread count", "[io][write]") {
+  // Items of uneven length (up to a few kilobytes, so a block outgrows its first
+  // buffer), around the block and window sizes; into a file and into memory.
+  auto item = [](detail::TextWriter& w, std::size_t i) {
+    w.put_integer(static_cast<long long>(i));
+    w.put(' ');
+    w.put_double(1.0 / static_cast<double>(i + 3));
+    if (i % 977 == 0) w.put(std::string(3000 + i % 5000, 'z'));
+    w.put('\n');
+  };
+  const std::string dir = temp_dir();
+  for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{1023}, std::size_t{1024}, std::size_t{1025},
+                        std::size_t{131073}, std::size_t{300000}}) {
+    CAPTURE(n);
+    std::string expected;
+    {
+      detail::TextWriter serial;
+      for (std::size_t i = 0; i < n; ++i) item(serial, i);
+      expected = std::string(serial.text());
+    }
+    for (int threads : {1, 2, 4}) {
+      CAPTURE(threads);
+      tbb::task_arena arena(threads);
+      std::vector<std::size_t> done;
+      std::string in_memory, in_file;
+      arena.execute([&] {
+        detail::TextWriter w;
+        w.put_each(n, item, [&](std::size_t k) { done.push_back(k); });
+        in_memory = std::string(w.text());
+        detail::AtomicFile file(dir + "/each.txt");
+        detail::TextWriter out(file);
+        out.put("head\n");
+        out.put_each(n, item);
+        out.flush();
+        file.commit();
+      });
+      in_file = read_text(dir + "/each.txt");
+      CHECK(in_memory == expected);
+      CHECK(in_file == "head\n" + expected);
+      if (n > 0) {
+        CHECK(std::is_sorted(done.begin(), done.end()));
+        CHECK(done.back() == n);
+        // After each item of a small run, after each block of 1024 of a large one.
+        CHECK(done.size() == (n <= 1024 ? n : (n + 1023) / 1024));
+      }
+    }
+  }
   remove_dir(dir);
 }
 
