@@ -8,7 +8,9 @@
 # headers (sdmesh/) where listed, and the C++ and system headers, except where a
 # module is kept from files (core: no <fstream>, <cstdio>, <filesystem>).
 set(_layers_core core)
-set(_layers_patches core patches sdmesh)
+# patches: TBB for the plane domain's point-in-domain check (10^6 points in one
+# patch: 44 ms serial before the pieces could start, docs/performance.md).
+set(_layers_patches core patches sdmesh tbb)
 set(_layers_check core patches check sdmesh tbb)
 set(_layers_generate core patches generate sdmesh)
 set(_layers_io core patches io sdmesh tbb)

@@ -6,6 +6,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -26,6 +27,9 @@
 
 namespace sdmesh::detail {
 namespace {
+
+// Triangles from which a patch maps its triangles to model indices in parallel.
+constexpr std::size_t kParallelMap = std::size_t{1} << 16;
 
 using Clock = std::chrono::steady_clock;
 using Triangles = std::vector<std::array<std::uint32_t, 3>>;
@@ -71,9 +75,17 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
     } catch (const FrontError& e) {
       throw in_problem(e, split.global[k]);
     }
+    // join_pieces()'s map into the patch's indices, by the piece's own task.
+    const auto& g = split.global[k];
+    for (auto& t : part[k]) t = {g[t[0]], g[t[1]], g[t[2]]};
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  return join_pieces(split, part);
+  // join_pieces()'s order: the corridor, then the pieces.
+  Triangles out;
+  out.reserve(split.corridor.size() + part[0].size() + part[1].size());
+  out.insert(out.end(), split.corridor.begin(), split.corridor.end());
+  for (const auto& p : part) out.insert(out.end(), p.begin(), p.end());
+  return out;
 }
 
 // Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
@@ -160,16 +172,27 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   std::vector<std::uint32_t> global;
   const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed)
                                          : run_surface(prepared, p, options, slot.report, global, placed);
-  // Nothing lost: every point of the patch is a vertex of its triangles.
-  std::vector<char> used(global.size(), 0);
-  for (const auto& t : local)
-    for (auto v : t) used[v] = 1;
-  for (std::size_t i = 0; i < used.size(); ++i)
-    if (!used[i])
+  // Nothing lost: every point of the patch is a vertex of its triangles. In
+  // parallel for a big patch (the one of a one-patch model is alone by then).
+  const std::size_t F = local.size();
+  std::unique_ptr<std::atomic<char>[]> used(new std::atomic<char>[global.size()]());
+  slot.triangles.resize(F);
+  auto map = [&](std::size_t first, std::size_t last) {
+    for (std::size_t f = first; f < last; ++f) {
+      const auto& t = local[f];
+      for (auto v : t) used[v].store(1, std::memory_order_relaxed);
+      slot.triangles[f] = {global[t[0]], global[t[1]], global[t[2]]};
+    }
+  };
+  if (F >= kParallelMap)
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, F, kParallelMap / 4),
+                      [&](const tbb::blocked_range<std::size_t>& r) { map(r.begin(), r.end()); });
+  else
+    map(0, F);
+  for (std::size_t i = 0; i < global.size(); ++i)
+    if (!used[i].load(std::memory_order_relaxed))
       throw MeshError(static_cast<int>(p), "point " + std::to_string(global[i]) + " was not reached by the front");
   slot.report.n_points = global.size();
-  slot.triangles.reserve(local.size());
-  for (const auto& t : local) slot.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
   slot.report.n_triangles = slot.triangles.size();
   slot.report.seconds = seconds_since(t0);
   if (!options.stitch) return;

@@ -7,3 +7,5 @@ sdmesh_module_library(sdmesh_patches
   surface_domain.cpp
   planar_faces.cpp
 )
+# TBB: the plane domain checks its interior points in parallel (plane_domain.cpp).
+target_link_libraries(sdmesh_patches PRIVATE TBB::tbb)

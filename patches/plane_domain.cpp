@@ -1,8 +1,12 @@
 #include "patches/plane_domain.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <sdmesh/error.h>
 
@@ -297,8 +301,27 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   }
   out.area = total_area;
 
-  // Interior and embedded-curve points strictly inside the domain.
-  for (std::uint32_t i = n_loop_points; i < n; ++i) {
+  // Interior and embedded-curve points strictly inside the domain: in parallel
+  // blocks, each stopping at its first point outside, and the least such point
+  // reported (the one a serial scan meets first).
+  auto outside = [&](std::uint32_t i) {
+    bool on = false;
+    return winding.winding(P[i], on, [](std::uint32_t) { return false; }) != 1 || on;
+  };
+  std::atomic<std::uint32_t> first_outside{n};
+  tbb::parallel_for(tbb::blocked_range<std::uint32_t>(n_loop_points, n, 1 << 14),
+                    [&](const tbb::blocked_range<std::uint32_t>& r) {
+                      for (std::uint32_t i = r.begin(); i < r.end(); ++i) {
+                        if (i >= first_outside.load(std::memory_order_relaxed)) return;
+                        if (!outside(i)) continue;
+                        std::uint32_t seen = first_outside.load(std::memory_order_relaxed);
+                        while (i < seen && !first_outside.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
+                        }
+                        return;
+                      }
+                    });
+  if (first_outside.load() < n) {
+    const std::uint32_t i = first_outside.load();
     bool on = false;
     const int w = winding.winding(P[i], on, [](std::uint32_t) { return false; });
     const std::uint32_t g = out.global[i];
