@@ -232,6 +232,10 @@ int run_mesh(const MeshArgs& a, std::ostream& out, std::ostream& err) {
   }
   t.stitch = result.seconds_stitch;
   t.mesh = seconds_since(stage) - t.stitch;
+  // Stitching has oriented the patches and checked the surface; what follows reads
+  // the triangles only, so the half-edge mesh (about 60 bytes a triangle) goes now,
+  // before validation and writing allocate theirs.
+  result.mesh.reset();
 
   bar.update("validating", 0);
   stage = Clock::now();
