@@ -295,3 +295,99 @@ TEST_CASE("projection proof: the meshes of the generators are proved, or tested 
     CHECK(v.n_intersections == 0);
   }
 }
+
+namespace {
+
+// The free-curve test by brute force: every pair of edges (exact), the winding
+// numbers by summed angles (the random polygons keep their vertices well apart
+// from the other curves, so the sum rounds to the right integer).
+bool bound_once_by_brute_force(const Curves& c, const std::vector<std::vector<std::uint32_t>>& polygons) {
+  const auto& P = c.points;
+  auto at = [&P](std::uint32_t v) { return detail::Vec2{P[v].x, P[v].y}; };
+  const std::size_t n = c.edges.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const Edge &e = c.edges[i], &f = c.edges[j];
+      if (e[1] == f[0] || f[1] == e[0]) {
+        // Following each other: they must not run back along each other.
+        const bool ef = e[1] == f[0];
+        const detail::Vec2 shared = at(ef ? e[1] : e[0]), u = at(ef ? e[0] : e[1]), w = at(ef ? f[1] : f[0]);
+        if (detail::orient2d(u, shared, w) == 0 && detail::dot_sign(shared, u, shared, w) > 0) return false;
+        if (e[1] == f[0] && f[1] == e[0]) return false;
+        continue;
+      }
+      if (detail::segments_meet(at(e[0]), at(e[1]), at(f[0]), at(f[1]))) return false;
+    }
+  for (std::size_t k = 0; k < polygons.size(); ++k) {
+    const auto& poly = polygons[k];
+    long double area = 0;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const auto &a = P[poly[i]], &b = P[poly[(i + 1) % poly.size()]];
+      area += static_cast<long double>(a.x) * b.y - static_cast<long double>(b.x) * a.y;
+    }
+    const auto& q = P[poly[0]];
+    double turn = 0;
+    for (std::size_t m = 0; m < polygons.size(); ++m) {
+      if (m == k) continue;
+      const auto& other = polygons[m];
+      for (std::size_t i = 0; i < other.size(); ++i) {
+        const auto &a = P[other[i]], &b = P[other[(i + 1) % other.size()]];
+        double d = std::atan2(b.y - q.y, b.x - q.x) - std::atan2(a.y - q.y, a.x - q.x);
+        while (d > M_PI) d -= 2 * M_PI;
+        while (d < -M_PI) d += 2 * M_PI;
+        turn += d;
+      }
+    }
+    const long winding = std::lround(turn / (2 * M_PI));
+    if (winding != (area > 0 ? 0 : 1)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("projection proof: free curves, the grid against all pairs on random polygons", "[validate][projection]") {
+  // One to four star polygons either way round, placed at random, nested at times
+  // (a hole in the first, an island in the hole); half the cases on a coarse
+  // lattice (shared points, touching and collinear edges).
+  test::Rng rng(2026);
+  std::size_t accepted = 0, refused = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const bool snap = trial % 2 == 1;
+    const int k = 1 + static_cast<int>(rng.uniform() * 4);
+    std::vector<std::vector<test::XY>> polys;
+    for (int i = 0; i < k; ++i) {
+      const bool nest = i > 0 && rng.uniform() < 0.4;
+      const double cx = nest ? 5 : rng.uniform(0, 10), cy = nest ? 5 : rng.uniform(0, 10);
+      const double r0 = nest ? 3.0 / (i + 1) : rng.uniform(0.5, 3), r1 = r0 * rng.uniform(1, nest ? 1.3 : 2);
+      const int n = 3 + static_cast<int>(rng.uniform() * 28);
+      polys.push_back(test::star_polygon(rng, cx, cy, r0, r1, n, rng.uniform() < (nest ? 0.7 : 0.3)));
+    }
+    if (trial % 7 == 0) polys[0] = test::star_polygon(rng, 5, 5, 4, 4.5, 24, false);
+    Curves c;
+    std::vector<std::vector<std::uint32_t>> index;
+    for (auto& poly : polys) {
+      std::vector<std::array<double, 2>> pts;
+      for (const auto& p : poly) {
+        std::array<double, 2> q = {p.x, p.y};
+        if (snap) q = {std::round(p.x * 2) / 2, std::round(p.y * 2) / 2};
+        if (!pts.empty() && pts.back() == q) continue;
+        pts.push_back(q);
+      }
+      while (pts.size() > 1 && pts.back() == pts.front()) pts.pop_back();
+      if (pts.size() < 3) continue;
+      std::vector<std::uint32_t> ids;
+      for (std::size_t j = 0; j < pts.size(); ++j) ids.push_back(static_cast<std::uint32_t>(c.points.size() + j));
+      c.add(pts);
+      index.push_back(ids);
+    }
+    if (index.empty()) continue;
+    CAPTURE(trial);
+    const bool expected = bound_once_by_brute_force(c, index);
+    CHECK(c.bound_once() == expected);
+    (expected ? accepted : refused) += 1;
+  }
+  CAPTURE(accepted, refused);
+  CHECK(accepted > 300);
+  CHECK(refused > 300);
+}
