@@ -40,7 +40,6 @@ PatchReport get_report(ByteReader& in) {
 void put_topology(ByteWriter& out, const detail::PatchTopology& t) {
   for (const auto* v : {&t.global, &t.slot, &t.boundary, &t.first_slot, &t.degree, &t.open, &t.face_ids})
     out.put(*v);
-  out.put(t.normal);
   out.put(t.n_edges);
   out.put(t.face_offset);
   out.put<std::uint8_t>(t.ok);
@@ -50,7 +49,6 @@ detail::PatchTopology get_topology(ByteReader& in) {
   detail::PatchTopology t;
   for (auto* v : {&t.global, &t.slot, &t.boundary, &t.first_slot, &t.degree, &t.open, &t.face_ids})
     *v = in.get_vector<std::uint32_t>();
-  t.normal = in.get_vector<std::array<double, 3>>();
   t.n_edges = in.get<std::uint32_t>();
   t.face_offset = in.get<std::uint32_t>();
   t.ok = in.get<std::uint8_t>() != 0;

@@ -27,11 +27,11 @@ namespace sdmesh::detail {
 namespace {
 
 
-// The unit normal of triangle t (local indices into global), a zero vector for a
-// degenerate one. Exact negation for the reversed triangle: the flip is free.
-std::array<double, 3> unit_normal(const std::vector<Point3>& points, const std::vector<std::uint32_t>& global,
-                                  const std::array<std::uint32_t, 3>& t) {
-  const Point3 &a = points[global[t[0]]], &b = points[global[t[1]]], &c = points[global[t[2]]];
+// The unit normal of triangle t (model points), a zero vector for a degenerate
+// one. Exact negation for the triangle with t[1] and t[2] swapped (a flipped
+// patch's): the same first corner, the cross product's terms swapped.
+std::array<double, 3> unit_normal(const std::vector<Point3>& points, const std::array<std::uint32_t, 3>& t) {
+  const Point3 &a = points[t[0]], &b = points[t[1]], &c = points[t[2]];
   const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
   const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
   std::array<double, 3> n = {uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx};
@@ -115,10 +115,6 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   else count(0, F, false);
   if (bad.load()) return fail();
   for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
-  topo.normal.resize(F);
-  for_range(F, [&](std::size_t b, std::size_t e) {
-    for (std::size_t f = b; f < e; ++f) topo.normal[f] = unit_normal(points, topo.global, local[f]);
-  });
   std::unique_ptr<Out[]> out(new Out[S]);  // every element written below, first touched there
   {
     std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
@@ -389,9 +385,8 @@ std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
           mesh.set_next_halfedge_handle(H(h[c]), H(h[(c + 1) % 3]));
         }
         tags[f] = tag;
-        const auto& nrm = t.normal[lf];
-        const double sign = flipped ? -1.0 : 1.0;  // the reversed face's normal, exactly
-        normals[f] = TriMesh::Normal(sign * nrm[0], sign * nrm[1], sign * nrm[2]);
+        const auto nrm = unit_normal(model.points, tri);  // tri as the face runs, flipped or not
+        normals[f] = TriMesh::Normal(nrm[0], nrm[1], nrm[2]);
       }
     });
     // Vertex half-edges from each vertex's first patch: the corner leaving v (a

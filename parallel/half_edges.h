@@ -35,8 +35,6 @@ struct PatchTopology {
   /// Local vertices whose faces do not close around them inside the patch.
   std::vector<std::uint32_t> open;
   std::uint32_t n_edges = 0;  ///< edges with both sides in the patch
-  /// Per face: its unit normal as the patch's triangles run (zero when degenerate).
-  std::vector<std::array<double, 3>> normal;
   /// Where the faces are in the result: face_ids[lf] when given, else offset + lf.
   std::uint32_t face_offset = 0;
   std::vector<std::uint32_t> face_ids;

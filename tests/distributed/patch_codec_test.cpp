@@ -98,7 +98,8 @@ TEST_CASE("patch_codec: meshed patches come back whole, and assemble as on one n
     CHECK(sent[p].triangles == here[p].triangles);
     CHECK(sent[p].topology.global == here[p].topology.global);
     CHECK(sent[p].topology.slot == here[p].topology.slot);
-    CHECK(sent[p].topology.normal == here[p].topology.normal);
+    CHECK(sent[p].topology.boundary == here[p].topology.boundary);
+    CHECK(sent[p].topology.first_slot == here[p].topology.first_slot);
     CHECK(sent[p].report.n_triangles == here[p].report.n_triangles);
     CHECK((sent[p].error != nullptr) == (p == 3));
   }
