@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <cstddef>
+#include <string_view>
 
 #include <sdmesh/io.h>
 #include <sdmesh/mesh.h>
@@ -47,6 +48,31 @@ inline void put_triangle(TextWriter& out, const std::array<std::uint32_t, 3>& t,
 }
 
 inline long long count(std::size_t n) { return static_cast<long long>(n); }
+
+/// Every point, "prefix x y z" a line, formatted in parallel (TextWriter::put_each);
+/// the ticker at the points done.
+inline void put_points(TextWriter& out, const Model& model, std::string_view prefix, ProgressTicker& tick) {
+  out.put_each(
+      model.points.size(),
+      [&](TextWriter& w, std::size_t i) {
+        w.put(prefix);
+        put_point(w, model.points[i]);
+      },
+      [&](std::size_t k) { tick.at(k); });
+}
+
+/// Every triangle, "prefix a b c" a line numbered from first, in parallel; the
+/// ticker at done_before + the triangles done.
+inline void put_triangles(TextWriter& out, const MeshResult& result, std::string_view prefix, long long first,
+                          ProgressTicker& tick, std::size_t done_before) {
+  out.put_each(
+      result.triangles.size(),
+      [&](TextWriter& w, std::size_t t) {
+        w.put(prefix);
+        put_triangle(w, result.triangles[t], first);
+      },
+      [&](std::size_t k) { tick.at(done_before + k); });
+}
 
 /// The tag of triangle t's patch.
 inline int tag_of(const Model& model, const MeshResult& result, std::size_t t) {

@@ -4,21 +4,8 @@
 namespace sdmesh::detail {
 
 void write_obj(TextWriter& out, const Model& model, const MeshResult& result, ProgressTicker& tick) {
-  const std::size_t n = model.points.size();
-  out.put_each(
-      n,
-      [&](TextWriter& w, std::size_t i) {
-        w.put("v ");
-        put_point(w, model.points[i]);
-      },
-      [&](std::size_t k) { tick.at(k); });
-  out.put_each(
-      result.triangles.size(),
-      [&](TextWriter& w, std::size_t t) {
-        w.put("f ");
-        put_triangle(w, result.triangles[t], 1);
-      },
-      [&](std::size_t k) { tick.at(n + k); });
+  put_points(out, model, "v ", tick);
+  put_triangles(out, result, "f ", 1, tick, model.points.size());
 }
 
 }  // namespace sdmesh::detail

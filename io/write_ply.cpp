@@ -10,8 +10,7 @@ void write_ply(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put_integer(count(result.triangles.size()));
   out.put("\nproperty list uchar int vertex_indices\nproperty int patch\nend_header\n");
   const std::size_t n = model.points.size();
-  out.put_each(
-      n, [&](TextWriter& w, std::size_t i) { put_point(w, model.points[i]); }, [&](std::size_t k) { tick.at(k); });
+  put_points(out, model, "", tick);
   out.put_each(
       result.triangles.size(),
       [&](TextWriter& w, std::size_t t) {

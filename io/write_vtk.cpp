@@ -8,21 +8,13 @@ void write_vtk(TextWriter& out, const Model& model, const MeshResult& result, Pr
   out.put("# vtk DataFile Version 3.0\nsdmesh\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS ");
   out.put_integer(count(model.points.size()));
   out.put(" double\n");
-  const std::size_t n = model.points.size();
-  out.put_each(
-      n, [&](TextWriter& w, std::size_t i) { put_point(w, model.points[i]); }, [&](std::size_t k) { tick.at(k); });
+  put_points(out, model, "", tick);
   out.put("CELLS ");
   out.put_integer(count(m));
   out.put(' ');
   out.put_integer(4 * count(m));
   out.put('\n');
-  out.put_each(  // a triangle counts here; its type and tag follow
-      m,
-      [&](TextWriter& w, std::size_t t) {
-        w.put("3 ");
-        put_triangle(w, result.triangles[t], 0);
-      },
-      [&](std::size_t k) { tick.at(n + k); });
+  put_triangles(out, result, "3 ", 0, tick, model.points.size());  // a triangle counts here; its type and tag follow
   out.put("CELL_TYPES ");
   out.put_integer(count(m));
   out.put('\n');
