@@ -199,7 +199,11 @@ ValidationReport validate(const Model& model, const MeshResult& result) { return
 //     end it is (its triangles are among the vertex's): manifold, oriented, loop
 //     segments and constraints present, Delaunay, folds; per patch its edges and
 //     vertices;
-//  4. the triangle pairs that meet (check/self_intersection.cpp);
+//  4. unless the projection proof holds (check/projection_certificate.h: every
+//     triangle turning one way in pass 2, the edges as pass 3 counts them, the free
+//     curves checked in between), the triangle pairs that meet
+//     (check/self_intersection.cpp; those sharing a corner in pass 3 when the proof
+//     was off from pass 2, else in a pass of their own after it failed);
 // and on one thread what is small or order-bound: the loops, the plane's areas
 // (long double sums in triangle order), loop segments and constraints missing,
 // the seams within patches, each patch's Euler characteristic, the 1st percentile.

@@ -79,6 +79,10 @@ struct ValidationReport {
 /// triangles, each patch's Euler characteristic against its loops, folds and
 /// degenerate triangles, and the Delaunay property of interior edges (exact in the
 /// plane, Definition 4 d) on surfaces). Works on any mesh against its model.
+/// Where one projection onto an axis plane is one-to-one on the mesh (every
+/// triangle turning one way in it, the free edges simple disjoint curves wound 0 or
+/// 1 times: height fields, plane domains), that proves no two triangles meet and
+/// no pair is tested; otherwise the pairs are (docs/algorithm3.md, "Checks").
 /// O(T) expected time (for meshes of roughly even density), in parallel on the
 /// caller's TBB arena (a host limits it with tbb::global_control or its own
 /// task_arena); the report is the same at every thread count. Runs against
