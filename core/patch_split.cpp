@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/edge_map.h"
 #include "core/surface_checks.h"
@@ -236,9 +237,9 @@ bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
 }
 
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
-                         const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces,
+                         std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips) {
-  out = join_pieces(split, pieces);
+  out = join_pieces(split, std::move(pieces));
   const std::size_t n = problem.points.size();
   std::vector<char> ring(n, 0);
   for (const auto& t : split.corridor)

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/plane_mesher.h"
@@ -68,26 +69,43 @@ bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
 /// checks it. Throws nothing the walk does not.
 bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
 
-/// The corridor and the pieces' triangles (pieces[k] in piece k's indices) as one
-/// list in problem indices: the corridor first, then piece 0's, then piece 1's.
+/// Piece k's triangles, in its own indices, renumbered in place into the problem's
+/// (each piece's own task may do it, beside the other).
 template <class Point>
-std::vector<std::array<std::uint32_t, 3>> join_pieces(
-    const PatchSplit<Point>& split, const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces) {
+void map_piece(const PatchSplit<Point>& split, int k, std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  const auto& g = split.global[k];
+  for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+}
+
+/// The corridor and the pieces' triangles, already in problem indices (map_piece()),
+/// as one list: the corridor first, then piece 0's, then piece 1's.
+template <class Point>
+std::vector<std::array<std::uint32_t, 3>> join_mapped_pieces(
+    const PatchSplit<Point>& split, const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& mapped) {
   std::vector<std::array<std::uint32_t, 3>> out;
-  out.reserve(split.corridor.size() + pieces[0].size() + pieces[1].size());
+  out.reserve(split.corridor.size() + mapped[0].size() + mapped[1].size());
   out.insert(out.end(), split.corridor.begin(), split.corridor.end());
-  for (int k = 0; k < 2; ++k)
-    for (const auto& t : pieces[k]) out.push_back({split.global[k][t[0]], split.global[k][t[1]], split.global[k][t[2]]});
+  for (const auto& part : mapped) out.insert(out.end(), part.begin(), part.end());
   return out;
+}
+
+/// The corridor and the pieces' triangles (pieces[k] in piece k's indices) as one
+/// list in problem indices: map_piece() of each, then join_mapped_pieces().
+template <class Point>
+std::vector<std::array<std::uint32_t, 3>> join_pieces(const PatchSplit<Point>& split,
+                                                      std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces) {
+  for (int k = 0; k < 2; ++k) map_piece(split, k, pieces[k]);
+  return join_mapped_pieces(split, pieces);
 }
 
 /// join_pieces() for a surface patch into out; then the repair pass over the
 /// triangles within two rings of the corridor (loop segments never flipped; flips
 /// counts them) and Definition 4 d) checked there. False where d) still fails (the
 /// caller then meshes the patch whole). The whole is sound by construction: each
-/// piece is, and its loops meet the corridor edge for edge.
+/// piece is, and its loops meet the corridor edge for edge. pieces is taken (and
+/// renumbered) as it is joined.
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
-                         const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& pieces,
+                         std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips);
 
 }  // namespace sdmesh::detail

@@ -75,17 +75,10 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
     } catch (const FrontError& e) {
       throw in_problem(e, split.global[k]);
     }
-    // join_pieces()'s map into the patch's indices, by the piece's own task.
-    const auto& g = split.global[k];
-    for (auto& t : part[k]) t = {g[t[0]], g[t[1]], g[t[2]]};
+    map_piece(split, k, part[k]);  // into the patch's indices, beside the other piece
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  // join_pieces()'s order: the corridor, then the pieces.
-  Triangles out;
-  out.reserve(split.corridor.size() + part[0].size() + part[1].size());
-  out.insert(out.end(), split.corridor.begin(), split.corridor.end());
-  for (const auto& p : part) out.insert(out.end(), p.begin(), p.end());
-  return out;
+  return join_mapped_pieces(split, part);
 }
 
 // Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
@@ -112,7 +105,7 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
   if (!failed[0] && !failed[1]) {
     Triangles out;
     std::size_t flips = 0;
-    if (join_surface_pieces(problem, split, part, out, flips)) {
+    if (join_surface_pieces(problem, split, std::move(part), out, flips)) {
       stats = piece_stats[0];
       stats += piece_stats[1];
       stats.n_flips += flips;
