@@ -510,6 +510,18 @@ void find_adjacent_pairs(std::uint32_t v, const std::uint32_t* around, std::size
   }
 }
 
+void find_all_adjacent_pairs(const std::uint32_t* first, const std::uint32_t* around, std::size_t n_points,
+                             const Vec3* P, const std::vector<std::array<std::uint32_t, 3>>& tris,
+                             const char* degenerate, bool planar, const TriangleGrid& grid, RankedPairs& out) {
+  std::vector<RankedPairs> found(n_blocks(n_points, kTriangleBlock), RankedPairs(out.limit()));
+  for_blocks(n_points, kTriangleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    for (std::size_t v = begin; v < end; ++v)
+      find_adjacent_pairs(static_cast<std::uint32_t>(v), around + first[v], first[v + 1] - first[v], P, tris,
+                          degenerate, planar, grid, found[blk]);
+  });
+  for (const RankedPairs& f : found) out.merge(f);
+}
+
 SelfIntersections find_self_intersections(const std::vector<Vec3>& P,
                                           const std::vector<std::array<std::uint32_t, 3>>& tris, bool planar,
                                           std::size_t max_examples) {
@@ -531,13 +543,7 @@ SelfIntersections find_self_intersections(const std::vector<Vec3>& P,
       for (std::uint32_t v : tris[t]) around[fill[v]++] = t;
   }
   RankedPairs out(max_examples);
-  std::vector<RankedPairs> found(n_blocks(P.size(), kTriangleBlock), RankedPairs(max_examples));
-  for_blocks(P.size(), kTriangleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    for (std::size_t v = begin; v < end; ++v)
-      find_adjacent_pairs(static_cast<std::uint32_t>(v), around.data() + first[v], first[v + 1] - first[v], P.data(),
-                          tris, degenerate.data(), planar, grid, found[blk]);
-  });
-  for (const RankedPairs& f : found) out.merge(f);
+  find_all_adjacent_pairs(first.data(), around.data(), P.size(), P.data(), tris, degenerate.data(), planar, grid, out);
   grid.find_disjoint_pairs(planar, out);
   return out.result();
 }

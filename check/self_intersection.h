@@ -82,6 +82,13 @@ void find_adjacent_pairs(std::uint32_t v, const std::uint32_t* around, std::size
                          const char* degenerate, bool planar, const TriangleGrid& grid,
                          RankedPairs& out);
 
+/// find_adjacent_pairs() at every vertex v < n_points, its triangles around[first[v]]
+/// .. around[first[v + 1] - 1], in parallel blocks (the caller's arena), into out:
+/// every pair that shares a corner, the same pairs at any thread count.
+void find_all_adjacent_pairs(const std::uint32_t* first, const std::uint32_t* around, std::size_t n_points,
+                             const Vec3* points, const std::vector<std::array<std::uint32_t, 3>>& triangles,
+                             const char* degenerate, bool planar, const TriangleGrid& grid, RankedPairs& out);
+
 /// Whether triangles s and t (point indices into points) meet anywhere but in
 /// the vertices or edge they share: two triangles sharing an edge may only meet in
 /// it, sharing a vertex only in it, sharing none not at all (closed triangles, so

@@ -676,14 +676,8 @@ ValidationReport validate(const Model& model, const MeshResult& result, const Va
   if (certify && !certified) {
     ticker.set_total(6.0 * static_cast<double>(n_tris));
     grid.emplace(Q.data(), tris, degenerate.data(), &ticker);
-    std::vector<detail::RankedPairs> found(n_blocks(n_points, kVertexBlock), detail::RankedPairs(detail::kMaxMessages));
-    for_blocks(n_points, kVertexBlock, [&](std::size_t blk, std::size_t v_begin, std::size_t v_end) {
-      for (std::size_t v = v_begin; v < v_end; ++v)
-        detail::find_adjacent_pairs(static_cast<std::uint32_t>(v), around.data() + first_around[v],
-                                    first_around[v + 1] - first_around[v], Q.data(), tris, degenerate.data(), plane,
-                                    *grid, found[blk]);
-    });
-    for (const detail::RankedPairs& f : found) crossings.merge(f);
+    detail::find_all_adjacent_pairs(first_around.data(), around.data(), n_points, Q.data(), tris, degenerate.data(),
+                                    plane, *grid, crossings);
   }
   for (std::size_t p = 0; p < n_patches; ++p) rep.patch_delaunay_violations[p] = tally.delaunay[p];
 
