@@ -11,6 +11,8 @@
 /// Grid (core/segment_grid.h: a dense 2D grid, hashed 3D cubes). Not
 /// thread-safe; one per patch.
 #include <array>
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -21,6 +23,23 @@
 #include "core/segment_grid.h"
 
 namespace sdmesh::detail {
+
+/// A mesher's share of a progress counter: report(n_met) adds the points its front
+/// has met since the last report (relaxed: a progress figure, read by another
+/// thread while this one meshes). Nothing without a counter.
+class PlacedReporter {
+ public:
+  explicit PlacedReporter(std::atomic<std::size_t>* placed) : placed_(placed) {}
+  void report(std::size_t met) {
+    if (!placed_) return;
+    placed_->fetch_add(met - reported_, std::memory_order_relaxed);
+    reported_ = met;
+  }
+
+ private:
+  std::atomic<std::size_t>* placed_;  // may be null
+  std::size_t reported_ = 0;          // met at the last report
+};
 
 /// A directed front segment a -> b.
 struct Segment {

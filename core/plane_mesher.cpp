@@ -116,14 +116,8 @@ class PlaneMesher {
   }
 
  private:
-  // The points the front met since the last report, added to the caller's counter
-  // (relaxed: a progress figure, read by another thread while this one meshes).
-  void report_placed() {
-    if (!placed_) return;
-    const std::size_t met = front_.n_met();
-    placed_->fetch_add(met - reported_, std::memory_order_relaxed);
-    reported_ = met;
-  }
+  // The points the front met since the last report, to the caller's counter.
+  void report_placed() { placed_.report(front_.n_met()); }
 
   // What is left of the front, in the problem's indices (for --debug-front).
   std::vector<std::array<std::uint32_t, 2>> front_left() const {
@@ -319,8 +313,7 @@ class PlaneMesher {
   Front front_;
   PlaneStats& stats_;
   const std::atomic<bool>* cancel_;
-  std::atomic<std::size_t>* placed_;  // points placed, for progress (may be null)
-  std::size_t reported_ = 0;          // front_.n_met() when last added to placed_
+  PlacedReporter placed_;  // points placed, for progress
   double diameter_ = 0, tiny_ = 0;
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;

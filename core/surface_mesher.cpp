@@ -245,14 +245,8 @@ class SurfaceMesher {
   }
 
  private:
-  // The points the front met since the last report, added to the caller's counter
-  // (relaxed: a progress figure, read by another thread while this one meshes).
-  void report_placed() {
-    if (!placed_) return;
-    const std::size_t met = front_.n_met();
-    placed_->fetch_add(met - reported_, std::memory_order_relaxed);
-    reported_ = met;
-  }
+  // The points the front met since the last report, to the caller's counter.
+  void report_placed() { placed_.report(front_.n_met()); }
 
   // What we add where the front stalls (docs/algorithm3.md, Recovery): what is left
   // of the front and the points it never reached are filled region by region by
@@ -680,8 +674,7 @@ class SurfaceMesher {
   ClosedEdges closed_;                     // edges that left the front
   SurfaceStats& stats_;
   const std::atomic<bool>* cancel_;
-  std::atomic<std::size_t>* placed_;       // points placed, for progress (may be null)
-  std::size_t reported_ = 0;               // front_.n_met() when last added to placed_
+  PlacedReporter placed_;  // points placed, for progress
   SurfaceFront front_;                     // the advancing front (core/front.h)
   std::vector<std::uint64_t> deferred_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
