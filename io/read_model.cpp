@@ -22,8 +22,6 @@ namespace sdmesh {
 
 namespace detail {
 
-Model read_poly_text(const std::string& text, const std::string& name, const ReadOptions& options, bool node_file);
-
 std::string error_text(int err) { return std::system_category().message(err); }
 
 std::string read_file(const std::string& path, const std::function<void(std::size_t, std::size_t)>& loaded) {
@@ -126,10 +124,8 @@ Model read_model(const std::string& path, const ReadOptions& options) {
     }
     return model;
   }
-  ReadOptions node_options = options;  // a .node file is its convex hull
-  node_options.convex_hull = true;
   Model model = ext == ".mpc"    ? read_mpc_string(text, path, options)
-                : ext == ".node" ? detail::read_poly_text(text, path, node_options, /*node_file=*/true)
+                : ext == ".node" ? read_node_string(text, path, options)
                                  : read_poly_string(text, path, options);
   check_model(model);
   return model;

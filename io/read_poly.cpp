@@ -99,10 +99,12 @@ Model read_poly_text(const std::string& text, const std::string& name, const Rea
 
 Model read_poly_string(const std::string& text, const std::string& name) { return read_poly_string(text, name, {}); }
 
-Model read_node_string(const std::string& text, const std::string& name) {
-  ReadOptions options;
-  options.convex_hull = true;
-  return detail::read_poly_text(text, name, options, /*node_file=*/true);
+Model read_node_string(const std::string& text, const std::string& name) { return read_node_string(text, name, {}); }
+
+Model read_node_string(const std::string& text, const std::string& name, const ReadOptions& options) {
+  ReadOptions hull = options;  // a .node file is its convex hull
+  hull.convex_hull = true;
+  return detail::read_poly_text(text, name, hull, /*node_file=*/true);
 }
 
 Model read_poly_string(const std::string& text, const std::string& name, const ReadOptions& options) {

@@ -64,6 +64,8 @@ Model read_poly_string(const std::string& text, const std::string& name);
 Model read_poly_string(const std::string& text, const std::string& name, const ReadOptions& options);
 /// Reads a Triangle .node file's text (vertices only): one patch, the convex hull.
 Model read_node_string(const std::string& text, const std::string& name);
+/// The same with options (progress); convex_hull is on whatever options say.
+Model read_node_string(const std::string& text, const std::string& name, const ReadOptions& options);
 /// Reads Gmsh MSH 4.1 (ASCII, or binary with data size 8 in either byte order)
 /// from memory; name is used in messages. Surface entities become patches (tag: the
 /// first physical tag, else the entity tag), their signed bounding curves loops
