@@ -63,6 +63,14 @@ void check_progress_sequence(const std::vector<Progress>& seen, std::size_t n_pa
   CHECK(seen.back().fraction == 1.0);
 }
 
+// Options that record every progress call into seen, polled every millisecond.
+Options recording_progress(std::vector<Progress>& seen) {
+  Options o;
+  o.progress_seconds = 0.001;
+  o.progress = [&seen](const Progress& p) { seen.push_back(p); };
+  return o;
+}
+
 // Whether some call came while no patch had finished, with 0 < fraction < 1.
 bool moved_inside_a_patch(const std::vector<Progress>& seen) {
   return std::any_of(seen.begin(), seen.end(), [](const Progress& p) {
@@ -84,10 +92,8 @@ TEST_CASE("progress moves inside one big plane patch, and changes nothing", "[ap
   for (int threads : {1, 2}) {
     CAPTURE(threads);
     std::vector<Progress> seen;
-    Options o;
+    Options o = recording_progress(seen);
     o.threads = threads;
-    o.progress_seconds = 0.001;
-    o.progress = [&](const Progress& p) { seen.push_back(p); };
     const MeshResult r = mesh(m, o);
     check_progress_sequence(seen, 1);
     CHECK(moved_inside_a_patch(seen));
@@ -104,10 +110,8 @@ TEST_CASE("progress moves inside a surface patch and through a cut patch", "[api
   SECTION("sphere cap, one thread: the first patch's front is seen before it ends") {
     const Model m = generate_sphere_cap(sphere_cap_rho_for_triangles(200000));
     std::vector<Progress> seen;
-    Options o;
+    Options o = recording_progress(seen);
     o.threads = 1;
-    o.progress_seconds = 0.001;
-    o.progress = [&](const Progress& p) { seen.push_back(p); };
     const MeshResult r = mesh(m, o);
     check_progress_sequence(seen, m.patches.size());
     CHECK(moved_inside_a_patch(seen));
@@ -116,10 +120,8 @@ TEST_CASE("progress moves inside a surface patch and through a cut patch", "[api
   SECTION("a plane patch cut into pieces (small split_points): the pieces' counters add up, at most n") {
     const Model m = generate_plane_holes(0.004, 1);  // about 6e4 points
     std::vector<Progress> seen;
-    Options o;
+    Options o = recording_progress(seen);
     o.split_points = 5000;
-    o.progress_seconds = 0.001;
-    o.progress = [&](const Progress& p) { seen.push_back(p); };
     const MeshResult r = mesh(m, o);
     check_progress_sequence(seen, 1);
     Options plain;
