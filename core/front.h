@@ -64,6 +64,7 @@ class AdvancingFront {
     assign_huge(first_, n_points, kNone);
     ever_.assign(n_points, 0);
     n_met_ = 0;
+    n_replaced_ = 0;
     slots_.clear();
     slots_.reserve(n_hint);
     stamp_.clear();
@@ -80,6 +81,7 @@ class AdvancingFront {
       unlink(old, a);
       unlink(old, b);
       --size_;
+      ++n_replaced_;
     }
     const std::uint32_t slot = reuse_or_grow(free_, [&] {
       slots_.emplace_back();
@@ -97,10 +99,12 @@ class AdvancingFront {
     grid_.add(slot, a, b);
     return slot;
   }
-  /// Removes a -> b if present; returns whether it was.
-  bool erase(std::uint32_t a, std::uint32_t b) {
+  /// Removes a -> b if present; returns whether it was. extra (may be null) gets
+  /// what the segment carried.
+  bool erase(std::uint32_t a, std::uint32_t b, Extra* extra = nullptr) {
     const std::uint32_t slot = find(a, b);
     if (slot == kNone) return false;
+    if (extra) *extra = static_cast<const Extra&>(slots_[slot]);
     grid_.remove(slot, a, b);
     unlink(slot, a);
     unlink(slot, b);
@@ -148,6 +152,8 @@ class AdvancingFront {
   std::size_t n_slots() const { return slots_.size(); }
   /// Segments on the front.
   std::size_t size() const { return size_; }
+  /// Inserts that found their segment already there (a mesher's preconditions failed).
+  std::size_t n_replaced() const { return n_replaced_; }
 
   /// Whether v was ever an end of a front segment.
   bool ever(std::uint32_t v) const { return ever_[v] != 0; }
@@ -223,24 +229,42 @@ class AdvancingFront {
   std::vector<std::uint32_t> stamp_;  // per slot, for de-duplicating grid queries
   std::uint32_t query_stamp_ = 0;
   std::size_t size_ = 0;
+  std::size_t n_replaced_ = 0;
   std::array<std::vector<std::uint64_t>, kStacks> stacks_;
 };
 
-/// Nothing: a plane segment carries only its ends.
-struct NoExtra {};
+/// What a plane segment carries: the half-edge b -> a of the triangle behind it
+/// (3 f + k: corner k of triangle f to corner k + 1), kNone on a loop or a
+/// constraint; the mesher hands these over as the triangles' twins.
+struct PlaneExtra {
+  std::uint32_t behind = ~std::uint32_t{0};
+};
 
 /// The front of Algorithms 1-2 over a fixed point array: S_D and S_ND (the
 /// Delaunay and non-Delaunay parts) as two stacks, S_ND advanced first.
 class Front {
  public:
+  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
   /// points: the patch's points (kept by reference); n_hint: expected front size.
   Front(const std::vector<Vec2>& points, std::size_t n_hint)
       : front_(points.size(), SegmentGrid2(points), n_hint) {}
 
-  /// Adds a -> b; delaunay selects the part (S_D when true, S_ND otherwise).
-  void insert(std::uint32_t a, std::uint32_t b, bool delaunay) { front_.insert(a, b, NoExtra{}, delaunay ? 1 : 0); }
-  /// Removes a -> b if present; returns whether it was.
-  bool erase(std::uint32_t a, std::uint32_t b) { return front_.erase(a, b); }
+  /// Adds a -> b; delaunay selects the part (S_D when true, S_ND otherwise);
+  /// behind: the half-edge b -> a of the triangle behind it (kNone: none).
+  void insert(std::uint32_t a, std::uint32_t b, bool delaunay, std::uint32_t behind = kNone) {
+    front_.insert(a, b, PlaneExtra{behind}, delaunay ? 1 : 0);
+  }
+  /// Removes a -> b if present; returns whether it was, and then (behind not null)
+  /// the half-edge it was inserted with.
+  bool erase(std::uint32_t a, std::uint32_t b, std::uint32_t* behind = nullptr) {
+    PlaneExtra extra;
+    if (!front_.erase(a, b, &extra)) return false;
+    if (behind) *behind = extra.behind;
+    return true;
+  }
+  /// Inserts that found their segment already on the front (never, where the
+  /// mesher's preconditions hold): the half-edges behind are then incomplete.
+  std::size_t n_replaced() const { return front_.n_replaced(); }
   /// Whether a -> b is on the front.
   bool contains(std::uint32_t a, std::uint32_t b) const { return front_.contains(a, b); }
   /// Algorithm 2 (a): the last segment of S_ND, else the last of S_D.
@@ -272,7 +296,7 @@ class Front {
   }
 
  private:
-  AdvancingFront<NoExtra, SegmentGrid2, 2> front_;
+  AdvancingFront<PlaneExtra, SegmentGrid2, 2> front_;
 };
 
 }  // namespace sdmesh::detail

@@ -92,9 +92,18 @@ class PlaneMesher {
       grid_.radius_query(c, radius, out);
   }
 
-  std::vector<std::array<std::uint32_t, 3>> run() {
+  // twins (may be null): per half-edge 3 f + k (triangle f's corner k to corner
+  // k + 1), the half-edge the other way in the triangle across it, or kNone where
+  // that is no triangle of the front's (a loop or constraint side); left empty
+  // where the front's invariants broke (Front::n_replaced()).
+  std::vector<std::array<std::uint32_t, 3>> run(std::vector<std::uint32_t>* twins = nullptr) {
     triangles_.reserve(2 * pts_.size());
     advise_huge_pages(triangles_.data(), triangles_.capacity() * sizeof(triangles_[0]));
+    if (twins) {
+      twins_.reserve(6 * pts_.size());
+      advise_huge_pages(twins_.data(), twins_.capacity() * sizeof(twins_[0]));
+    }
+    with_twins_ = twins != nullptr;
     // Bound: every front step makes one triangle or throws (step()), and a
     // triangulation of n points has fewer than 2n triangles: at most 2n + 3 steps.
     const std::size_t max_triangles = 2 * pts_.size() + 2;
@@ -112,6 +121,10 @@ class PlaneMesher {
     report_placed();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
+    if (twins) {
+      twins->clear();
+      if (front_.n_replaced() == 0) twins->swap(twins_);
+    }
     return std::move(triangles_);
   }
 
@@ -177,10 +190,16 @@ class PlaneMesher {
 
   // Conditions 12-13, made complete: no available point in the closed triangle
   // ABP except its corners, and no front segment crossing AP or BP.
+  // Only a point refused earlier in this step can lie in the triangle: every
+  // available point left of AB that the disk holds is a candidate or refused, P
+  // precedes every candidate in the circle order (no candidate lies strictly
+  // inside the circle ABP), and the closed triangle less its corners lies strictly
+  // inside that circle. The circle lies within the disk (apex() checks it before
+  // calling, or the disk is the whole patch), so the refused points are all there
+  // is to test.
   bool acceptable(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
     const Vec2 &A = pts_[a], &B = pts_[b], &P = pts_[p];
-    for (std::uint32_t q : seen_) {
-      if (q == p) continue;
+    for (std::uint32_t q : rejected_) {
       const Vec2& Q = pts_[q];
       if (orient2d_inline(B, P, Q) >= 0 && orient2d_inline(P, A, Q) >= 0) return false;  // Q in ABP
     }
@@ -266,15 +285,13 @@ class PlaneMesher {
       const double radius = complete ? diameter_ : r;
       seen_.clear();
       radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
-      // seen_: every available point left of AB (Definition 3); cand_: those not yet refused.
-      std::size_t k = 0;
-      for (std::uint32_t q : seen_) {
-        if (q != a && q != b && is_available(q) && orient2d_inline(A, B, pts_[q]) > 0) seen_[k++] = q;
-      }
-      seen_.resize(k);
+      // cand_: every available point left of AB in the disk (Definition 3) not yet
+      // refused (a refused point stays in every larger disk: their left parts grow).
       cand_.clear();
       for (std::uint32_t q : seen_) {
-        if (std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()) cand_.push_back(q);
+        if (q != a && q != b && is_available(q) && orient2d_inline(A, B, pts_[q]) > 0 &&
+            (rejected_.empty() || std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()))
+          cand_.push_back(q);
       }
       while (!cand_.empty()) {
         bool singular = false;
@@ -299,11 +316,30 @@ class PlaneMesher {
 
   // Algorithm 1: AB leaves the front; AP and PB join it unless they close a
   // segment already there (then both leave).
+  // With twins wanted, the triangle's half-edges a -> b, b -> p, p -> a (3 f, 3 f + 1,
+  // 3 f + 2) pair with those behind the segments they close; the segments they
+  // open carry them (Front's behind).
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p, bool delaunay) {
+    const std::uint32_t h = static_cast<std::uint32_t>(3 * triangles_.size());
     triangles_.push_back({a, b, p});
-    front_.erase(a, b);
-    if (!front_.erase(p, a)) front_.insert(a, p, delaunay);
-    if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
+    if (!with_twins_) {
+      front_.erase(a, b);
+      if (!front_.erase(p, a)) front_.insert(a, p, delaunay);
+      if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
+      return;
+    }
+    twins_.insert(twins_.end(), {Front::kNone, Front::kNone, Front::kNone});
+    auto pair = [&](std::uint32_t mine, std::uint32_t other) {
+      if (other == Front::kNone) return;
+      twins_[mine] = other;
+      twins_[other] = mine;
+    };
+    std::uint32_t other = Front::kNone;
+    if (front_.erase(a, b, &other)) pair(h, other);
+    if (front_.erase(p, a, &other)) pair(h + 2, other);
+    else front_.insert(a, p, delaunay, h + 2);
+    if (front_.erase(b, p, &other)) pair(h + 1, other);
+    else front_.insert(p, b, delaunay, h + 1);
   }
 
   PlaneGrid grid_;                        // the candidate source, unless index_ is set
@@ -318,6 +354,8 @@ class PlaneMesher {
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
+  std::vector<std::uint32_t> twins_;  // per half-edge, with_twins_ only (see run())
+  bool with_twins_ = false;
   QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach
 };
 
@@ -335,10 +373,11 @@ std::vector<std::array<std::uint32_t, 3>> walk_triangles(const PlaneProblem& pro
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats,
                                                      const std::atomic<bool>* cancel,
-                                                     std::atomic<std::size_t>* placed) {
+                                                     std::atomic<std::size_t>* placed,
+                                                     std::vector<std::uint32_t>* twins) {
   PlaneStats local;
   PlaneMesher mesher(problem, stats ? *stats : local, cancel, placed);
-  return mesher.run();
+  return mesher.run(twins);
 }
 
 }  // namespace sdmesh::detail

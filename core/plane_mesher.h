@@ -44,9 +44,16 @@ class CancelledError : public std::runtime_error {
 /// Cost O(log n) per triangle for well-spread points. placed (may be null) grows,
 /// relaxed, every 256 front steps and at the end by the points the front met since
 /// (n in all: the loops' points at the first report): progress for another thread.
+/// twins (may be null) gets the adjacency the front knows, at no search: per
+/// half-edge 3 f + k (triangle f's corner k to corner k + 1) the half-edge the
+/// other way in the triangle across it, or kNoTwin where the edge is a loop or
+/// constraint segment; empty where the front's invariants broke (never, where the
+/// preconditions hold). patch_topology() takes it and checks it.
+inline constexpr std::uint32_t kNoTwin = ~std::uint32_t{0};
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats = nullptr,
-    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr);
+    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr,
+    std::vector<std::uint32_t>* twins = nullptr);
 
 /// The triangles of the domain's constrained Delaunay triangulation that a line
 /// crosses, found by walking: from loop segment `from` (a -> b, problem indices,

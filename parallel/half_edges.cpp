@@ -42,6 +42,19 @@ std::array<double, 3> unit_normal(const std::vector<Point3>& points, const std::
 }
 
 constexpr std::uint32_t kNo = ~std::uint32_t{0};
+
+// Whether the values differ pairwise (a fan's out-edge ends: a handful, compared in
+// place; sorted when many).
+bool all_distinct(std::vector<std::uint32_t>& v) {
+  if (v.size() <= 16) {
+    for (std::size_t i = 1; i < v.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (v[i] == v[j]) return false;
+    return true;
+  }
+  std::sort(v.begin(), v.end());
+  return std::adjacent_find(v.begin(), v.end()) == v.end();
+}
 constexpr std::size_t kGrain = 1 << 14;
 
 // OpenMesh's arrays sized once, on memory advised for huge pages before its first
@@ -69,7 +82,8 @@ void allocate_on_huge_pages(TriMesh& mesh, std::size_t n_vertices, std::size_t n
 }  // namespace
 
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
-                             std::vector<std::uint32_t> global, const std::vector<Point3>& points) {
+                             std::vector<std::uint32_t> global, const std::vector<Point3>& points,
+                             const std::vector<std::uint32_t>* twins) {
   PatchTopology topo;
   topo.global = std::move(global);
   const std::size_t V = topo.global.size(), F = local.size();
@@ -92,75 +106,148 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   };
   for (std::size_t v = 0; v < V; ++v)
     if (topo.global[v] >= points.size()) return fail();
-  // Slots grouped by start vertex (CSR), each with its end.
-  struct Out {
-    std::uint32_t slot, to;
-  };
-  std::vector<std::uint32_t> start(V + 1, 0);
   std::atomic<bool> bad{false};
-  auto count = [&](std::size_t first, std::size_t last, bool atomic) {
-    for (std::size_t f = first; f < last; ++f) {
-      const auto& t = local[f];
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
-        bad.store(true, std::memory_order_relaxed);
-        continue;
-      }
-      for (auto v : t) {
-        if (atomic) __atomic_fetch_add(&start[v + 1], 1u, __ATOMIC_RELAXED);
-        else ++start[v + 1];
-      }
-    }
-  };
-  if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
-  else count(0, F, false);
-  if (bad.load()) return fail();
-  for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
-  std::unique_ptr<Out[]> out(new Out[S]);  // every element written below, first touched there
-  {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    auto place = [&](std::size_t first, std::size_t last, bool atomic) {
-      for (std::size_t f = first; f < last; ++f)
-        for (std::uint32_t k = 0; k < 3; ++k) {
-          const auto& t = local[f];
-          const std::uint32_t v = t[k];
-          const std::uint32_t at = atomic ? __atomic_fetch_add(&fill[v], 1u, __ATOMIC_RELAXED) : fill[v]++;
-          out[at] = {static_cast<std::uint32_t>(3 * f + k), t[(k + 1) % 3]};
-        }
+  std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // every slot written before it is read
+  const bool given = twins != nullptr && twins->size() == S;
+  // The twins by search: slots grouped by start vertex (CSR), then a -> b's twin
+  // found among b's. Also the degrees and lowest slots. False: no manifold.
+  auto search_twins = [&] {
+    struct Out {
+      std::uint32_t slot, to;
     };
-    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { place(b, e, true); });
-    else place(0, F, false);
-  }
-  topo.first_slot.resize(V);
-  topo.degree.resize(V);
-  for_range(V, [&](std::size_t first, std::size_t last) {
-    for (std::size_t v = first; v < last; ++v) {
-      topo.degree[v] = start[v + 1] - start[v];
-      std::uint32_t lowest = PatchTopology::kNone;
-      for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) lowest = std::min(lowest, out[i].slot);
-      topo.first_slot[v] = lowest;
+    std::vector<std::uint32_t> start(V + 1, 0);
+    auto count = [&](std::size_t first, std::size_t last, bool atomic) {
+      for (std::size_t f = first; f < last; ++f) {
+        const auto& t = local[f];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
+          bad.store(true, std::memory_order_relaxed);
+          continue;
+        }
+        for (auto v : t) {
+          if (atomic) __atomic_fetch_add(&start[v + 1], 1u, __ATOMIC_RELAXED);
+          else ++start[v + 1];
+        }
+      }
+    };
+    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
+    else count(0, F, false);
+    if (bad.load()) return false;
+    for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
+    std::unique_ptr<Out[]> out(new Out[S]);  // every element written below, first touched there
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      auto place = [&](std::size_t first, std::size_t last, bool atomic) {
+        for (std::size_t f = first; f < last; ++f)
+          for (std::uint32_t k = 0; k < 3; ++k) {
+            const auto& t = local[f];
+            const std::uint32_t v = t[k];
+            const std::uint32_t at = atomic ? __atomic_fetch_add(&fill[v], 1u, __ATOMIC_RELAXED) : fill[v]++;
+            out[at] = {static_cast<std::uint32_t>(3 * f + k), t[(k + 1) % 3]};
+          }
+      };
+      if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { place(b, e, true); });
+      else place(0, F, false);
     }
-  });
-  // Twins: a -> b pairs with the one b -> a; an edge run twice one way is no manifold.
-  std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // each slot written once, by its start vertex
-  for_range(V, [&](std::size_t first, std::size_t last) {
-    for (std::size_t a = first; a < last; ++a) {
-      for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
-        const std::uint32_t b = out[i].to;
-        std::uint32_t found = kNo;
-        for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
-          if (out[j].to == b) bad.store(true, std::memory_order_relaxed);
-        for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
-          if (out[j].to == a) {
-            found = out[j].slot;
-            break;
+    topo.first_slot.resize(V);
+    topo.degree.resize(V);
+    for_range(V, [&](std::size_t first, std::size_t last) {
+      for (std::size_t v = first; v < last; ++v) {
+        topo.degree[v] = start[v + 1] - start[v];
+        std::uint32_t lowest = PatchTopology::kNone;
+        for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) lowest = std::min(lowest, out[i].slot);
+        topo.first_slot[v] = lowest;
+      }
+    });
+    // Twins: a -> b pairs with the one b -> a; an edge run twice one way is no manifold.
+    for_range(V, [&](std::size_t first, std::size_t last) {
+      for (std::size_t a = first; a < last; ++a) {
+        for (std::uint32_t i = start[a]; i < start[a + 1]; ++i) {
+          const std::uint32_t b = out[i].to;
+          std::uint32_t found = kNo;
+          for (std::uint32_t j = i + 1; j < start[a + 1]; ++j)
+            if (out[j].to == b) bad.store(true, std::memory_order_relaxed);
+          for (std::uint32_t j = start[b]; j < start[b + 1]; ++j) {
+            if (out[j].to == a) {
+              found = out[j].slot;
+              break;
+            }
+          }
+          twin[out[i].slot] = found;
+        }
+      }
+    });
+    return !bad.load();
+  };
+  // The twins the front handed over (mesh_plane()), checked rather than trusted:
+  // each pair runs one edge both ways; the slots without one are paired by their
+  // ends (the sides of a cut, constraints). That an edge is used at most once each
+  // way is seen at the fans below (every vertex's out-edges end at distinct
+  // vertices). False: no manifold.
+  auto given_twins = [&] {
+    topo.first_slot.assign(V, PatchTopology::kNone);
+    topo.degree.assign(V, 0);
+    auto count = [&](std::size_t first, std::size_t last, bool atomic) {
+      for (std::size_t f = first; f < last; ++f) {
+        const auto& t = local[f];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
+          bad.store(true, std::memory_order_relaxed);
+          continue;
+        }
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          const std::uint32_t v = t[k], s = static_cast<std::uint32_t>(3 * f + k);
+          if (!atomic) {
+            ++topo.degree[v];
+            topo.first_slot[v] = std::min(topo.first_slot[v], s);
+            continue;
+          }
+          __atomic_fetch_add(&topo.degree[v], 1u, __ATOMIC_RELAXED);
+          std::uint32_t seen = __atomic_load_n(&topo.first_slot[v], __ATOMIC_RELAXED);
+          while (s < seen && !__atomic_compare_exchange_n(&topo.first_slot[v], &seen, s, true, __ATOMIC_RELAXED,
+                                                          __ATOMIC_RELAXED)) {
           }
         }
-        twin[out[i].slot] = found;
       }
+    };
+    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
+    else count(0, F, false);
+    if (bad.load()) return false;
+    auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
+    auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
+    const std::uint32_t* given_twin = twins->data();
+    std::atomic<std::size_t> n_unpaired{0};
+    auto check = [&](std::size_t first, std::size_t last) {
+      std::size_t unpaired = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        const std::uint32_t s = static_cast<std::uint32_t>(i), t = given_twin[s];
+        twin[s] = t;
+        if (t == kNo) {
+          ++unpaired;
+        } else if (t >= S || given_twin[t] != s || from(s) != to(t) || to(s) != from(t)) {
+          bad.store(true, std::memory_order_relaxed);
+        }
+      }
+      n_unpaired.fetch_add(unpaired, std::memory_order_relaxed);
+    };
+    if (parallel) for_range(S, check);
+    else check(0, S);
+    if (bad.load()) return false;
+    // The unpaired slots, by their ends (a -> b pairs with the one b -> a).
+    std::unordered_map<std::uint64_t, std::uint32_t> by_ends;
+    by_ends.reserve(n_unpaired.load());
+    std::vector<std::uint32_t> unpaired;
+    unpaired.reserve(n_unpaired.load());
+    for (std::uint32_t s = 0; s < S; ++s) {
+      if (twin[s] != kNo) continue;
+      unpaired.push_back(s);
+      if (!by_ends.try_emplace(std::uint64_t{from(s)} << 32 | to(s), s).second) return false;  // one way twice
     }
-  });
-  if (bad.load()) return fail();
-  out.reset();
+    for (std::uint32_t s : unpaired) {
+      const auto it = by_ends.find(std::uint64_t{to(s)} << 32 | from(s));
+      if (it != by_ends.end()) twin[s] = it->second;
+    }
+    return true;
+  };
+  if (!(given ? given_twins() : search_twins())) return fail();
   // Edges in slot order: the lower slot of a pair is side 0. Blocks of slots count
   // their edges and boundary slots, then number them from their prefix sums.
   topo.slot.resize(S);
@@ -200,15 +287,23 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   // meets every face at v and comes back (closed), or reaches the patch boundary
   // (open: settled by the assembly, which sees every patch). Two closed fans at one
   // vertex are no manifold.
-  enum : char { kClosed, kOpen, kTwoFans };
+  // With the front's twins, the out-edges of each vertex must also end at distinct
+  // vertices (the search saw that on the way): checked along its closed fan, along
+  // its one open fan when that holds every face at it, and for the rest (kSplit:
+  // several open fans in the patch) by sorting their out-edges.
+  enum : char { kClosed, kOpen, kTwoFans, kSplit };
   std::vector<char> fan(V, kClosed);
+  auto end_of = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
   for_range(V, [&](std::size_t first, std::size_t last) {
+    std::vector<std::uint32_t> ends;
     for (std::size_t v = first; v < last; ++v) {
       const std::uint32_t s0 = topo.first_slot[v];
       if (s0 == PatchTopology::kNone) continue;
       std::uint32_t s = s0, seen = 0;
+      ends.clear();
       do {
         ++seen;
+        if (given) ends.push_back(end_of(s));
         const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
         if (twin[in] == kNo) {
           fan[v] = kOpen;
@@ -217,14 +312,40 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
         s = twin[in];
       } while (s != s0 && seen <= topo.degree[v]);
       if (fan[v] == kClosed && seen != topo.degree[v]) fan[v] = kTwoFans;
+      if (!given || fan[v] == kTwoFans) continue;
+      if (fan[v] == kOpen) {
+        // The rest of the open fan, back from s0: the slot after twin(s) in its face.
+        for (std::uint32_t b = s0; twin[b] != kNo && seen <= topo.degree[v];) {
+          b = 3 * (twin[b] / 3) + (twin[b] % 3 + 1) % 3;
+          ++seen;
+          ends.push_back(end_of(b));
+        }
+        if (seen != topo.degree[v]) {
+          fan[v] = kSplit;
+          continue;
+        }
+      }
+      if (!all_distinct(ends)) fan[v] = kTwoFans;  // an edge one way twice
     }
   });
+  bool split = false;
   for (std::uint32_t v = 0; v < V; ++v) {
     if (fan[v] == kTwoFans) return fail();
-    if (fan[v] == kOpen) topo.open.push_back(v);
+    split = split || fan[v] == kSplit;
+    if (fan[v] == kOpen || fan[v] == kSplit) topo.open.push_back(v);
+  }
+  if (split) {
+    std::vector<std::uint64_t> out_edges;
+    for (std::uint32_t s = 0; s < S; ++s) {
+      const std::uint32_t v = local[s / 3][s % 3];
+      if (fan[v] == kSplit) out_edges.push_back(std::uint64_t{v} << 32 | end_of(s));
+    }
+    std::sort(out_edges.begin(), out_edges.end());
+    if (std::adjacent_find(out_edges.begin(), out_edges.end()) != out_edges.end()) return fail();
   }
   return topo;
 }
+
 
 std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
                                   const std::vector<PatchTopology>& topology,

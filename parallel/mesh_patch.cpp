@@ -63,21 +63,35 @@ FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) 
 // Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
 // least split_points points (Options::split_points; core/patch_split.h): 10^6
 // points make four pieces by default.
+// twins: the front's adjacency (mesh_plane()), in the joined list's half-edges;
+// the corridor's and the pieces' sides of the cut have none (kNoTwin), which
+// patch_topology() pairs by their ends. Empty where a piece's front gave none.
 Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel,
-                            std::atomic<std::size_t>* placed) {
+                            std::atomic<std::size_t>* placed, std::vector<std::uint32_t>& twins) {
   PlaneSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split))
-    return mesh_plane(problem, nullptr, cancel, placed);
+    return mesh_plane(problem, nullptr, cancel, placed, &twins);
   std::array<Triangles, 2> part;
+  std::array<std::vector<std::uint32_t>, 2> part_twins;
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed);
+      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed, part_twins[k]);
     } catch (const FrontError& e) {
       throw in_problem(e, split.global[k]);
     }
     map_piece(split, k, part[k]);  // into the patch's indices, beside the other piece
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
+  twins.clear();
+  if (!part_twins[0].empty() && !part_twins[1].empty()) {
+    // The joined list: the corridor, piece 0, piece 1 (join_mapped_pieces()).
+    const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * split.corridor.size());
+    const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * part[0].size());
+    twins.reserve(offset1 + part_twins[1].size());
+    twins.assign(offset0, kNoTwin);
+    for (int k = 0; k < 2; ++k)
+      for (std::uint32_t t : part_twins[k]) twins.push_back(t == kNoTwin ? t : t + (k == 0 ? offset0 : offset1));
+  }
   return join_mapped_pieces(split, part);
 }
 
@@ -117,12 +131,14 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
 
 // What the two algorithms differ in, each returning the patch's triangles over its
 // local points, as its loops run, and the local -> model map.
+// twins: the front's adjacency, for patch_topology() (see mesh_plane_pieces()).
 Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
-                    std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed) {
+                    std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed,
+                    std::vector<std::uint32_t>& twins) {
   PlanePatch patch = make_plane_patch(prepared, p);
   Triangles local;
   try {
-    local = mesh_plane_pieces(patch.problem, options.split_points, options.cancel, placed);
+    local = mesh_plane_pieces(patch.problem, options.split_points, options.cancel, placed, twins);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, 0.0);
@@ -131,8 +147,17 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
     report.min_angle_deg = min_angle_deg(patch.problem.points, local);
     report.n_delaunay_violations = count_delaunay_violations(patch.problem.points, local);
   }
-  if (patch.reversed)  // loops clockwise: the patch normal is -z
+  if (patch.reversed) {  // loops clockwise: the patch normal is -z
     for (auto& t : local) std::swap(t[1], t[2]);
+    // Half-edge k of (t0 t1 t2) is half-edge 2 - k of (t0 t2 t1), run backwards.
+    auto flipped = [](std::uint32_t h) { return h == kNoTwin ? h : h - h % 3 + 2 - h % 3; };
+    for (std::size_t f = 0; 3 * f < twins.size(); ++f) {
+      const std::uint32_t t0 = twins[3 * f], t2 = twins[3 * f + 2];
+      twins[3 * f] = flipped(t2);
+      twins[3 * f + 1] = flipped(twins[3 * f + 1]);
+      twins[3 * f + 2] = flipped(t0);
+    }
+  }
   global = std::move(patch.global);
   return local;
 }
@@ -162,8 +187,8 @@ Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Option
 void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot,
                 std::atomic<std::size_t>* placed) {
   const auto t0 = Clock::now();
-  std::vector<std::uint32_t> global;
-  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed)
+  std::vector<std::uint32_t> global, twins;
+  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, twins)
                                          : run_surface(prepared, p, options, slot.report, global, placed);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
   // parallel for a big patch (the one of a one-patch model is alone by then).
@@ -191,7 +216,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   if (!options.stitch) return;
   // The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
   const auto t1 = Clock::now();
-  slot.topology = patch_topology(local, std::move(global), prepared.model->points);
+  slot.topology = patch_topology(local, std::move(global), prepared.model->points, twins.empty() ? nullptr : &twins);
   slot.report.seconds_stitch = seconds_since(t1);
 }
 
