@@ -20,21 +20,25 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(s
                         const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,
                         PatchSplit<Point>& out) {
   const std::size_t n = pr.points.size();
-  std::vector<char> in_corridor(n, 0), on_loop(n, 0), assigned(n, 0);
+  // Per point: bit 0 its side, bit 1 in the corridor, bit 2 on a loop, bit 3 in a piece.
+  enum : char { kSide = 1, kCorridor = 2, kLoop = 4, kAssigned = 8 };
+  std::vector<char> mark(n);
+  for (std::uint32_t v = 0; v < n; ++v) mark[v] = static_cast<char>(side(v) == 1 ? kSide : 0);
+  auto side_of = [&](std::uint32_t v) { return mark[v] & kSide; };
   EdgeMap corridor(3 * out.corridor.size() + 16);
   for (const auto& t : out.corridor)
     for (int k = 0; k < 3; ++k) {
-      in_corridor[t[k]] = 1;
+      mark[t[k]] |= kCorridor;
       corridor.insert(edge_key(t[k], t[(k + 1) % 3]), 1);
     }
   std::array<std::vector<std::array<std::uint32_t, 2>>, 2> segs;
   for (const auto& loop : pr.loops)
     for (std::size_t i = 0; i < loop.size(); ++i) {
       const std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
-      on_loop[a] = 1;
+      mark[a] |= kLoop;
       if ((a == from[0] && b == from[1]) || (a == to[0] && b == to[1])) continue;
-      if (side(a) != side(b)) return false;
-      segs[side(a)].push_back({a, b});
+      if (side_of(a) != side_of(b)) return false;
+      segs[side_of(a)].push_back({a, b});
     }
   // The corridor's boundary, run the other way (the pieces lie beyond it).
   for (const auto& t : out.corridor)
@@ -42,20 +46,20 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(s
       const std::uint32_t x = t[k], y = t[(k + 1) % 3];
       if (corridor.find(edge_key(y, x)) != EdgeMap::kNone) continue;
       if ((x == from[0] && y == from[1]) || (x == to[0] && y == to[1])) continue;
-      if (side(x) != side(y)) return false;
-      segs[side(x)].push_back({y, x});
+      if (side_of(x) != side_of(y)) return false;
+      segs[side_of(x)].push_back({y, x});
     }
   for (int s = 0; s < 2; ++s) {
     // A loop segment that is also a corridor edge comes with its reverse: neither
     // bounds the piece.
     EdgeMap directed(2 * segs[s].size() + 16);
     for (const auto& e : segs[s]) directed.insert(edge_key(e[0], e[1]), 1);
-    std::vector<std::uint32_t> next(n, kNo);
+    EdgeMap next(segs[s].size() + 16);  // point -> the point after it on its loop
     std::size_t kept = 0;
     for (const auto& e : segs[s]) {
       if (directed.find(edge_key(e[1], e[0])) != EdgeMap::kNone) continue;
-      if (next[e[0]] != kNo) return false;  // two segments leave one point: not simple
-      next[e[0]] = e[1];
+      if (next.find(e[0]) != EdgeMap::kNone) return false;  // two segments leave one point: not simple
+      next.insert(e[0], e[1]);
       ++kept;
     }
     if (kept < 3) return false;
@@ -63,39 +67,42 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(s
     std::vector<std::uint32_t>& global = out.global[s];
     piece = PatchProblem<Point>{};
     global.clear();
-    std::vector<std::uint32_t> local(n, kNo);
+    EdgeMap local(kept + 16);  // loop point -> its index in the piece
     // Loops in the order of their first segment (deterministic).
     std::size_t chained = 0;
     for (const auto& e : segs[s]) {
       const std::uint32_t start = e[0];
-      if (next[start] == kNo || local[start] != kNo) continue;
+      if (next.find(start) == EdgeMap::kNone || local.find(start) != EdgeMap::kNone) continue;
       std::vector<std::uint32_t> loop;
       std::uint32_t v = start;
       do {
-        if (local[v] != kNo || next[v] == kNo) return false;  // runs into another loop, or open
-        local[v] = static_cast<std::uint32_t>(global.size());
-        assigned[v] = 1;
+        const std::uint32_t after = next.find(v);
+        if (local.find(v) != EdgeMap::kNone || after == EdgeMap::kNone) return false;  // into another loop, or open
+        const std::uint32_t index = static_cast<std::uint32_t>(global.size());
+        local.insert(v, index);
+        mark[v] |= kAssigned;
         global.push_back(v);
-        loop.push_back(local[v]);
-        v = next[v];
+        loop.push_back(index);
+        v = after;
       } while (v != start);
       chained += loop.size();
       piece.loops.push_back(std::move(loop));
     }
     if (chained != kept) return false;
-    // Interior points: those on this side that the corridor and the loops leave.
-    for (std::uint32_t v = 0; v < n; ++v)
-      if (!in_corridor[v] && !on_loop[v] && side(v) == s) {
-        assigned[v] = 1;
-        local[v] = static_cast<std::uint32_t>(global.size());
-        global.push_back(v);
-      }
-    piece.points.reserve(global.size());
-    for (std::uint32_t v : global) piece.points.push_back(pr.points[v]);
+  }
+  // Interior points: those that the corridor and the loops leave, each on its side.
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!(mark[v] & (kCorridor | kLoop))) {
+      mark[v] |= kAssigned;
+      out.global[side_of(v)].push_back(v);
+    }
+  for (int s = 0; s < 2; ++s) {
+    out.pieces[s].points.resize(out.global[s].size());
+    for (std::size_t i = 0; i < out.global[s].size(); ++i) out.pieces[s].points[i] = pr.points[out.global[s][i]];
   }
   // Every point the corridor does not reach is in a piece.
   for (std::uint32_t v = 0; v < n; ++v)
-    if (!in_corridor[v] && !assigned[v]) return false;
+    if (!(mark[v] & (kCorridor | kAssigned))) return false;
   return true;
 }
 

@@ -24,6 +24,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/huge_pages.h"
 #include "core/plane_mesher.h"
 #include "core/surface_mesher.h"
 #include "core/vec3.h"
@@ -83,7 +84,9 @@ template <class Point>
 std::vector<std::array<std::uint32_t, 3>> join_mapped_pieces(
     const PatchSplit<Point>& split, const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& mapped) {
   std::vector<std::array<std::uint32_t, 3>> out;
-  out.reserve(split.corridor.size() + mapped[0].size() + mapped[1].size());
+  const std::size_t total = split.corridor.size() + mapped[0].size() + mapped[1].size();
+  out.reserve(total);
+  advise_huge_pages(out.data(), total * sizeof(out[0]));
   out.insert(out.end(), split.corridor.begin(), split.corridor.end());
   for (const auto& part : mapped) out.insert(out.end(), part.begin(), part.end());
   return out;

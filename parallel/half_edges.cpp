@@ -17,6 +17,7 @@
 #include <utility>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -214,33 +215,30 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
     auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
     const std::uint32_t* given_twin = twins->data();
-    std::atomic<std::size_t> n_unpaired{0};
+    // Per block of slots, its unpaired ones (their order does not matter below).
+    tbb::enumerable_thread_specific<std::vector<std::uint32_t>> unpaired_of;
     auto check = [&](std::size_t first, std::size_t last) {
-      std::size_t unpaired = 0;
+      std::vector<std::uint32_t>& unpaired = unpaired_of.local();
       for (std::size_t i = first; i < last; ++i) {
         const std::uint32_t s = static_cast<std::uint32_t>(i), t = given_twin[s];
         twin[s] = t;
         if (t == kNo) {
-          ++unpaired;
+          unpaired.push_back(s);
         } else if (t >= S || given_twin[t] != s || from(s) != to(t) || to(s) != from(t)) {
           bad.store(true, std::memory_order_relaxed);
         }
       }
-      n_unpaired.fetch_add(unpaired, std::memory_order_relaxed);
     };
     if (parallel) for_range(S, check);
     else check(0, S);
     if (bad.load()) return false;
     // The unpaired slots, by their ends (a -> b pairs with the one b -> a).
-    std::unordered_map<std::uint64_t, std::uint32_t> by_ends;
-    by_ends.reserve(n_unpaired.load());
     std::vector<std::uint32_t> unpaired;
-    unpaired.reserve(n_unpaired.load());
-    for (std::uint32_t s = 0; s < S; ++s) {
-      if (twin[s] != kNo) continue;
-      unpaired.push_back(s);
+    for (const auto& part : unpaired_of) unpaired.insert(unpaired.end(), part.begin(), part.end());
+    std::unordered_map<std::uint64_t, std::uint32_t> by_ends;
+    by_ends.reserve(unpaired.size());
+    for (std::uint32_t s : unpaired)
       if (!by_ends.try_emplace(std::uint64_t{from(s)} << 32 | to(s), s).second) return false;  // one way twice
-    }
     for (std::uint32_t s : unpaired) {
       const auto it = by_ends.find(std::uint64_t{to(s)} << 32 | from(s));
       if (it != by_ends.end()) twin[s] = it->second;

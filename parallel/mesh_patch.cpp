@@ -18,6 +18,7 @@
 #include <sdmesh/error.h>
 
 #include "check/quality.h"
+#include "core/huge_pages.h"
 #include "core/plane_mesher.h"
 #include "core/patch_split.h"
 #include "core/surface_mesher.h"
@@ -82,17 +83,23 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
     map_piece(split, k, part[k]);  // into the patch's indices, beside the other piece
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  twins.clear();
-  if (!part_twins[0].empty() && !part_twins[1].empty()) {
-    // The joined list: the corridor, piece 0, piece 1 (join_mapped_pieces()).
+  // The joined list (the corridor, piece 0, piece 1: join_mapped_pieces()) and its
+  // twins, side by side.
+  Triangles joined;
+  auto join_twins = [&] {
+    twins.clear();
+    if (part_twins[0].empty() || part_twins[1].empty()) return;
     const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * split.corridor.size());
     const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * part[0].size());
-    twins.reserve(offset1 + part_twins[1].size());
+    const std::size_t total = offset1 + part_twins[1].size();
+    twins.reserve(total);
+    advise_huge_pages(twins.data(), total * sizeof(std::uint32_t));
     twins.assign(offset0, kNoTwin);
     for (int k = 0; k < 2; ++k)
       for (std::uint32_t t : part_twins[k]) twins.push_back(t == kNoTwin ? t : t + (k == 0 ? offset0 : offset1));
-  }
-  return join_mapped_pieces(split, part);
+  };
+  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); }, join_twins);
+  return joined;
 }
 
 // Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big

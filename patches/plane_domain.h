@@ -62,12 +62,12 @@ int WindingIndex::winding(const Vec2& q, bool& on_boundary, Skip&& skip) const {
     const Vec2& u = points_[segments_[si][0]];
     const Vec2& v = points_[segments_[si][1]];
     if (std::min(u.y, v.y) <= q.y && q.y <= std::max(u.y, v.y) &&
-        std::min(u.x, v.x) <= q.x && q.x <= std::max(u.x, v.x) && orient2d(u, v, q) == 0) {
+        std::min(u.x, v.x) <= q.x && q.x <= std::max(u.x, v.x) && orient2d_inline(u, v, q) == 0) {
       on_boundary = true;
     }
     // Half-open crossing rule on the horizontal ray to the right of q.
     if ((u.y > q.y) != (v.y > q.y)) {
-      const int o = orient2d(u, v, q);
+      const int o = orient2d_inline(u, v, q);
       if (v.y > u.y && o > 0) ++w;
       if (v.y < u.y && o < 0) --w;
     }
