@@ -245,7 +245,8 @@ bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
 
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
-                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips) {
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,
+                         std::vector<std::uint32_t>* near_faces) {
   out = join_pieces(split, std::move(pieces));
   const std::size_t n = problem.points.size();
   std::vector<char> ring(n, 0);
@@ -269,6 +270,7 @@ bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& spli
   for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
   flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
   for (std::size_t k = 0; k < near.size(); ++k) out[near[k]] = local[k];
+  if (near_faces) *near_faces = near;
   return count_d_violations(problem, local) == 0;
 }
 

@@ -107,8 +107,11 @@ std::vector<std::array<std::uint32_t, 3>> join_pieces(const PatchSplit<Point>& s
 /// caller then meshes the patch whole). The whole is sound by construction: each
 /// piece is, and its loops meet the corridor edge for edge. pieces is taken (and
 /// renumbered) as it is joined.
+/// near (may be null) gets the faces the repair pass may have changed (those
+/// within two rings of the corridor), ascending.
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
-                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips);
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,
+                         std::vector<std::uint32_t>* near = nullptr);
 
 }  // namespace sdmesh::detail

@@ -32,7 +32,16 @@ std::vector<std::array<std::uint32_t, 3>> projected_patch(const SurfaceProblem& 
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats,
                                                        const std::atomic<bool>* cancel,
-                                                       std::atomic<std::size_t>* placed) {
+                                                       std::atomic<std::size_t>* placed,
+                                                       std::vector<std::uint32_t>* twins) {
+  // The front's twins hold for its own triangles only: cleared by any other return.
+  std::vector<std::uint32_t> front_twins;
+  struct Clear {
+    std::vector<std::uint32_t>* twins;
+    ~Clear() {
+      if (twins) twins->clear();
+    }
+  } clear_on_other_returns{twins};
   SurfaceStats local;
   SurfaceStats& out = stats ? *stats : local;
   // A rerun's triangles and stats, with the first run's deferrals and growths.
@@ -45,7 +54,8 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
   std::string failure;
   FrontError first(0, 0, "");
   try {
-    std::vector<std::array<std::uint32_t, 3>> triangles = run_front(problem, out, cancel, nullptr, placed);
+    std::vector<std::array<std::uint32_t, 3>> triangles =
+        run_front(problem, out, cancel, nullptr, placed, twins ? &front_twins : nullptr);
     // A front that closed over a point it never reached, or closed into more than
     // one fan at a point, failed like a stalled one.
     // A run that never departed from the paper (no deferral, no repair, no
@@ -62,7 +72,12 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
     if (wrong.empty() && out.n_suspects > 0) bad = count_d_violations(problem, triangles);
     if (wrong.empty() && bad > 0 && out.n_recovered_regions > 0)
       wrong = "breaks Definition 4 d) at " + std::to_string(bad) + " edges after the recovery";
-    if (wrong.empty() && bad == 0) return triangles;
+    auto front_result = [&] {
+      if (twins) twins->swap(front_twins);
+      clear_on_other_returns.twins = nullptr;
+      return std::move(triangles);
+    };
+    if (wrong.empty() && bad == 0) return front_result();
     if (wrong.empty()) {
       // The front closed soundly but the repair pass left edges breaking d): the
       // whole patch by projection where that does better, else the front's mesh
@@ -71,7 +86,7 @@ std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& pro
       std::string why;
       std::vector<std::array<std::uint32_t, 3>> other = projected_patch(problem, again, cancel, why);
       if (why.empty()) return take(again, std::move(other));
-      return triangles;
+      return front_result();
     }
     std::uint32_t v = problem.loops.empty() || problem.loops[0].size() < 2 ? 0 : problem.loops[0][0];
     std::uint32_t w = problem.loops.empty() ? v : problem.loops[0][1];

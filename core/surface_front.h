@@ -17,9 +17,12 @@ namespace sdmesh::detail {
 /// repair pass; layers (may be null) keeps a folded patch's two layers apart.
 /// placed (may be null) grows by the points the front meets, as mesh_plane()'s.
 /// Throws FrontError where the front cannot close and the recovery cannot fill it.
+/// twins (may be null): the front's adjacency, as mesh_plane() gives it; empty
+/// where the triangles changed after the front made them (a refill, a flip).
 std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
                                                     const std::atomic<bool>* cancel, const Layers* layers = nullptr,
-                                                    std::atomic<std::size_t>* placed = nullptr);
+                                                    std::atomic<std::size_t>* placed = nullptr,
+                                                    std::vector<std::uint32_t>* twins = nullptr);
 
 /// The whole patch by Algorithm 2 in its projection onto its best-fit plane (or in
 /// `unfolded`, the patch's points mapped into a plane by unfold()), every point

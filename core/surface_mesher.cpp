@@ -41,6 +41,7 @@ constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mea
 struct SurfaceExtra {
   Vec3 normal;
   std::uint32_t behind = kNone;
+  std::uint32_t half = kNone;  // that triangle's half-edge b -> a (3 f + k), for the twins
 };
 using SurfaceFront = AdvancingFront<SurfaceExtra, SegmentGrid3>;
 using FrontSegment = SurfaceFront::Slot;
@@ -167,10 +168,19 @@ class SurfaceMesher {
     return std::move(triangles_);
   }
 
-  std::vector<std::array<std::uint32_t, 3>> run() {
+  // twins (may be null): the front's adjacency as mesh_plane() gives it (per
+  // half-edge 3 f + k its twin, or kNoTwin where the front did not pair it: the
+  // loops, the recovery's regions), left empty where the triangles changed after
+  // the front made them (a refill, a flip) or its invariants broke.
+  std::vector<std::array<std::uint32_t, 3>> run(std::vector<std::uint32_t>* twins = nullptr) {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     triangles_.reserve(max_triangles);
     advise_huge_pages(triangles_.data(), max_triangles * sizeof(triangles_[0]));
+    with_twins_ = twins != nullptr;
+    if (with_twins_) {
+      twins_.reserve(3 * max_triangles);
+      advise_huge_pages(twins_.data(), 3 * max_triangles * sizeof(twins_[0]));
+    }
     // Work bound: a front step either makes a triangle (fewer than 2n + 2 of them)
     // or defers a segment; a cloud that keeps the front from closing (far from any
     // surface) ends here instead of spinning.
@@ -237,10 +247,15 @@ class SurfaceMesher {
       deferred_.clear();
     }
     report_placed();
-    refill_lost_points();
+    const bool refilled = refill_lost_points();
     stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
+    if (twins) {
+      twins->clear();
+      if (!refilled && stats_.n_flips == 0 && front_.n_replaced() == 0 && twins_.size() == 3 * triangles_.size())
+        twins->swap(twins_);
+    }
     return std::move(triangles_);
   }
 
@@ -285,6 +300,7 @@ class SurfaceMesher {
     stats_.n_recovered_points += fill.n_points;
     for (const auto& t : fill.triangles) {
       triangles_.push_back(t);
+      if (with_twins_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
       for (int k = 0; k < 3; ++k)
         suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
     }
@@ -293,17 +309,19 @@ class SurfaceMesher {
   // What we add where the front closed over a point it never reached (noise can put
   // a point just outside every band test): refill_lost_points(), core/front_recovery.h.
   // Nothing changes when the fill fails (the caller then sees the lost point).
-  void refill_lost_points() {
+  // Returns whether it tried (the triangles may then have changed).
+  bool refill_lost_points() {
     std::vector<std::uint32_t> lost;
     for (std::uint32_t v = 0; v < pts_.size(); ++v)
       if (!front_.ever(v)) lost.push_back(v);
-    if (lost.empty()) return;
+    if (lost.empty()) return false;
     std::vector<std::uint8_t> meshed(pts_.size());
     for (std::uint32_t v = 0; v < pts_.size(); ++v) meshed[v] = front_.ever(v);
     const FrontFill fill = detail::refill_lost_points(pts_, lost, meshed, nearest_points(), walls_, triangles_);
-    if (!fill.failure.empty()) return;
+    if (!fill.failure.empty()) return true;
     adopt(fill);
     for (std::uint32_t q : lost) front_.mark(q);
+    return true;
   }
 
   // The repair pass after the front closes (repair_by_flips(), core/surface_checks.h)
@@ -373,8 +391,10 @@ class SurfaceMesher {
     return rank;
   }
 
-  void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone) {
-    front_.insert(a, b, SurfaceExtra{normal, behind});
+  // half: the half-edge b -> a of the triangle behind (kNone on a loop).
+  void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone,
+              std::uint32_t half = kNone) {
+    front_.insert(a, b, SurfaceExtra{normal, behind, half});
   }
 
   void erase(std::uint32_t a, std::uint32_t b) {
@@ -633,24 +653,33 @@ class SurfaceMesher {
     return front_.find(a, b) != kNone;
   }
 
+  // The new triangle's half-edges a -> b, b -> p, p -> a are 3 f, 3 f + 1, 3 f + 2:
+  // with twins wanted, those closing a segment pair with the half-edge behind it,
+  // and the segments they open carry them.
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
+    const std::uint32_t h = static_cast<std::uint32_t>(3 * triangles_.size());
     triangles_.push_back({a, b, p});
+    if (with_twins_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
     const Vec3 n = normalized(cross(pts_[b] - pts_[a], pts_[p] - pts_[a]));
     // Each edge the new triangle closes now has both its triangles: note it for the
     // repair pass when the pair breaks Definition 4 d).
-    auto close = [&](std::uint32_t u, std::uint32_t v, std::uint32_t opposite) {
+    auto close = [&](std::uint32_t u, std::uint32_t v, std::uint32_t opposite, std::uint32_t mine) {
       const std::uint32_t slot = front_.find(u, v);
       const std::uint32_t other = front_[slot].behind;
       if (other != kNone && breaks_d(u, v, opposite, other))
         suspects_.push_back(edge_key(std::min(u, v), std::max(u, v)));
+      if (with_twins_ && front_[slot].half != kNone) {
+        twins_[mine] = front_[slot].half;
+        twins_[front_[slot].half] = mine;
+      }
       erase(u, v);
     };
-    close(a, b, p);
+    close(a, b, p, h);
     front_.mark(p);
-    if (front_contains(p, a)) close(p, a, b);
-    else insert(a, p, n, b);
-    if (front_contains(b, p)) close(b, p, a);
-    else insert(p, b, n, a);
+    if (front_contains(p, a)) close(p, a, b, h + 2);
+    else insert(a, p, n, b, h + 2);
+    if (front_contains(b, p)) close(b, p, a, h + 1);
+    else insert(p, b, n, a, h + 1);
   }
 
   // Whether the triangles (u, v, c) and (v, u, d) break Definition 4 d): each one's
@@ -680,6 +709,8 @@ class SurfaceMesher {
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
+  std::vector<std::uint32_t> twins_;     // per half-edge, with_twins_ only (see run())
+  bool with_twins_ = false;
   double diameter_ = 0, tiny_ = 0;
   bool has_interior_ = false;
   QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach
@@ -699,9 +730,9 @@ std::vector<std::array<std::uint32_t, 3>> walk_surface_triangles(const SurfacePr
 
 std::vector<std::array<std::uint32_t, 3>> run_front(const SurfaceProblem& problem, SurfaceStats& stats,
                                                     const std::atomic<bool>* cancel, const Layers* layers,
-                                                    std::atomic<std::size_t>* placed) {
+                                                    std::atomic<std::size_t>* placed, std::vector<std::uint32_t>* twins) {
   SurfaceMesher mesher(problem, stats, cancel, layers, placed);
-  return mesher.run();
+  return mesher.run(twins);
 }
 
 std::vector<std::array<std::uint32_t, 3>> run_projected(const SurfaceProblem& problem, SurfaceStats& stats,

@@ -41,8 +41,12 @@ struct SurfaceStats : FrontStats {
 /// placed (may be null) grows, relaxed, every 256 front steps by the points the
 /// front met since (progress for another thread; an attempt after a failed front
 /// adds its own, so the sum may pass n: callers clamp).
+/// twins (may be null): the front's adjacency as mesh_plane() gives it, where the
+/// triangles returned are the front's own (no later attempt, refill or flip); else
+/// empty.
 std::vector<std::array<std::uint32_t, 3>> mesh_surface(const SurfaceProblem& problem,
                                                        SurfaceStats* stats = nullptr,
-    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr);
+    const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr,
+    std::vector<std::uint32_t>* twins = nullptr);
 
 }  // namespace sdmesh::detail

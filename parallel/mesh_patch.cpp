@@ -64,6 +64,24 @@ FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) 
 // Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
 // least split_points points (Options::split_points; core/patch_split.h): 10^6
 // points make four pieces by default.
+// The pieces' twins (each over its own faces) over the joined list of
+// join_mapped_pieces(): the corridor's faces first (no twins), then piece 0's and
+// piece 1's, shifted. Empty where a piece has none.
+std::vector<std::uint32_t> join_twins(std::size_t n_corridor, std::array<std::size_t, 2> n_faces,
+                                      const std::array<std::vector<std::uint32_t>, 2>& part_twins) {
+  std::vector<std::uint32_t> twins;
+  if (part_twins[0].size() != 3 * n_faces[0] || part_twins[1].size() != 3 * n_faces[1]) return twins;
+  const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * n_corridor);
+  const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * n_faces[0]);
+  const std::size_t total = offset1 + part_twins[1].size();
+  twins.reserve(total);
+  advise_huge_pages(twins.data(), total * sizeof(std::uint32_t));
+  twins.assign(offset0, kNoTwin);
+  for (int k = 0; k < 2; ++k)
+    for (std::uint32_t t : part_twins[k]) twins.push_back(t == kNoTwin ? t : t + (k == 0 ? offset0 : offset1));
+  return twins;
+}
+
 // twins: the front's adjacency (mesh_plane()), in the joined list's half-edges;
 // the corridor's and the pieces' sides of the cut have none (kNoTwin), which
 // patch_topology() pairs by their ends. Empty where a piece's front gave none.
@@ -86,19 +104,8 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
   // The joined list (the corridor, piece 0, piece 1: join_mapped_pieces()) and its
   // twins, side by side.
   Triangles joined;
-  auto join_twins = [&] {
-    twins.clear();
-    if (part_twins[0].empty() || part_twins[1].empty()) return;
-    const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * split.corridor.size());
-    const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * part[0].size());
-    const std::size_t total = offset1 + part_twins[1].size();
-    twins.reserve(total);
-    advise_huge_pages(twins.data(), total * sizeof(std::uint32_t));
-    twins.assign(offset0, kNoTwin);
-    for (int k = 0; k < 2; ++k)
-      for (std::uint32_t t : part_twins[k]) twins.push_back(t == kNoTwin ? t : t + (k == 0 ? offset0 : offset1));
-  };
-  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); }, join_twins);
+  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); },
+                       [&] { twins = join_twins(split.corridor.size(), {part[0].size(), part[1].size()}, part_twins); });
   return joined;
 }
 
@@ -107,17 +114,21 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
 // so Definition 4 d) across them is mended by the repair pass afterwards; where the
 // pieces fail, or the mended whole is not sound or still breaks d), the patch is
 // meshed whole (a choice that depends on the points only, not on the threads).
+// twins: as mesh_plane_pieces()'s; the faces the join's repair pass may have
+// changed lose theirs (patch_topology() pairs them by their ends).
 Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
-                              const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed) {
+                              const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed,
+                              std::vector<std::uint32_t>& twins) {
   SurfaceSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split))
-    return mesh_surface(problem, &stats, cancel, placed);
+    return mesh_surface(problem, &stats, cancel, placed, &twins);
   std::array<Triangles, 2> part;
   std::array<SurfaceStats, 2> piece_stats;
+  std::array<std::vector<std::uint32_t>, 2> part_twins;
   std::array<bool, 2> failed{false, false};
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed);
+      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed, part_twins[k]);
     } catch (const FrontError&) {
       failed[k] = true;
     }
@@ -126,14 +137,24 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
   if (!failed[0] && !failed[1]) {
     Triangles out;
     std::size_t flips = 0;
-    if (join_surface_pieces(problem, split, std::move(part), out, flips)) {
+    std::vector<std::uint32_t> near;
+    const std::array<std::size_t, 2> sizes{part[0].size(), part[1].size()};
+    if (join_surface_pieces(problem, split, std::move(part), out, flips, &near)) {
       stats = piece_stats[0];
       stats += piece_stats[1];
       stats.n_flips += flips;
+      twins = join_twins(split.corridor.size(), sizes, part_twins);
+      if (!twins.empty())
+        for (std::uint32_t f : near)
+          for (std::uint32_t k = 0; k < 3; ++k) {
+            std::uint32_t& t = twins[3 * f + k];
+            if (t != kNoTwin) twins[t] = kNoTwin;
+            t = kNoTwin;
+          }
       return out;
     }
   }
-  return mesh_surface(problem, &stats, cancel, placed);
+  return mesh_surface(problem, &stats, cancel, placed, &twins);
 }
 
 // What the two algorithms differ in, each returning the patch's triangles over its
@@ -170,12 +191,13 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
 }
 
 Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
-                      std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed) {
+                      std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed,
+                      std::vector<std::uint32_t>& twins) {
   SurfacePatch patch = make_surface_patch(prepared, p);
   Triangles local;
   SurfaceStats stats;
   try {
-    local = mesh_surface_pieces(patch.problem, options.split_points, stats, options.cancel, placed);
+    local = mesh_surface_pieces(patch.problem, options.split_points, stats, options.cancel, placed, twins);
   } catch (const FrontError& e) {
     const auto& A = patch.problem.points[e.a];
     throw front_error(p, e, patch.global, A.x, A.y, A.z);
@@ -196,7 +218,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   const auto t0 = Clock::now();
   std::vector<std::uint32_t> global, twins;
   const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, twins)
-                                         : run_surface(prepared, p, options, slot.report, global, placed);
+                                         : run_surface(prepared, p, options, slot.report, global, placed, twins);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
   // parallel for a big patch (the one of a one-patch model is alone by then).
   const std::size_t F = local.size();

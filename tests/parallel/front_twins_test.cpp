@@ -1,10 +1,11 @@
-// The plane front's adjacency handed over to the half-edges (issue 16, item 1):
-// mesh_plane() gives every triangle side's twin as the front knew it, exactly the
-// one a search over the triangles finds (none only on loop and constraint sides);
-// patch_topology() built from those twins (cut pieces and reversed loops included)
-// equals the one built by the search, field by field; and twins that lie about the
-// faces (a pair that is no edge both ways, an edge used twice one way with its
-// twins consistent) make it refuse the faces as the search does.
+// The fronts' adjacency handed over to the half-edges (issue 16, items 1 and 2):
+// mesh_plane() and mesh_surface() give every triangle side's twin as the front
+// knew it, exactly the one a search over the triangles finds (none only on loop
+// and constraint sides); patch_topology() built from those twins (cut pieces,
+// the surface join's repaired ring and reversed loops included) equals the one
+// built by the search, field by field; and twins that lie about the faces (a pair
+// that is no edge both ways, an edge used twice one way with its twins
+// consistent) make it refuse the faces as the search does.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,10 +22,12 @@
 #include <sdmesh/mesh.h>
 
 #include "core/plane_mesher.h"
+#include "core/surface_mesher.h"
 #include "generate/splitmix.h"
 #include "parallel/half_edges.h"
 #include "parallel/mesh_patch.h"
 #include "patches/plane_domain.h"
+#include "patches/surface_domain.h"
 #include "test_models.h"
 
 using namespace sdmesh;
@@ -161,6 +164,35 @@ TEST_CASE("the plane front hands over every twin a search finds", "[front][twins
   }
 }
 
+TEST_CASE("the surface front hands over every twin a search finds where its triangles stand", "[front][twins]") {
+  for (const Model& m : {generate_sphere_cap(0.05), generate_torus(0.2), generate_cylinder_sphere(0.1)}) {
+    const detail::PreparedModel prepared = detail::prepare_model(m);
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+      const detail::SurfaceProblem problem = detail::make_surface_patch(prepared, p).problem;
+      std::vector<std::uint32_t> twins = {1, 2, 3};  // replaced
+      detail::SurfaceStats stats;
+      const Triangles tris = detail::mesh_surface(problem, &stats, nullptr, nullptr, &twins);
+      REQUIRE(stats.n_flips == 0);
+      REQUIRE(stats.n_recovered_regions == 0);
+      REQUIRE(twins.size() == 3 * tris.size());
+      std::set<std::uint64_t> loop_sides;
+      for (const auto& loop : problem.loops)
+        for (std::size_t i = 0; i < loop.size(); ++i) loop_sides.insert(key(loop[i], loop[(i + 1) % loop.size()]));
+      const std::vector<std::uint32_t> searched = searched_twins(tris);
+      for (std::uint32_t s = 0; s < twins.size(); ++s) {
+        const auto& t = tris[s / 3];
+        if (loop_sides.count(key(t[s % 3], t[(s % 3 + 1) % 3]))) {
+          REQUIRE(twins[s] == kNo);
+          REQUIRE(searched[s] == kNo);
+        } else {
+          REQUIRE(twins[s] == searched[s]);
+          REQUIRE(twins[s] != kNo);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("patch_topology from the front's twins equals the search's, cut pieces and reversed loops included",
           "[front][twins][parallel]") {
   const Model holes = generate_plane_holes(0.012, 7);  // about 7000 points
@@ -185,6 +217,26 @@ TEST_CASE("patch_topology from the front's twins equals the search's, cut pieces
       for (auto& t : local)
         for (auto& v : t) v = local_of.at(v);
       require_same(slot.topology, detail::patch_topology(local, slot.topology.global, m->points));
+    }
+  }
+  // Surface patches cut into pieces, joined and repaired along the cut.
+  for (const Model& m : {generate_sphere_cap(0.03), generate_torus(0.12)}) {
+    const detail::PreparedModel prepared = detail::prepare_model(m);
+    for (std::size_t p = 0; p < m.patches.size(); ++p) {
+      for (int threads : {1, 2}) {
+        Options options;
+        options.split_points = 300;
+        detail::PatchMesh slot;
+        tbb::task_arena(threads).execute([&] { detail::mesh_patch(prepared, p, options, slot); });
+        REQUIRE_FALSE(slot.error);
+        REQUIRE(slot.topology.ok);
+        std::map<std::uint32_t, std::uint32_t> local_of;
+        for (std::uint32_t v = 0; v < slot.topology.global.size(); ++v) local_of[slot.topology.global[v]] = v;
+        Triangles local = slot.triangles;
+        for (auto& t : local)
+          for (auto& v : t) v = local_of.at(v);
+        require_same(slot.topology, detail::patch_topology(local, slot.topology.global, m.points));
+      }
     }
   }
 }
