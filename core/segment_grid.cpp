@@ -34,14 +34,22 @@ SegmentGrid2::SegmentGrid2(const std::vector<Vec2>& points) : points_(&points) {
   inv_cell_ = 1.0 / cell;
   origin_ = {x0, y0};
   assign_huge(head_, static_cast<std::size_t>(nx_) * ny_, kNoNode);
+  // Each point's cell, once: a segment's box covers the cells between its ends'
+  // (the cell of a coordinate is monotone in it), so adding and removing segments
+  // needs no floating point.
+  assign_huge(point_cell_, points.size(), std::uint32_t{0});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    point_cell_[i] = static_cast<std::uint32_t>(column(points[i].x)) |
+                     static_cast<std::uint32_t>(row(points[i].y)) << 16;
 }
 
 template <class F>
 void SegmentGrid2::for_each_cell(std::uint32_t a, std::uint32_t b, F&& f) const {
-  const Vec2& p = (*points_)[a];
-  const Vec2& q = (*points_)[b];
-  const int cx0 = column(std::min(p.x, q.x)), cx1 = column(std::max(p.x, q.x));
-  const int cy0 = row(std::min(p.y, q.y)), cy1 = row(std::max(p.y, q.y));
+  const std::uint32_t ca = point_cell_[a], cb = point_cell_[b];
+  const int xa = static_cast<int>(ca & 0xffff), xb = static_cast<int>(cb & 0xffff);
+  const int ya = static_cast<int>(ca >> 16), yb = static_cast<int>(cb >> 16);
+  const int cx0 = std::min(xa, xb), cx1 = std::max(xa, xb);
+  const int cy0 = std::min(ya, yb), cy1 = std::max(ya, yb);
   if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) <= 6) {
     for (int cy = cy0; cy <= cy1; ++cy)
       for (int cx = cx0; cx <= cx1; ++cx) f(static_cast<std::size_t>(cy) * nx_ + cx);
@@ -49,6 +57,8 @@ void SegmentGrid2::for_each_cell(std::uint32_t a, std::uint32_t b, F&& f) const 
   }
   // A long segment: per row of cells, the columns its x-extent over that row
   // covers, widened by one column on each side so rounding never drops a cell.
+  const Vec2& p = (*points_)[a];
+  const Vec2& q = (*points_)[b];
   const double dy = q.y - p.y;
   for (int cy = cy0; cy <= cy1; ++cy) {
     double xa, xb;

@@ -48,6 +48,7 @@ class SegmentGrid2 {
   double inv_cell_ = 1;
   int nx_ = 1, ny_ = 1;
   std::vector<std::uint32_t> head_;  // per cell: first node or kNoNode
+  std::vector<std::uint32_t> point_cell_;  // per point: its column | row << 16
   std::vector<Node> nodes_;
   std::uint32_t free_node_ = kNoNode;
 };
