@@ -108,6 +108,24 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   for (std::size_t v = 0; v < V; ++v)
     if (topo.global[v] >= points.size()) return fail();
   std::atomic<bool> bad{false};
+  // body(f, t, atomic) on every face, on blocks in parallel for a big patch (atomic:
+  // then it must write shared counters atomically); false where a face has a
+  // repeated corner or one out of range (no manifold).
+  auto each_face = [&](const auto& body) {
+    auto run = [&](std::size_t first, std::size_t last, bool atomic) {
+      for (std::size_t f = first; f < last; ++f) {
+        const auto& t = local[f];
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
+          bad.store(true, std::memory_order_relaxed);
+          continue;
+        }
+        body(f, t, atomic);
+      }
+    };
+    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { run(b, e, true); });
+    else run(0, F, false);
+    return !bad.load();
+  };
   std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // every slot written before it is read
   const bool given = twins != nullptr && twins->size() == S;
   // The twins by search: slots grouped by start vertex (CSR), then a -> b's twin
@@ -117,22 +135,13 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
       std::uint32_t slot, to;
     };
     std::vector<std::uint32_t> start(V + 1, 0);
-    auto count = [&](std::size_t first, std::size_t last, bool atomic) {
-      for (std::size_t f = first; f < last; ++f) {
-        const auto& t = local[f];
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
-          bad.store(true, std::memory_order_relaxed);
-          continue;
-        }
-        for (auto v : t) {
-          if (atomic) __atomic_fetch_add(&start[v + 1], 1u, __ATOMIC_RELAXED);
-          else ++start[v + 1];
-        }
+    const bool well_formed = each_face([&](std::size_t, const std::array<std::uint32_t, 3>& t, bool atomic) {
+      for (auto v : t) {
+        if (atomic) __atomic_fetch_add(&start[v + 1], 1u, __ATOMIC_RELAXED);
+        else ++start[v + 1];
       }
-    };
-    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
-    else count(0, F, false);
-    if (bad.load()) return false;
+    });
+    if (!well_formed) return false;
     for (std::size_t v = 0; v < V; ++v) start[v + 1] += start[v];
     std::unique_ptr<Out[]> out(new Out[S]);  // every element written below, first touched there
     {
@@ -187,31 +196,22 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   auto given_twins = [&] {
     topo.first_slot.assign(V, PatchTopology::kNone);
     topo.degree.assign(V, 0);
-    auto count = [&](std::size_t first, std::size_t last, bool atomic) {
-      for (std::size_t f = first; f < last; ++f) {
-        const auto& t = local[f];
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || t[0] >= V || t[1] >= V || t[2] >= V) {
-          bad.store(true, std::memory_order_relaxed);
+    const bool well_formed = each_face([&](std::size_t f, const std::array<std::uint32_t, 3>& t, bool atomic) {
+      for (std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t v = t[k], s = static_cast<std::uint32_t>(3 * f + k);
+        if (!atomic) {
+          ++topo.degree[v];
+          topo.first_slot[v] = std::min(topo.first_slot[v], s);
           continue;
         }
-        for (std::uint32_t k = 0; k < 3; ++k) {
-          const std::uint32_t v = t[k], s = static_cast<std::uint32_t>(3 * f + k);
-          if (!atomic) {
-            ++topo.degree[v];
-            topo.first_slot[v] = std::min(topo.first_slot[v], s);
-            continue;
-          }
-          __atomic_fetch_add(&topo.degree[v], 1u, __ATOMIC_RELAXED);
-          std::uint32_t seen = __atomic_load_n(&topo.first_slot[v], __ATOMIC_RELAXED);
-          while (s < seen && !__atomic_compare_exchange_n(&topo.first_slot[v], &seen, s, true, __ATOMIC_RELAXED,
-                                                          __ATOMIC_RELAXED)) {
-          }
+        __atomic_fetch_add(&topo.degree[v], 1u, __ATOMIC_RELAXED);
+        std::uint32_t seen = __atomic_load_n(&topo.first_slot[v], __ATOMIC_RELAXED);
+        while (s < seen && !__atomic_compare_exchange_n(&topo.first_slot[v], &seen, s, true, __ATOMIC_RELAXED,
+                                                        __ATOMIC_RELAXED)) {
         }
       }
-    };
-    if (parallel) for_range(F, [&](std::size_t b, std::size_t e) { count(b, e, true); });
-    else count(0, F, false);
-    if (bad.load()) return false;
+    });
+    if (!well_formed) return false;
     auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
     auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
     const std::uint32_t* given_twin = twins->data();

@@ -25,6 +25,44 @@ class Rng : public detail::SplitMix64 {  // the generators' own splitmix64
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
 };
 
+// Appends points as curve points (owner -1) and a curve through them, closed (its
+// first point repeated at the end) when `closed`; returns the curve's index.
+inline std::uint32_t add_curve(Model& m, const std::vector<Point3>& points, bool closed) {
+  Curve c;
+  for (const Point3& p : points) {
+    c.points.push_back(static_cast<std::uint32_t>(m.points.size()));
+    m.points.push_back(p);
+    m.owner.push_back(-1);
+  }
+  if (closed && !c.points.empty()) c.points.push_back(c.points.front());
+  m.curves.push_back(c);
+  return static_cast<std::uint32_t>(m.curves.size() - 1);
+}
+
+// Appends interior points of patch 0 on a grid x grid lattice of [0, w]^2 (the
+// lattice's inner nodes, each moved by up to 0.3 of a step on each axis, fixed
+// seed), leaving out those within gap of a segment of any chain.
+inline void add_jittered_grid(Model& m, double w, int grid, std::uint64_t seed,
+                              const std::vector<std::vector<Point3>>& chains, double gap) {
+  auto dist = [](const Point3& q, const Point3& a, const Point3& b) {
+    const double ux = b.x - a.x, uy = b.y - a.y;
+    const double t = std::max(0.0, std::min(1.0, ((q.x - a.x) * ux + (q.y - a.y) * uy) / (ux * ux + uy * uy)));
+    return std::hypot(q.x - a.x - t * ux, q.y - a.y - t * uy);
+  };
+  detail::SplitMix64 rng(seed);
+  const double h = w / grid;
+  for (int i = 1; i < grid; ++i)
+    for (int j = 1; j < grid; ++j) {
+      const Point3 q{(i + 0.3 * rng.symmetric()) * h, (j + 0.3 * rng.symmetric()) * h, 0};
+      bool near = false;
+      for (const auto& chain : chains)
+        for (std::size_t k = 0; k + 1 < chain.size() && !near; ++k) near = dist(q, chain[k], chain[k + 1]) < gap;
+      if (near) continue;
+      m.points.push_back(q);
+      m.owner.push_back(0);
+    }
+}
+
 // A one-patch plane model: loops[0] counter-clockwise outer, the rest clockwise
 // holes (as given), each one closed curve; interior points owned by patch 0.
 inline Model plane_model(const std::vector<std::vector<XY>>& loops, const std::vector<XY>& interior,

@@ -95,14 +95,7 @@ void require_bounded(const std::string& name, const Model& model, Expect expect 
 // One patch: a closed loop (each point -1) and interior points owned by patch 0.
 Model loop_model(const std::vector<Point3>& loop, const std::vector<Point3>& interior) {
   Model m;
-  Curve c;
-  for (const Point3& p : loop) {
-    c.points.push_back(static_cast<std::uint32_t>(m.points.size()));
-    m.points.push_back(p);
-    m.owner.push_back(-1);
-  }
-  c.points.push_back(0);
-  m.curves.push_back(c);
+  test::add_curve(m, loop, /*closed=*/true);
   Patch patch;
   patch.tag = 1;
   patch.loops.push_back(Loop{{CurveRef{0, false}}});

@@ -42,51 +42,22 @@ constexpr std::uint32_t kNo = detail::kNoTwin;
 Model square_domain(int grid, std::uint64_t seed, bool with_crack) {
   Model m;
   const double w = 4;
-  Curve loop;
+  std::vector<Point3> boundary;
   for (int side = 0; side < 4; ++side)
     for (int k = 0; k < 3; ++k) {
       const double t = k * w / 3;
-      const Point3 q = side == 0 ? Point3{t, 0, 0} : side == 1 ? Point3{w, t, 0} : side == 2 ? Point3{w - t, w, 0}
-                                                                                            : Point3{0, w - t, 0};
-      loop.points.push_back(static_cast<std::uint32_t>(m.points.size()));
-      m.points.push_back(q);
-      m.owner.push_back(-1);
+      boundary.push_back(side == 0 ? Point3{t, 0, 0} : side == 1 ? Point3{w, t, 0} : side == 2 ? Point3{w - t, w, 0}
+                                                                                              : Point3{0, w - t, 0});
     }
-  loop.points.push_back(0);
-  m.curves.push_back(loop);
-  Curve crack;
-  for (const Point3& q : {Point3{1, 1, 0}, Point3{2, 1.7, 0}, Point3{3, 1.2, 0}, Point3{3.1, 3, 0}}) {
-    crack.points.push_back(static_cast<std::uint32_t>(m.points.size()));
-    m.points.push_back(q);
-    m.owner.push_back(-1);
-  }
-  if (!with_crack) {
-    m.points.resize(m.points.size() - crack.points.size());
-    m.owner.resize(m.points.size());
-  }
+  test::add_curve(m, boundary, /*closed=*/true);
   Patch patch;
   patch.loops.push_back(Loop{{CurveRef{0, false}}});
-  if (with_crack) {
-    m.curves.push_back(crack);
-    patch.embedded.push_back(1);
-  }
+  const std::vector<Point3> crack = {{1, 1, 0}, {2, 1.7, 0}, {3, 1.2, 0}, {3.1, 3, 0}};
+  if (with_crack) patch.embedded.push_back(test::add_curve(m, crack, /*closed=*/false));
   m.patches.push_back(patch);
-  detail::SplitMix64 rng(seed);
-  const double h = w / grid;
-  for (int i = 1; i < grid; ++i)
-    for (int j = 1; j < grid; ++j) {
-      const Point3 q{(i + 0.3 * rng.symmetric()) * h, (j + 0.3 * rng.symmetric()) * h, 0};
-      bool near = false;
-      for (std::size_t k = 0; with_crack && k + 1 < crack.points.size(); ++k) {
-        const Point3 &a = m.points[crack.points[k]], &b = m.points[crack.points[k + 1]];
-        const double ux = b.x - a.x, uy = b.y - a.y;
-        const double t = std::clamp(((q.x - a.x) * ux + (q.y - a.y) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
-        near = near || std::hypot(q.x - a.x - t * ux, q.y - a.y - t * uy) < 0.2 * h;
-      }
-      if (near) continue;
-      m.points.push_back(q);
-      m.owner.push_back(0);
-    }
+  test::add_jittered_grid(m, w, grid, seed, with_crack ? std::vector<std::vector<Point3>>{crack}
+                                                      : std::vector<std::vector<Point3>>{},
+                          0.2 * w / grid);
   return m;
 }
 
@@ -104,6 +75,27 @@ std::vector<std::uint32_t> searched_twins(const Triangles& tris) {
       if (it != slot_of.end()) twin[3 * f + k] = it->second;
     }
   return twin;
+}
+
+void require_same(const detail::PatchTopology& a, const detail::PatchTopology& b);
+
+// Patch p meshed by mesh_patch() on `threads` threads, cut where it has split_points
+// points: its half-edges (from the front's twins) equal those the search finds.
+void require_topology_as_searched(const Model& m, const detail::PreparedModel& prepared, std::size_t p,
+                                  std::size_t split_points, int threads) {
+  Options options;
+  options.split_points = split_points;
+  detail::PatchMesh slot;
+  tbb::task_arena(threads).execute([&] { detail::mesh_patch(prepared, p, options, slot); });
+  REQUIRE_FALSE(slot.error);
+  REQUIRE(slot.topology.ok);
+  // The same faces in the patch's local indices, their twins searched.
+  std::map<std::uint32_t, std::uint32_t> local_of;
+  for (std::uint32_t v = 0; v < slot.topology.global.size(); ++v) local_of[slot.topology.global[v]] = v;
+  Triangles local = slot.triangles;
+  for (auto& t : local)
+    for (auto& v : t) v = local_of.at(v);
+  require_same(slot.topology, detail::patch_topology(local, slot.topology.global, m.points));
 }
 
 void require_same(const detail::PatchTopology& a, const detail::PatchTopology& b) {
@@ -202,42 +194,15 @@ TEST_CASE("patch_topology from the front's twins equals the search's, cut pieces
   test::reverse_loops(crack, 0);
   for (const Model* m : std::vector<const Model*>{&holes, &reversed, &crack}) {
     const detail::PreparedModel prepared = detail::prepare_model(*m);
-    for (int threads : {1, 2}) {
-      Options options;
-      options.split_points = 900;  // cut into pieces, the pieces again (not the crack's domain)
-      REQUIRE(detail::make_plane_patch(prepared, 0).reversed == (m != &holes));
-      detail::PatchMesh slot;
-      tbb::task_arena(threads).execute([&] { detail::mesh_patch(prepared, 0, options, slot); });
-      REQUIRE_FALSE(slot.error);
-      REQUIRE(slot.topology.ok);
-      // The same faces in the patch's local indices, their twins searched.
-      std::map<std::uint32_t, std::uint32_t> local_of;
-      for (std::uint32_t v = 0; v < slot.topology.global.size(); ++v) local_of[slot.topology.global[v]] = v;
-      Triangles local = slot.triangles;
-      for (auto& t : local)
-        for (auto& v : t) v = local_of.at(v);
-      require_same(slot.topology, detail::patch_topology(local, slot.topology.global, m->points));
-    }
+    REQUIRE(detail::make_plane_patch(prepared, 0).reversed == (m != &holes));
+    // Cut into pieces, the pieces again (not the crack's domain: constraints are not cut).
+    for (int threads : {1, 2}) require_topology_as_searched(*m, prepared, 0, 900, threads);
   }
   // Surface patches cut into pieces, joined and repaired along the cut.
   for (const Model& m : {generate_sphere_cap(0.03), generate_torus(0.12)}) {
     const detail::PreparedModel prepared = detail::prepare_model(m);
-    for (std::size_t p = 0; p < m.patches.size(); ++p) {
-      for (int threads : {1, 2}) {
-        Options options;
-        options.split_points = 300;
-        detail::PatchMesh slot;
-        tbb::task_arena(threads).execute([&] { detail::mesh_patch(prepared, p, options, slot); });
-        REQUIRE_FALSE(slot.error);
-        REQUIRE(slot.topology.ok);
-        std::map<std::uint32_t, std::uint32_t> local_of;
-        for (std::uint32_t v = 0; v < slot.topology.global.size(); ++v) local_of[slot.topology.global[v]] = v;
-        Triangles local = slot.triangles;
-        for (auto& t : local)
-          for (auto& v : t) v = local_of.at(v);
-        require_same(slot.topology, detail::patch_topology(local, slot.topology.global, m.points));
-      }
-    }
+    for (std::size_t p = 0; p < m.patches.size(); ++p)
+      for (int threads : {1, 2}) require_topology_as_searched(m, prepared, p, 300, threads);
   }
 }
 

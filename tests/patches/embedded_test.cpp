@@ -22,6 +22,7 @@
 #include "core/predicates.h"
 #include "generate/splitmix.h"
 #include "temp_dir.h"
+#include "test_models.h"
 
 using namespace sdmesh;
 
@@ -37,14 +38,7 @@ Model square_with_chains(double w, const std::vector<std::vector<Point3>>& chain
   const std::vector<Point3> boundary = {{0, 0, 0}, {w / 3, 0, 0}, {2 * w / 3, 0, 0}, {w, 0, 0},
                                         {w, w / 3, 0}, {w, 2 * w / 3, 0}, {w, w, 0}, {2 * w / 3, w, 0},
                                         {w / 3, w, 0}, {0, w, 0}, {0, 2 * w / 3, 0}, {0, w / 3, 0}};
-  Curve loop;
-  for (const Point3& p : boundary) {
-    loop.points.push_back(static_cast<std::uint32_t>(m.points.size()));
-    m.points.push_back(p);
-    m.owner.push_back(-1);
-  }
-  loop.points.push_back(0);
-  m.curves.push_back(loop);
+  test::add_curve(m, boundary, /*closed=*/true);
   Patch patch;
   patch.loops.push_back(Loop{{CurveRef{0, false}}});
   // Chain points, shared where chains meet (same coordinates, one point).
@@ -62,24 +56,7 @@ Model square_with_chains(double w, const std::vector<std::vector<Point3>>& chain
     m.curves.push_back(c);
   }
   m.patches.push_back(patch);
-  // Distance from q to segment ab.
-  auto dist = [](const Point3& q, const Point3& a, const Point3& b) {
-    const double ux = b.x - a.x, uy = b.y - a.y;
-    const double t = std::max(0.0, std::min(1.0, ((q.x - a.x) * ux + (q.y - a.y) * uy) / (ux * ux + uy * uy)));
-    return std::hypot(q.x - a.x - t * ux, q.y - a.y - t * uy);
-  };
-  detail::SplitMix64 rng(seed);
-  const double h = w / grid;
-  for (int i = 1; i < grid; ++i)
-    for (int j = 1; j < grid; ++j) {
-      const Point3 q{(i + 0.3 * rng.symmetric()) * h, (j + 0.3 * rng.symmetric()) * h, 0};
-      bool near = false;
-      for (const auto& chain : chains)
-        for (std::size_t k = 0; k + 1 < chain.size() && !near; ++k) near = dist(q, chain[k], chain[k + 1]) < gap;
-      if (near) continue;
-      m.points.push_back(q);
-      m.owner.push_back(0);
-    }
+  test::add_jittered_grid(m, w, grid, seed, chains, gap);
   return m;
 }
 
