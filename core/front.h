@@ -20,6 +20,7 @@
 #include "core/edge_map.h"  // edge_key
 #include "core/grid_cell.h"  // reuse_or_grow
 #include "core/huge_pages.h"
+#include "core/patch_problem.h"  // kNoTwin
 #include "core/segment_grid.h"
 
 namespace sdmesh::detail {
@@ -39,6 +40,41 @@ class PlacedReporter {
  private:
   std::atomic<std::size_t>* placed_;  // may be null
   std::size_t reported_ = 0;          // met at the last report
+};
+
+/// The twins a front hands over (mesh_plane(), run_front()): per half-edge 3 f + k
+/// of its triangles, the half-edge the other way in the triangle across it, or
+/// kNoTwin where the front did not pair it. A triangle that closes a front segment
+/// pairs its half-edge there with the one the segment carries (the triangle
+/// behind's); the segments it opens carry its own. Records nothing unless started.
+class TwinRecorder {
+ public:
+  /// Records from now on, for up to about max_triangles triangles.
+  void start(std::size_t max_triangles) {
+    on_ = true;
+    twins_.reserve(3 * max_triangles);
+    advise_huge_pages(twins_.data(), twins_.capacity() * sizeof(twins_[0]));
+  }
+  /// The next triangle's three half-edges, unpaired.
+  void add_triangle() {
+    if (on_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
+  }
+  /// Pairs half-edge mine with other (nothing where other is kNoTwin).
+  void pair(std::uint32_t mine, std::uint32_t other) {
+    if (!on_ || other == kNoTwin) return;
+    twins_[mine] = other;
+    twins_[other] = mine;
+  }
+  /// Into out: the twins where valid and they cover the n_triangles triangles; else
+  /// nothing (out empty).
+  void hand_over(std::vector<std::uint32_t>& out, bool valid, std::size_t n_triangles) {
+    out.clear();
+    if (valid && twins_.size() == 3 * n_triangles) out.swap(twins_);
+  }
+
+ private:
+  bool on_ = false;
+  std::vector<std::uint32_t> twins_;
 };
 
 /// A directed front segment a -> b.
@@ -237,21 +273,20 @@ class AdvancingFront {
 /// (3 f + k: corner k of triangle f to corner k + 1), kNone on a loop or a
 /// constraint; the mesher hands these over as the triangles' twins.
 struct PlaneExtra {
-  std::uint32_t behind = ~std::uint32_t{0};
+  std::uint32_t behind = kNoTwin;
 };
 
 /// The front of Algorithms 1-2 over a fixed point array: S_D and S_ND (the
 /// Delaunay and non-Delaunay parts) as two stacks, S_ND advanced first.
 class Front {
  public:
-  static constexpr std::uint32_t kNone = ~std::uint32_t{0};
   /// points: the patch's points (kept by reference); n_hint: expected front size.
   Front(const std::vector<Vec2>& points, std::size_t n_hint)
       : front_(points.size(), SegmentGrid2(points), n_hint) {}
 
   /// Adds a -> b; delaunay selects the part (S_D when true, S_ND otherwise);
-  /// behind: the half-edge b -> a of the triangle behind it (kNone: none).
-  void insert(std::uint32_t a, std::uint32_t b, bool delaunay, std::uint32_t behind = kNone) {
+  /// behind: the half-edge b -> a of the triangle behind it (kNoTwin: none).
+  void insert(std::uint32_t a, std::uint32_t b, bool delaunay, std::uint32_t behind = kNoTwin) {
     front_.insert(a, b, PlaneExtra{behind}, delaunay ? 1 : 0);
   }
   /// Removes a -> b if present; returns whether it was, and then (behind not null)

@@ -31,6 +31,10 @@ struct QueryExtent {
   }
 };
 
+/// A half-edge without a twin in the twins a front hands over (mesh_plane(),
+/// mesh_surface(); per half-edge 3 f + k, triangle f's corner k to corner k + 1).
+inline constexpr std::uint32_t kNoTwin = ~std::uint32_t{0};
+
 /// Counters of one front run, for reports and tests.
 struct FrontStats {
   std::size_t n_steps = 0;           ///< front steps (segments taken from the front)

@@ -93,20 +93,16 @@ class PlaneMesher {
   }
 
   // twins (may be null): per half-edge 3 f + k (triangle f's corner k to corner
-  // k + 1), the half-edge the other way in the triangle across it, or kNone where
+  // k + 1), the half-edge the other way in the triangle across it, or kNoTwin where
   // that is no triangle of the front's (a loop or constraint side); left empty
   // where the front's invariants broke (Front::n_replaced()).
   std::vector<std::array<std::uint32_t, 3>> run(std::vector<std::uint32_t>* twins = nullptr) {
     triangles_.reserve(2 * pts_.size());
     advise_huge_pages(triangles_.data(), triangles_.capacity() * sizeof(triangles_[0]));
-    if (twins) {
-      twins_.reserve(6 * pts_.size());
-      advise_huge_pages(twins_.data(), twins_.capacity() * sizeof(twins_[0]));
-    }
-    with_twins_ = twins != nullptr;
     // Bound: every front step makes one triangle or throws (step()), and a
     // triangulation of n points has fewer than 2n triangles: at most 2n + 3 steps.
     const std::size_t max_triangles = 2 * pts_.size() + 2;
+    if (twins) twins_.start(max_triangles);
     Segment s;
     while (front_.next(s)) {
       if ((++stats_.n_steps & 255) == 0) {
@@ -121,10 +117,7 @@ class PlaneMesher {
     report_placed();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
-    if (twins) {
-      twins->clear();
-      if (front_.n_replaced() == 0) twins->swap(twins_);
-    }
+    if (twins) twins_.hand_over(*twins, front_.n_replaced() == 0, triangles_.size());
     return std::move(triangles_);
   }
 
@@ -316,29 +309,18 @@ class PlaneMesher {
 
   // Algorithm 1: AB leaves the front; AP and PB join it unless they close a
   // segment already there (then both leave).
-  // With twins wanted, the triangle's half-edges a -> b, b -> p, p -> a (3 f, 3 f + 1,
-  // 3 f + 2) pair with those behind the segments they close; the segments they
-  // open carry them (Front's behind).
+  // The triangle's half-edges a -> b, b -> p, p -> a are 3 f, 3 f + 1, 3 f + 2; those
+  // closing a segment pair with the one behind it, those opening one ride on it
+  // (TwinRecorder).
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p, bool delaunay) {
     const std::uint32_t h = static_cast<std::uint32_t>(3 * triangles_.size());
     triangles_.push_back({a, b, p});
-    if (!with_twins_) {
-      front_.erase(a, b);
-      if (!front_.erase(p, a)) front_.insert(a, p, delaunay);
-      if (!front_.erase(b, p)) front_.insert(p, b, delaunay);
-      return;
-    }
-    twins_.insert(twins_.end(), {Front::kNone, Front::kNone, Front::kNone});
-    auto pair = [&](std::uint32_t mine, std::uint32_t other) {
-      if (other == Front::kNone) return;
-      twins_[mine] = other;
-      twins_[other] = mine;
-    };
-    std::uint32_t other = Front::kNone;
-    if (front_.erase(a, b, &other)) pair(h, other);
-    if (front_.erase(p, a, &other)) pair(h + 2, other);
+    twins_.add_triangle();
+    std::uint32_t behind = kNoTwin;
+    if (front_.erase(a, b, &behind)) twins_.pair(h, behind);
+    if (front_.erase(p, a, &behind)) twins_.pair(h + 2, behind);
     else front_.insert(a, p, delaunay, h + 2);
-    if (front_.erase(b, p, &other)) pair(h + 1, other);
+    if (front_.erase(b, p, &behind)) twins_.pair(h + 1, behind);
     else front_.insert(p, b, delaunay, h + 1);
   }
 
@@ -354,8 +336,7 @@ class PlaneMesher {
   Vec2 center_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
-  std::vector<std::uint32_t> twins_;  // per half-edge, with_twins_ only (see run())
-  bool with_twins_ = false;
+  TwinRecorder twins_;  // started by run() when twins are wanted
   QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach
 };
 

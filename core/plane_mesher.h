@@ -49,7 +49,6 @@ class CancelledError : public std::runtime_error {
 /// other way in the triangle across it, or kNoTwin where the edge is a loop or
 /// constraint segment; empty where the front's invariants broke (never, where the
 /// preconditions hold). patch_topology() takes it and checks it.
-inline constexpr std::uint32_t kNoTwin = ~std::uint32_t{0};
 std::vector<std::array<std::uint32_t, 3>> mesh_plane(const PlaneProblem& problem,
                                                      PlaneStats* stats = nullptr,
     const std::atomic<bool>* cancel = nullptr, std::atomic<std::size_t>* placed = nullptr,

@@ -41,7 +41,7 @@ constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mea
 struct SurfaceExtra {
   Vec3 normal;
   std::uint32_t behind = kNone;
-  std::uint32_t half = kNone;  // that triangle's half-edge b -> a (3 f + k), for the twins
+  std::uint32_t half = kNoTwin;  // that triangle's half-edge b -> a (3 f + k), for the twins
 };
 using SurfaceFront = AdvancingFront<SurfaceExtra, SegmentGrid3>;
 using FrontSegment = SurfaceFront::Slot;
@@ -176,11 +176,7 @@ class SurfaceMesher {
     const std::size_t max_triangles = 2 * pts_.size() + 2;
     triangles_.reserve(max_triangles);
     advise_huge_pages(triangles_.data(), max_triangles * sizeof(triangles_[0]));
-    with_twins_ = twins != nullptr;
-    if (with_twins_) {
-      twins_.reserve(3 * max_triangles);
-      advise_huge_pages(twins_.data(), 3 * max_triangles * sizeof(twins_[0]));
-    }
+    if (twins) twins_.start(max_triangles);
     // Work bound: a front step either makes a triangle (fewer than 2n + 2 of them)
     // or defers a segment; a cloud that keeps the front from closing (far from any
     // surface) ends here instead of spinning.
@@ -251,11 +247,7 @@ class SurfaceMesher {
     stats_.n_flips = repair_by_flips();
     for (auto& t : triangles_)
       for (auto& v : t) v = original_[v];
-    if (twins) {
-      twins->clear();
-      if (!refilled && stats_.n_flips == 0 && front_.n_replaced() == 0 && twins_.size() == 3 * triangles_.size())
-        twins->swap(twins_);
-    }
+    if (twins) twins_.hand_over(*twins, !refilled && stats_.n_flips == 0 && front_.n_replaced() == 0, triangles_.size());
     return std::move(triangles_);
   }
 
@@ -300,7 +292,7 @@ class SurfaceMesher {
     stats_.n_recovered_points += fill.n_points;
     for (const auto& t : fill.triangles) {
       triangles_.push_back(t);
-      if (with_twins_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
+      twins_.add_triangle();
       for (int k = 0; k < 3; ++k)
         suspects_.push_back(edge_key(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])));
     }
@@ -391,9 +383,9 @@ class SurfaceMesher {
     return rank;
   }
 
-  // half: the half-edge b -> a of the triangle behind (kNone on a loop).
+  // half: the half-edge b -> a of the triangle behind (kNoTwin on a loop).
   void insert(std::uint32_t a, std::uint32_t b, const Vec3& normal, std::uint32_t behind = kNone,
-              std::uint32_t half = kNone) {
+              std::uint32_t half = kNoTwin) {
     front_.insert(a, b, SurfaceExtra{normal, behind, half});
   }
 
@@ -659,7 +651,7 @@ class SurfaceMesher {
   void add_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t p) {
     const std::uint32_t h = static_cast<std::uint32_t>(3 * triangles_.size());
     triangles_.push_back({a, b, p});
-    if (with_twins_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
+    twins_.add_triangle();
     const Vec3 n = normalized(cross(pts_[b] - pts_[a], pts_[p] - pts_[a]));
     // Each edge the new triangle closes now has both its triangles: note it for the
     // repair pass when the pair breaks Definition 4 d).
@@ -668,10 +660,7 @@ class SurfaceMesher {
       const std::uint32_t other = front_[slot].behind;
       if (other != kNone && breaks_d(u, v, opposite, other))
         suspects_.push_back(edge_key(std::min(u, v), std::max(u, v)));
-      if (with_twins_ && front_[slot].half != kNone) {
-        twins_[mine] = front_[slot].half;
-        twins_[front_[slot].half] = mine;
-      }
+      twins_.pair(mine, front_[slot].half);
       erase(u, v);
     };
     close(a, b, p, h);
@@ -709,8 +698,7 @@ class SurfaceMesher {
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   std::vector<std::uint32_t> seen_, cand_, rejected_;
   std::vector<std::uint64_t> suspects_;  // interior edges that broke Definition 4 d) when closed
-  std::vector<std::uint32_t> twins_;     // per half-edge, with_twins_ only (see run())
-  bool with_twins_ = false;
+  TwinRecorder twins_;                   // started by run() when twins are wanted
   double diameter_ = 0, tiny_ = 0;
   bool has_interior_ = false;
   QueryExtent* extent_ = nullptr;  // the walk's: where its queries reach

@@ -128,6 +128,9 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   };
   std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // every slot written before it is read
   const bool given = twins != nullptr && twins->size() == S;
+  // Slot s = 3 f + k runs from corner k of face f to corner k + 1.
+  auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
+  auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
   // The twins by search: slots grouped by start vertex (CSR), then a -> b's twin
   // found among b's. Also the degrees and lowest slots. False: no manifold.
   auto search_twins = [&] {
@@ -212,8 +215,6 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
       }
     });
     if (!well_formed) return false;
-    auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
-    auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
     const std::uint32_t* given_twin = twins->data();
     // Per block of slots, its unpaired ones (their order does not matter below).
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> unpaired_of;
@@ -291,7 +292,6 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   // several open fans in the patch) by sorting their out-edges.
   enum : char { kClosed, kOpen, kTwoFans, kSplit };
   std::vector<char> fan(V, kClosed);
-  auto end_of = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
   for_range(V, [&](std::size_t first, std::size_t last) {
     std::vector<std::uint32_t> ends;
     for (std::size_t v = first; v < last; ++v) {
@@ -301,7 +301,7 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
       ends.clear();
       do {
         ++seen;
-        if (given) ends.push_back(end_of(s));
+        if (given) ends.push_back(to(s));
         const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
         if (twin[in] == kNo) {
           fan[v] = kOpen;
@@ -316,7 +316,7 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
         for (std::uint32_t b = s0; twin[b] != kNo && seen <= topo.degree[v];) {
           b = 3 * (twin[b] / 3) + (twin[b] % 3 + 1) % 3;
           ++seen;
-          ends.push_back(end_of(b));
+          ends.push_back(to(b));
         }
         if (seen != topo.degree[v]) {
           fan[v] = kSplit;
@@ -335,15 +335,14 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   if (split) {
     std::vector<std::uint64_t> out_edges;
     for (std::uint32_t s = 0; s < S; ++s) {
-      const std::uint32_t v = local[s / 3][s % 3];
-      if (fan[v] == kSplit) out_edges.push_back(std::uint64_t{v} << 32 | end_of(s));
+      const std::uint32_t v = from(s);
+      if (fan[v] == kSplit) out_edges.push_back(std::uint64_t{v} << 32 | to(s));
     }
     std::sort(out_edges.begin(), out_edges.end());
     if (std::adjacent_find(out_edges.begin(), out_edges.end()) != out_edges.end()) return fail();
   }
   return topo;
 }
-
 
 std::shared_ptr<TriMesh> assemble(const Model& model, const MeshResult& result,
                                   const std::vector<PatchTopology>& topology,

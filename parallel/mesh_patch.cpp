@@ -61,9 +61,6 @@ FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) 
   return FrontError(g[e.a], g[e.b], e.what(), std::move(front));
 }
 
-// Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
-// least split_points points (Options::split_points; core/patch_split.h): 10^6
-// points make four pieces by default.
 // The pieces' twins (each over its own faces) over the joined list of
 // join_mapped_pieces(): the corridor's faces first (no twins), then piece 0's and
 // piece 1's, shifted. Empty where a piece has none.
@@ -82,19 +79,23 @@ std::vector<std::uint32_t> join_twins(std::size_t n_corridor, std::array<std::si
   return twins;
 }
 
-// twins: the front's adjacency (mesh_plane()), in the joined list's half-edges;
-// the corridor's and the pieces' sides of the cut have none (kNoTwin), which
-// patch_topology() pairs by their ends. Empty where a piece's front gave none.
+// Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
+// least split_points points (Options::split_points; core/patch_split.h): 10^6
+// points make four pieces by default.
+// twins (null: not wanted): the front's adjacency (mesh_plane()), in the joined
+// list's half-edges; the corridor's and the pieces' sides of the cut have none
+// (kNoTwin), which patch_topology() pairs by their ends. Empty where a piece's
+// front gave none.
 Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel,
-                            std::atomic<std::size_t>* placed, std::vector<std::uint32_t>& twins) {
+                            std::atomic<std::size_t>* placed, std::vector<std::uint32_t>* twins) {
   PlaneSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split))
-    return mesh_plane(problem, nullptr, cancel, placed, &twins);
+    return mesh_plane(problem, nullptr, cancel, placed, twins);
   std::array<Triangles, 2> part;
   std::array<std::vector<std::uint32_t>, 2> part_twins;
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed, part_twins[k]);
+      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed, twins ? &part_twins[k] : nullptr);
     } catch (const FrontError& e) {
       throw in_problem(e, split.global[k]);
     }
@@ -104,8 +105,9 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
   // The joined list (the corridor, piece 0, piece 1: join_mapped_pieces()) and its
   // twins, side by side.
   Triangles joined;
-  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); },
-                       [&] { twins = join_twins(split.corridor.size(), {part[0].size(), part[1].size()}, part_twins); });
+  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); }, [&] {
+    if (twins) *twins = join_twins(split.corridor.size(), {part[0].size(), part[1].size()}, part_twins);
+  });
   return joined;
 }
 
@@ -118,17 +120,18 @@ Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_point
 // changed lose theirs (patch_topology() pairs them by their ends).
 Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
                               const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed,
-                              std::vector<std::uint32_t>& twins) {
+                              std::vector<std::uint32_t>* twins) {
   SurfaceSplit split;
   if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split))
-    return mesh_surface(problem, &stats, cancel, placed, &twins);
+    return mesh_surface(problem, &stats, cancel, placed, twins);
   std::array<Triangles, 2> part;
   std::array<SurfaceStats, 2> piece_stats;
   std::array<std::vector<std::uint32_t>, 2> part_twins;
   std::array<bool, 2> failed{false, false};
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed, part_twins[k]);
+      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed,
+                                    twins ? &part_twins[k] : nullptr);
     } catch (const FrontError&) {
       failed[k] = true;
     }
@@ -143,26 +146,29 @@ Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_p
       stats = piece_stats[0];
       stats += piece_stats[1];
       stats.n_flips += flips;
-      twins = join_twins(split.corridor.size(), sizes, part_twins);
-      if (!twins.empty())
-        for (std::uint32_t f : near)
-          for (std::uint32_t k = 0; k < 3; ++k) {
-            std::uint32_t& t = twins[3 * f + k];
-            if (t != kNoTwin) twins[t] = kNoTwin;
-            t = kNoTwin;
-          }
+      if (twins) {
+        *twins = join_twins(split.corridor.size(), sizes, part_twins);
+        if (!twins->empty())
+          for (std::uint32_t f : near)
+            for (std::uint32_t k = 0; k < 3; ++k) {
+              std::uint32_t& t = (*twins)[3 * f + k];
+              if (t != kNoTwin) (*twins)[t] = kNoTwin;
+              t = kNoTwin;
+            }
+      }
       return out;
     }
   }
-  return mesh_surface(problem, &stats, cancel, placed, &twins);
+  return mesh_surface(problem, &stats, cancel, placed, twins);
 }
 
 // What the two algorithms differ in, each returning the patch's triangles over its
 // local points, as its loops run, and the local -> model map.
-// twins: the front's adjacency, for patch_topology() (see mesh_plane_pieces()).
+// twins (null: not wanted): the front's adjacency, for patch_topology() (see
+// mesh_plane_pieces()).
 Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
                     std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed,
-                    std::vector<std::uint32_t>& twins) {
+                    std::vector<std::uint32_t>* twins) {
   PlanePatch patch = make_plane_patch(prepared, p);
   Triangles local;
   try {
@@ -179,12 +185,14 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
     for (auto& t : local) std::swap(t[1], t[2]);
     // Half-edge k of (t0 t1 t2) is half-edge 2 - k of (t0 t2 t1), run backwards.
     auto flipped = [](std::uint32_t h) { return h == kNoTwin ? h : h - h % 3 + 2 - h % 3; };
-    for (std::size_t f = 0; 3 * f < twins.size(); ++f) {
-      const std::uint32_t t0 = twins[3 * f], t2 = twins[3 * f + 2];
-      twins[3 * f] = flipped(t2);
-      twins[3 * f + 1] = flipped(twins[3 * f + 1]);
-      twins[3 * f + 2] = flipped(t0);
-    }
+    if (twins)
+      for (std::size_t f = 0; 3 * f < twins->size(); ++f) {
+        std::uint32_t* t = twins->data() + 3 * f;
+        const std::uint32_t t0 = t[0];
+        t[0] = flipped(t[2]);
+        t[1] = flipped(t[1]);
+        t[2] = flipped(t0);
+      }
   }
   global = std::move(patch.global);
   return local;
@@ -192,7 +200,7 @@ Triangles run_plane(const PreparedModel& prepared, std::size_t p, const Options&
 
 Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Options& options, PatchReport& report,
                       std::vector<std::uint32_t>& global, std::atomic<std::size_t>* placed,
-                      std::vector<std::uint32_t>& twins) {
+                      std::vector<std::uint32_t>* twins) {
   SurfacePatch patch = make_surface_patch(prepared, p);
   Triangles local;
   SurfaceStats stats;
@@ -216,9 +224,11 @@ Triangles run_surface(const PreparedModel& prepared, std::size_t p, const Option
 void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& options, PatchMesh& slot,
                 std::atomic<std::size_t>* placed) {
   const auto t0 = Clock::now();
+  // The front's twins only where the half-edges are built.
   std::vector<std::uint32_t> global, twins;
-  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, twins)
-                                         : run_surface(prepared, p, options, slot.report, global, placed, twins);
+  std::vector<std::uint32_t>* wanted = options.stitch ? &twins : nullptr;
+  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, wanted)
+                                         : run_surface(prepared, p, options, slot.report, global, placed, wanted);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
   // parallel for a big patch (the one of a one-patch model is alone by then).
   const std::size_t F = local.size();
