@@ -132,241 +132,243 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
   // the distinct points on one task, the loops, constraints and interior points on
   // another (itself parallel), and of two faults the distinct points' is reported,
   // as when they ran one after the other.
-  std::exception_ptr distinct_fault, domain_fault;
   auto check_distinct = [&] {
-    try {
-      // Distinct points. Equal points fall in one grid cell, so comparing the points
-      // of each cell finds every pair in O(n) while the grid is usable; only where that
-      // finds one, or the points are too clumped for the grid, sort by coordinates and
-      // compare neighbours (which names the pair).
-      bool sort_check = true;
-      {
-        PlaneGrid grid;
-        const std::vector<std::uint32_t> order = grid.build(P);
-        if (grid.usable()) {
-          sort_check = false;
-          for (std::size_t c = 0; c < grid.n_cells() && !sort_check; ++c) {
-            const std::uint32_t end = grid.cell_begin(c + 1);
-            for (std::uint32_t i = grid.cell_begin(c); i + 1 < end && !sort_check; ++i) {
-              const Vec2& u = P[order[i]];
-              for (std::uint32_t j = i + 1; j < end; ++j)
-                if (u.x == P[order[j]].x && u.y == P[order[j]].y) sort_check = true;
-            }
+    // Distinct points. Equal points fall in one grid cell, so comparing the points
+    // of each cell finds every pair in O(n) while the grid is usable; only where that
+    // finds one, or the points are too clumped for the grid, sort by coordinates and
+    // compare neighbours (which names the pair).
+    bool sort_check = true;
+    {
+      PlaneGrid grid;
+      const std::vector<std::uint32_t> order = grid.build(P);
+      if (grid.usable()) {
+        sort_check = false;
+        for (std::size_t c = 0; c < grid.n_cells() && !sort_check; ++c) {
+          const std::uint32_t end = grid.cell_begin(c + 1);
+          for (std::uint32_t i = grid.cell_begin(c); i + 1 < end && !sort_check; ++i) {
+            const Vec2& u = P[order[i]];
+            for (std::uint32_t j = i + 1; j < end; ++j)
+              if (u.x == P[order[j]].x && u.y == P[order[j]].y) sort_check = true;
           }
         }
       }
-      if (sort_check) {
-        std::vector<std::uint32_t> order(n);
-        for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
-        std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-          return P[a].x != P[b].x ? P[a].x < P[b].x : (P[a].y != P[b].y ? P[a].y < P[b].y : a < b);
-        });
-        for (std::uint32_t k = 1; k < n; ++k) {
-          const std::uint32_t a = order[k - 1], b = order[k];
-          if (P[a].x == P[b].x && P[a].y == P[b].y) {
-            const std::uint32_t ga = std::min(out.global[a], out.global[b]);
-            const std::uint32_t gb = std::max(out.global[a], out.global[b]);
-            throw InputError(file, line_of(model.source.point_line, gb),
-                             pt(gb) + " has the same coordinates as " + pt(ga) +
-                                 " (as seen in the plane z = 0)");
-          }
+    }
+    if (sort_check) {
+      std::vector<std::uint32_t> order(n);
+      for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return P[a].x != P[b].x ? P[a].x < P[b].x : (P[a].y != P[b].y ? P[a].y < P[b].y : a < b);
+      });
+      for (std::uint32_t k = 1; k < n; ++k) {
+        const std::uint32_t a = order[k - 1], b = order[k];
+        if (P[a].x == P[b].x && P[a].y == P[b].y) {
+          const std::uint32_t ga = std::min(out.global[a], out.global[b]);
+          const std::uint32_t gb = std::max(out.global[a], out.global[b]);
+          throw InputError(file, line_of(model.source.point_line, gb),
+                           pt(gb) + " has the same coordinates as " + pt(ga) +
+                               " (as seen in the plane z = 0)");
         }
       }
-    } catch (...) {
-      distinct_fault = std::current_exception();
     }
   };
   auto check_domain = [&] {
-    try {
-      // Loop segments, and which loop each belongs to.
-      std::vector<std::array<std::uint32_t, 2>> segs;
-      std::vector<std::uint32_t> seg_loop;
-      for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
-        const auto& loop = prob.loops[l];
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-          segs.push_back({loop[i], loop[(i + 1) % loop.size()]});
-          seg_loop.push_back(l);
-        }
+    // Loop segments, and which loop each belongs to.
+    std::vector<std::array<std::uint32_t, 2>> segs;
+    std::vector<std::uint32_t> seg_loop;
+    for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+      const auto& loop = prob.loops[l];
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        segs.push_back({loop[i], loop[(i + 1) % loop.size()]});
+        seg_loop.push_back(l);
       }
+    }
 
-      // No two loop segments cross or touch, except consecutive ones at their shared
-      // point (and those must not fold back onto each other); a constraint crosses or
-      // touches no segment but at a shared end point (and does not run along a segment
-      // from it), and passes through no point. Grid of segment boxes.
-      {
-        const std::size_t n_segs = segs.size();
-        std::vector<std::array<std::uint32_t, 2>> all = segs;
-        all.insert(all.end(), prob.constraints.begin(), prob.constraints.end());
-        double x0 = P[0].x, x1 = P[0].x, y0 = P[0].y, y1 = P[0].y, total = 0;
-        for (const auto& s : all) {
-          for (std::uint32_t v : s) {
-            x0 = std::min(x0, P[v].x), x1 = std::max(x1, P[v].x);
-            y0 = std::min(y0, P[v].y), y1 = std::max(y1, P[v].y);
-          }
-          total += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
+    // No two loop segments cross or touch, except consecutive ones at their shared
+    // point (and those must not fold back onto each other); a constraint crosses or
+    // touches no segment but at a shared end point (and does not run along a segment
+    // from it), and passes through no point. Grid of segment boxes.
+    {
+      const std::size_t n_segs = segs.size();
+      std::vector<std::array<std::uint32_t, 2>> all = segs;
+      all.insert(all.end(), prob.constraints.begin(), prob.constraints.end());
+      double x0 = P[0].x, x1 = P[0].x, y0 = P[0].y, y1 = P[0].y, total = 0;
+      for (const auto& s : all) {
+        for (std::uint32_t v : s) {
+          x0 = std::min(x0, P[v].x), x1 = std::max(x1, P[v].x);
+          y0 = std::min(y0, P[v].y), y1 = std::max(y1, P[v].y);
         }
-        const double cell = std::max({2 * total / all.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
-                                      kNoZero});
-        const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)) + 1);
-        const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)) + 1);
-        std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * ny);
-        auto cx = [&](double x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); };
-        auto cy = [&](double y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); };
-        auto touches = [&](std::uint32_t i, std::uint32_t j) {
-          const auto &s = all[i], &t = all[j];
-          const Vec2 &a = P[s[0]], &b = P[s[1]], &c = P[t[0]], &d = P[t[1]];
-          if (i >= n_segs || j >= n_segs) {
-            // A constraint: sharing an end point (either way round) is fine unless the
-            // two run along each other from it.
-            for (int k = 0; k < 2; ++k)
-              for (int m = 0; m < 2; ++m)
-                if (s[k] == t[m]) {
-                  if (s[1 - k] == t[1 - m]) return true;  // the same segment twice
-                  const Vec2 &shared = P[s[k]], &u = P[s[1 - k]], &v = P[t[1 - m]];
-                  return orient2d(shared, u, v) == 0 && dot_sign(shared, u, shared, v) > 0;
-                }
-          }
-          const bool adjacent = s[1] == t[0] || s[0] == t[1];
-          if (adjacent && i < n_segs && j < n_segs) {
-            // Shared point: only a fold-back (collinear, turning back) is an overlap.
-            const Vec2& shared = s[1] == t[0] ? b : a;
-            const Vec2& sa = s[1] == t[0] ? a : b;
-            const Vec2& tb = s[1] == t[0] ? d : c;
-            if (s[1] == t[0] && s[0] == t[1]) return true;  // a two-segment loop
-            return orient2d(sa, shared, tb) == 0 && dot_sign(shared, sa, shared, tb) > 0;
-          }
-          const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
-          const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
-          if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-          auto on = [&](const Vec2& u, const Vec2& v, const Vec2& q, int o) {
-            return o == 0 && std::min(u.x, v.x) <= q.x && q.x <= std::max(u.x, v.x) &&
-                   std::min(u.y, v.y) <= q.y && q.y <= std::max(u.y, v.y);
-          };
-          return on(a, b, c, o1) || on(a, b, d, o2) || on(c, d, a, o3) || on(c, d, b, o4);
-        };
-        std::vector<std::uint32_t> last_checked(all.size(), ~std::uint32_t{0});
-        for (std::uint32_t i = 0; i < all.size(); ++i) {
-          const Vec2 &a = P[all[i][0]], &b = P[all[i][1]];
-          const int gx0 = cx(std::min(a.x, b.x)), gx1 = cx(std::max(a.x, b.x));
-          const int gy0 = cy(std::min(a.y, b.y)), gy1 = cy(std::max(a.y, b.y));
-          for (int gy = gy0; gy <= gy1; ++gy) {
-            for (int gx = gx0; gx <= gx1; ++gx) {
-              auto& cellv = grid[static_cast<std::size_t>(gy) * nx + gx];
-              for (std::uint32_t j : cellv) {
-                if (last_checked[j] == i) continue;
-                last_checked[j] = i;
-                if (touches(i, j)) {
-                  const auto &s = all[i], &t = all[j];
-                  const auto name = [&](std::uint32_t k, const std::array<std::uint32_t, 2>& e) {
-                    return std::string(k < n_segs ? "loop segment " : "embedded segment ") +
-                           std::to_string(out.global[e[0]]) + "-" + std::to_string(out.global[e[1]]);
-                  };
-                  if (i < n_segs && j < n_segs)
-                    fail(patch_line, "loop segments " + std::to_string(out.global[s[0]]) + "-" +
-                                         std::to_string(out.global[s[1]]) + " and " + std::to_string(out.global[t[0]]) +
-                                         "-" + std::to_string(out.global[t[1]]) +
-                                         " intersect; loops must be simple and disjoint");
-                  fail(patch_line, name(j, t) + " and " + name(i, s) +
-                                       " intersect; segments may meet only at their end points");
-                }
+        total += std::hypot(P[s[1]].x - P[s[0]].x, P[s[1]].y - P[s[0]].y);
+      }
+      const double cell = std::max({2 * total / all.size(), (x1 - x0) / 2048, (y1 - y0) / 2048,
+                                    kNoZero});
+      const int nx = std::max(1, static_cast<int>(std::ceil((x1 - x0) / cell)) + 1);
+      const int ny = std::max(1, static_cast<int>(std::ceil((y1 - y0) / cell)) + 1);
+      std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx) * ny);
+      auto cx = [&](double x) { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); };
+      auto cy = [&](double y) { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); };
+      auto touches = [&](std::uint32_t i, std::uint32_t j) {
+        const auto &s = all[i], &t = all[j];
+        const Vec2 &a = P[s[0]], &b = P[s[1]], &c = P[t[0]], &d = P[t[1]];
+        if (i >= n_segs || j >= n_segs) {
+          // A constraint: sharing an end point (either way round) is fine unless the
+          // two run along each other from it.
+          for (int k = 0; k < 2; ++k)
+            for (int m = 0; m < 2; ++m)
+              if (s[k] == t[m]) {
+                if (s[1 - k] == t[1 - m]) return true;  // the same segment twice
+                const Vec2 &shared = P[s[k]], &u = P[s[1 - k]], &v = P[t[1 - m]];
+                return orient2d(shared, u, v) == 0 && dot_sign(shared, u, shared, v) > 0;
               }
-              cellv.push_back(i);
-            }
-          }
         }
-        // No interior point on a constraint (its end points are curve points).
-        for (std::uint32_t q = n_curve_points; q < n && n_segs < all.size(); ++q) {
-          for (std::uint32_t j : grid[static_cast<std::size_t>(cy(P[q].y)) * nx + cx(P[q].x)]) {
-            if (j < n_segs) continue;
-            const Vec2 &a = P[all[j][0]], &b = P[all[j][1]];
-            if (orient2d(a, b, P[q]) == 0 && std::min(a.x, b.x) <= P[q].x && P[q].x <= std::max(a.x, b.x) &&
-                std::min(a.y, b.y) <= P[q].y && P[q].y <= std::max(a.y, b.y))
-              throw InputError(file, line_of(model.source.point_line, out.global[q]),
-                               "embedded segment " + std::to_string(out.global[all[j][0]]) + "-" +
-                                   std::to_string(out.global[all[j][1]]) + " passes through " + pt(out.global[q]) +
-                                   "; put the point on the curve (owner -1) or move it");
-          }
+        const bool adjacent = s[1] == t[0] || s[0] == t[1];
+        if (adjacent && i < n_segs && j < n_segs) {
+          // Shared point: only a fold-back (collinear, turning back) is an overlap.
+          const Vec2& shared = s[1] == t[0] ? b : a;
+          const Vec2& sa = s[1] == t[0] ? a : b;
+          const Vec2& tb = s[1] == t[0] ? d : c;
+          if (s[1] == t[0] && s[0] == t[1]) return true;  // a two-segment loop
+          return orient2d(sa, shared, tb) == 0 && dot_sign(shared, sa, shared, tb) > 0;
         }
-      }
-
-      // Orientation and nesting: a counter-clockwise loop must lie outside every other
-      // loop's winding (0), a clockwise one inside exactly one more outer than holes
-      // (1), so that the domain (winding 1) lies left of every segment.
-      std::vector<long double> area2(prob.loops.size(), 0);
-      for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
-        const auto& loop = prob.loops[l];
-        const Vec2& o = P[loop[0]];
-        for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
-          const Vec2 &u = P[loop[i]], &v = P[loop[i + 1]];
-          area2[l] += static_cast<long double>(u.x - o.x) * (v.y - o.y) -
-                      static_cast<long double>(u.y - o.y) * (v.x - o.x);
-        }
-        if (area2[l] == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
-      }
-      // A patch whose loops all run the other way has its normal along -z: mesh it with
-      // the loops reversed, then reverse its triangles (PlanePatch::reversed), so that
-      // every triangle is counter-clockwise seen from the patch's own normal.
-      if (std::none_of(area2.begin(), area2.end(), [](long double a) { return a > 0; })) {
-        out.reversed = true;
-        for (auto& loop : prob.loops) std::reverse(loop.begin() + 1, loop.end());
-        for (auto& s : segs) std::swap(s[0], s[1]);
-        for (auto& a : area2) a = -a;
-      }
-      WindingIndex winding(P, segs);
-      double total_area = 0;
-      for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
-        total_area += static_cast<double>(area2[l] / 2);
-        bool on = false;
-        const int w = winding.winding(P[prob.loops[l][0]], on, [&](std::uint32_t s) { return seg_loop[s] == l; });
-        const bool ccw = area2[l] > 0;
-        if (ccw && w != 0)
-          fail(patch_line, "outer (counter-clockwise) loop " + std::to_string(l + 1) +
-                               " lies inside another loop; a hole must run clockwise");
-        if (!ccw && w != 1)
-          fail(patch_line, "hole (clockwise) loop " + std::to_string(l + 1) +
-                               " lies outside its outer loop (or inside another hole); holes run clockwise inside"
-                               " a counter-clockwise outer loop");
-      }
-      out.area = total_area;
-
-      // Interior and embedded-curve points strictly inside the domain: in parallel
-      // blocks, each stopping at its first point outside, and the least such point
-      // reported (the one a serial scan meets first).
-      auto outside = [&](std::uint32_t i) {
-        bool on = false;
-        return winding.winding(P[i], on, [](std::uint32_t) { return false; }) != 1 || on;
+        const int o1 = orient2d(a, b, c), o2 = orient2d(a, b, d);
+        const int o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
+        if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+        auto on = [&](const Vec2& u, const Vec2& v, const Vec2& q, int o) {
+          return o == 0 && std::min(u.x, v.x) <= q.x && q.x <= std::max(u.x, v.x) &&
+                 std::min(u.y, v.y) <= q.y && q.y <= std::max(u.y, v.y);
+        };
+        return on(a, b, c, o1) || on(a, b, d, o2) || on(c, d, a, o3) || on(c, d, b, o4);
       };
-      std::atomic<std::uint32_t> first_outside{n};
-      tbb::parallel_for(tbb::blocked_range<std::uint32_t>(n_loop_points, n, 1 << 14),
-                        [&](const tbb::blocked_range<std::uint32_t>& r) {
-                          for (std::uint32_t i = r.begin(); i < r.end(); ++i) {
-                            if (i >= first_outside.load(std::memory_order_relaxed)) return;
-                            if (!outside(i)) continue;
-                            std::uint32_t seen = first_outside.load(std::memory_order_relaxed);
-                            while (i < seen && !first_outside.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
-                            }
-                            return;
-                          }
-                        });
-      if (first_outside.load() < n) {
-        const std::uint32_t i = first_outside.load();
-        bool on = false;
-        const int w = winding.winding(P[i], on, [](std::uint32_t) { return false; });
-        const std::uint32_t g = out.global[i];
-        if (on)
-          throw InputError(file, line_of(model.source.point_line, g),
-                           pt(g) + " of patch " + std::to_string(p) + " lies on a boundary segment");
-        if (w != 1)
-          throw InputError(file, line_of(model.source.point_line, g),
-                           pt(g) + " of patch " + std::to_string(p) +
-                               " lies outside the domain (outside its outer loop or inside a hole); every point"
-                               " must become a mesh vertex");
+      std::vector<std::uint32_t> last_checked(all.size(), ~std::uint32_t{0});
+      for (std::uint32_t i = 0; i < all.size(); ++i) {
+        const Vec2 &a = P[all[i][0]], &b = P[all[i][1]];
+        const int gx0 = cx(std::min(a.x, b.x)), gx1 = cx(std::max(a.x, b.x));
+        const int gy0 = cy(std::min(a.y, b.y)), gy1 = cy(std::max(a.y, b.y));
+        for (int gy = gy0; gy <= gy1; ++gy) {
+          for (int gx = gx0; gx <= gx1; ++gx) {
+            auto& cellv = grid[static_cast<std::size_t>(gy) * nx + gx];
+            for (std::uint32_t j : cellv) {
+              if (last_checked[j] == i) continue;
+              last_checked[j] = i;
+              if (touches(i, j)) {
+                const auto &s = all[i], &t = all[j];
+                const auto name = [&](std::uint32_t k, const std::array<std::uint32_t, 2>& e) {
+                  return std::string(k < n_segs ? "loop segment " : "embedded segment ") +
+                         std::to_string(out.global[e[0]]) + "-" + std::to_string(out.global[e[1]]);
+                };
+                if (i < n_segs && j < n_segs)
+                  fail(patch_line, "loop segments " + std::to_string(out.global[s[0]]) + "-" +
+                                       std::to_string(out.global[s[1]]) + " and " + std::to_string(out.global[t[0]]) +
+                                       "-" + std::to_string(out.global[t[1]]) +
+                                       " intersect; loops must be simple and disjoint");
+                fail(patch_line, name(j, t) + " and " + name(i, s) +
+                                     " intersect; segments may meet only at their end points");
+              }
+            }
+            cellv.push_back(i);
+          }
+        }
       }
-    } catch (...) {
-      domain_fault = std::current_exception();
+      // No interior point on a constraint (its end points are curve points).
+      for (std::uint32_t q = n_curve_points; q < n && n_segs < all.size(); ++q) {
+        for (std::uint32_t j : grid[static_cast<std::size_t>(cy(P[q].y)) * nx + cx(P[q].x)]) {
+          if (j < n_segs) continue;
+          const Vec2 &a = P[all[j][0]], &b = P[all[j][1]];
+          if (orient2d(a, b, P[q]) == 0 && std::min(a.x, b.x) <= P[q].x && P[q].x <= std::max(a.x, b.x) &&
+              std::min(a.y, b.y) <= P[q].y && P[q].y <= std::max(a.y, b.y))
+            throw InputError(file, line_of(model.source.point_line, out.global[q]),
+                             "embedded segment " + std::to_string(out.global[all[j][0]]) + "-" +
+                                 std::to_string(out.global[all[j][1]]) + " passes through " + pt(out.global[q]) +
+                                 "; put the point on the curve (owner -1) or move it");
+        }
+      }
+    }
+
+    // Orientation and nesting: a counter-clockwise loop must lie outside every other
+    // loop's winding (0), a clockwise one inside exactly one more outer than holes
+    // (1), so that the domain (winding 1) lies left of every segment.
+    std::vector<long double> area2(prob.loops.size(), 0);
+    for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+      const auto& loop = prob.loops[l];
+      const Vec2& o = P[loop[0]];
+      for (std::size_t i = 1; i + 1 < loop.size(); ++i) {
+        const Vec2 &u = P[loop[i]], &v = P[loop[i + 1]];
+        area2[l] += static_cast<long double>(u.x - o.x) * (v.y - o.y) -
+                    static_cast<long double>(u.y - o.y) * (v.x - o.x);
+      }
+      if (area2[l] == 0) fail(patch_line, "loop " + std::to_string(l + 1) + " encloses no area");
+    }
+    // A patch whose loops all run the other way has its normal along -z: mesh it with
+    // the loops reversed, then reverse its triangles (PlanePatch::reversed), so that
+    // every triangle is counter-clockwise seen from the patch's own normal.
+    if (std::none_of(area2.begin(), area2.end(), [](long double a) { return a > 0; })) {
+      out.reversed = true;
+      for (auto& loop : prob.loops) std::reverse(loop.begin() + 1, loop.end());
+      for (auto& s : segs) std::swap(s[0], s[1]);
+      for (auto& a : area2) a = -a;
+    }
+    WindingIndex winding(P, segs);
+    double total_area = 0;
+    for (std::uint32_t l = 0; l < prob.loops.size(); ++l) {
+      total_area += static_cast<double>(area2[l] / 2);
+      bool on = false;
+      const int w = winding.winding(P[prob.loops[l][0]], on, [&](std::uint32_t s) { return seg_loop[s] == l; });
+      const bool ccw = area2[l] > 0;
+      if (ccw && w != 0)
+        fail(patch_line, "outer (counter-clockwise) loop " + std::to_string(l + 1) +
+                             " lies inside another loop; a hole must run clockwise");
+      if (!ccw && w != 1)
+        fail(patch_line, "hole (clockwise) loop " + std::to_string(l + 1) +
+                             " lies outside its outer loop (or inside another hole); holes run clockwise inside"
+                             " a counter-clockwise outer loop");
+    }
+    out.area = total_area;
+
+    // Interior and embedded-curve points strictly inside the domain: in parallel
+    // blocks, each stopping at its first point outside, and the least such point
+    // reported (the one a serial scan meets first).
+    auto outside = [&](std::uint32_t i) {
+      bool on = false;
+      return winding.winding(P[i], on, [](std::uint32_t) { return false; }) != 1 || on;
+    };
+    std::atomic<std::uint32_t> first_outside{n};
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(n_loop_points, n, 1 << 14),
+                      [&](const tbb::blocked_range<std::uint32_t>& r) {
+                        for (std::uint32_t i = r.begin(); i < r.end(); ++i) {
+                          if (i >= first_outside.load(std::memory_order_relaxed)) return;
+                          if (!outside(i)) continue;
+                          std::uint32_t seen = first_outside.load(std::memory_order_relaxed);
+                          while (i < seen && !first_outside.compare_exchange_weak(seen, i, std::memory_order_relaxed)) {
+                          }
+                          return;
+                        }
+                      });
+    if (first_outside.load() < n) {
+      const std::uint32_t i = first_outside.load();
+      bool on = false;
+      const int w = winding.winding(P[i], on, [](std::uint32_t) { return false; });
+      const std::uint32_t g = out.global[i];
+      if (on)
+        throw InputError(file, line_of(model.source.point_line, g),
+                         pt(g) + " of patch " + std::to_string(p) + " lies on a boundary segment");
+      if (w != 1)
+        throw InputError(file, line_of(model.source.point_line, g),
+                         pt(g) + " of patch " + std::to_string(p) +
+                             " lies outside the domain (outside its outer loop or inside a hole); every point"
+                             " must become a mesh vertex");
     }
   };
-  tbb::parallel_invoke(check_distinct, check_domain);
+  // A check's fault, caught on its own task.
+  auto fault_of = [](const auto& check) -> std::exception_ptr {
+    try {
+      check();
+    } catch (...) {
+      return std::current_exception();
+    }
+    return nullptr;
+  };
+  std::exception_ptr distinct_fault, domain_fault;
+  tbb::parallel_invoke([&] { distinct_fault = fault_of(check_distinct); },
+                       [&] { domain_fault = fault_of(check_domain); });
   if (distinct_fault) std::rethrow_exception(distinct_fault);
   if (domain_fault) std::rethrow_exception(domain_fault);
   return out;
