@@ -93,6 +93,13 @@ class PlaneGrid {
   /// of the k-d tree's radius query (PointIndex2), so both give the same set.
   /// O(rows + points in the cells the disk meets).
   void radius_query(const Vec2& c, double radius, std::vector<std::uint32_t>& out) const {
+    for_each_in_disk(c, radius, [&out](std::uint32_t i) { out.push_back(i); });
+  }
+
+  /// Calls f(i) for the points radius_query() would append, in the same order
+  /// (the plane mesher filters them as they come, with no list in between).
+  template <class F>
+  [[gnu::always_inline]] void for_each_in_disk(const Vec2& c, double radius, F&& f) const {
     const Vec2* p = points_->data();
     const double r2 = radius * radius;
     // Every point of the disk lies within w of c on each axis (far beyond rounding),
@@ -123,7 +130,7 @@ class PlaneGrid {
         const double dx = c.x - p[i].x, dy = c.y - p[i].y;
         double d2 = dx * dx;
         d2 += dy * dy;
-        if (d2 < r2) out.push_back(i);
+        if (d2 < r2) f(i);
       }
     }
   }

@@ -82,14 +82,16 @@ class PlaneMesher {
     return pts;
   }
 
-  // Definition 3's query: every point closer than radius to c (a superset where
-  // rounding decides; the same set from either source).
-  void radius_query(const Vec2& c, double radius, std::vector<std::uint32_t>& out) const {
+  // Definition 3's query: f(q) for every point q closer than radius to c (a
+  // superset where rounding decides; the same points in the same order from either
+  // source).
+  template <class F>
+  [[gnu::always_inline]] void for_each_in_disk(const Vec2& c, double radius, F&& f) {
     if (extent_) extent_->add(extent_->axis == 0 ? c.x : c.y, radius);
-    if (index_)
-      index_->radius_query(c, radius, out);
-    else
-      grid_.radius_query(c, radius, out);
+    if (!index_) return grid_.for_each_in_disk(c, radius, f);
+    seen_.clear();
+    index_->radius_query(c, radius, seen_);
+    for (std::uint32_t q : seen_) f(q);
   }
 
   // twins (may be null): per half-edge 3 f + k (triangle f's corner k to corner
@@ -212,6 +214,11 @@ class PlaneMesher {
   bool crosses(std::uint32_t u, std::uint32_t v, const Segment& e) const {
     if (e.a == u || e.a == v || e.b == u || e.b == v) return false;
     const Vec2 &U = pts_[u], &V = pts_[v], &E = pts_[e.a], &F = pts_[e.b];
+    // Segments whose boxes are apart do not meet (comparisons of the very
+    // coordinates, exact as the orientations are): most near segments end here.
+    if (std::max(E.x, F.x) < std::min(U.x, V.x) || std::min(E.x, F.x) > std::max(U.x, V.x) ||
+        std::max(E.y, F.y) < std::min(U.y, V.y) || std::min(E.y, F.y) > std::max(U.y, V.y))
+      return false;
     const int s1 = orient2d_inline(U, V, E), s2 = orient2d_inline(U, V, F);
     if (s1 * s2 >= 0) return false;
     const int s3 = orient2d_inline(E, F, U), s4 = orient2d_inline(E, F, V);
@@ -276,16 +283,14 @@ class PlaneMesher {
       const Vec2 c = complete ? center_
                               : Vec2{0.5 * (A.x + B.x) + nx * v_r, 0.5 * (A.y + B.y) + ny * v_r};
       const double radius = complete ? diameter_ : r;
-      seen_.clear();
-      radius_query(c, radius * (1 + kQueryInflation) + tiny_, seen_);
       // cand_: every available point left of AB in the disk (Definition 3) not yet
       // refused (a refused point stays in every larger disk: their left parts grow).
       cand_.clear();
-      for (std::uint32_t q : seen_) {
+      for_each_in_disk(c, radius * (1 + kQueryInflation) + tiny_, [&](std::uint32_t q) {
         if (q != a && q != b && is_available(q) && orient2d_inline(A, B, pts_[q]) > 0 &&
             (rejected_.empty() || std::find(rejected_.begin(), rejected_.end(), q) == rejected_.end()))
           cand_.push_back(q);
-      }
+      });
       while (!cand_.empty()) {
         bool singular = false;
         const std::size_t i = choose(A, B, singular);

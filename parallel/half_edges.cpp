@@ -84,7 +84,7 @@ void allocate_on_huge_pages(TriMesh& mesh, std::size_t n_vertices, std::size_t n
 
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points,
-                             const std::vector<std::uint32_t>* twins) {
+                             std::vector<std::uint32_t> twins) {
   PatchTopology topo;
   topo.global = std::move(global);
   const std::size_t V = topo.global.size(), F = local.size();
@@ -126,11 +126,17 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     else run(0, F, false);
     return !bad.load();
   };
-  std::unique_ptr<std::uint32_t[]> twin(new std::uint32_t[S]);  // every slot written before it is read
-  const bool given = twins != nullptr && twins->size() == S;
+  // The twins: the front's, completed in place, or found by search (every slot
+  // written before it is read).
+  const bool given = twins.size() == S;
+  std::unique_ptr<std::uint32_t[]> searched(given ? nullptr : new std::uint32_t[S]);
+  std::uint32_t* twin = given ? twins.data() : searched.get();
   // Slot s = 3 f + k runs from corner k of face f to corner k + 1.
   auto from = [&](std::uint32_t s) { return local[s / 3][s % 3]; };
-  auto to = [&](std::uint32_t s) { return local[s / 3][(s % 3 + 1) % 3]; };
+  auto to = [&](std::uint32_t s) {
+    const std::uint32_t f = s / 3, k = s - 3 * f;
+    return local[f][k == 2 ? 0 : k + 1];
+  };
   // The twins by search: slots grouped by start vertex (CSR), then a -> b's twin
   // found among b's. Also the degrees and lowest slots. False: no manifold.
   auto search_twins = [&] {
@@ -202,9 +208,8 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     const bool well_formed = each_face([&](std::size_t f, const std::array<std::uint32_t, 3>& t, bool atomic) {
       for (std::uint32_t k = 0; k < 3; ++k) {
         const std::uint32_t v = t[k], s = static_cast<std::uint32_t>(3 * f + k);
-        if (!atomic) {
-          ++topo.degree[v];
-          topo.first_slot[v] = std::min(topo.first_slot[v], s);
+        if (!atomic) {  // faces in order: the first slot seen is the lowest
+          if (topo.degree[v]++ == 0) topo.first_slot[v] = s;
           continue;
         }
         __atomic_fetch_add(&topo.degree[v], 1u, __ATOMIC_RELAXED);
@@ -215,17 +220,16 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
       }
     });
     if (!well_formed) return false;
-    const std::uint32_t* given_twin = twins->data();
     // Per block of slots, its unpaired ones (their order does not matter below).
+    // A pair is checked from its lower slot, once its higher one points back.
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> unpaired_of;
     auto check = [&](std::size_t first, std::size_t last) {
       std::vector<std::uint32_t>& unpaired = unpaired_of.local();
       for (std::size_t i = first; i < last; ++i) {
-        const std::uint32_t s = static_cast<std::uint32_t>(i), t = given_twin[s];
-        twin[s] = t;
+        const std::uint32_t s = static_cast<std::uint32_t>(i), t = twin[s];
         if (t == kNo) {
           unpaired.push_back(s);
-        } else if (t >= S || given_twin[t] != s || from(s) != to(t) || to(s) != from(t)) {
+        } else if (t >= S || t == s || twin[t] != s || (s < t && (from(s) != to(t) || to(s) != from(t)))) {
           bad.store(true, std::memory_order_relaxed);
         }
       }
@@ -301,8 +305,9 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
       ends.clear();
       do {
         ++seen;
-        if (given) ends.push_back(to(s));
-        const std::uint32_t in = 3 * (s / 3) + (s % 3 + 2) % 3;
+        const std::uint32_t f = s / 3, k = s - 3 * f;
+        if (given) ends.push_back(local[f][k == 2 ? 0 : k + 1]);
+        const std::uint32_t in = 3 * f + (k == 0 ? 2 : k - 1);
         if (twin[in] == kNo) {
           fan[v] = kOpen;
           break;

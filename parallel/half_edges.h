@@ -47,13 +47,14 @@ struct PatchTopology {
 
 /// The topology of faces `local` over local vertices 0 .. global.size() - 1 (model
 /// points `points[global[v]]`, for the normals). O(F * degree) time, O(F + V) memory.
-/// twins (may be null; used when it has 3 F entries): per slot, its twin as the
-/// front knew it (mesh_plane()), or kNone where it did not (then paired by its
-/// ends). Checked, not trusted: a pair must run one edge both ways, and every
-/// vertex's out-edges must end at distinct vertices; the search then never runs.
+/// twins (used when it has 3 F entries, else the twins are searched for): per
+/// slot, its twin as the front knew it (mesh_plane()), or kNone where it did not
+/// (then paired by its ends), completed in place. Checked, not trusted: a pair must
+/// run one edge both ways, and every vertex's out-edges must end at distinct
+/// vertices; the search then never runs.
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points,
-                             const std::vector<std::uint32_t>* twins = nullptr);
+                             std::vector<std::uint32_t> twins = {});
 
 /// The half-edge mesh from each patch's topology: `result` holds the final
 /// triangles (patch p's already reversed when flip[p]), topology[p] was built from

@@ -255,7 +255,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   if (!options.stitch) return;
   // The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
   const auto t1 = Clock::now();
-  slot.topology = patch_topology(local, std::move(global), prepared.model->points, twins.empty() ? nullptr : &twins);
+  slot.topology = patch_topology(local, std::move(global), prepared.model->points, std::move(twins));
   slot.report.seconds_stitch = seconds_since(t1);
 }
 

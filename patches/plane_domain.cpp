@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include <tbb/blocked_range.h>
@@ -13,6 +14,7 @@
 #include <sdmesh/error.h>
 
 #include "core/edge_map.h"
+#include "core/grid_cell.h"
 #include "patches/local_segments.h"
 #include "core/plane_grid.h"
 #include "core/tolerances.h"
@@ -25,6 +27,77 @@ long line_of(const std::vector<long>& lines, std::size_t i) {
 }
 
 std::string pt(std::uint32_t i) { return "point " + std::to_string(i); }
+
+// Cells over the segments' box, for the "inside the domain" check of many points:
+// a cell that no segment's box meets holds a rectangle of the plane (the cell of
+// a coordinate is monotone in it, clamped at the border) that no segment enters,
+// so its points share one winding number and none lies on a segment: the first
+// of its points asked answers for the rest. Points in other cells are asked of
+// the winding index one by one. Exact, and the same answers in any order.
+class ClearCells {
+ public:
+  static constexpr std::uint8_t kUnknown = 0, kInside = 1, kOutside = 2, kMet = 3;
+
+  ClearCells(const std::vector<Vec2>& points, const std::vector<std::array<std::uint32_t, 2>>& segments,
+             std::size_t n_queries) {
+    if (segments.empty() || n_queries < 1024) return;
+    double x0 = points[segments[0][0]].x, x1 = x0, y0 = points[segments[0][0]].y, y1 = y0;
+    for (const auto& s : segments)
+      for (std::uint32_t v : s) {
+        x0 = std::min(x0, points[v].x), x1 = std::max(x1, points[v].x);
+        y0 = std::min(y0, points[v].y), y1 = std::max(y1, points[v].y);
+      }
+    const double w = x1 - x0, h = y1 - y0;
+    const double target = std::min(static_cast<double>(n_queries) / 4, double{1 << 22});
+    const double cell = std::sqrt(w) * std::sqrt(h / target);
+    if (!(cell > 0) || !std::isfinite(cell) || !std::isfinite(1 / cell)) return;
+    const double nx = std::floor(w / cell) + 1, ny = std::floor(h / cell) + 1;
+    if (nx > (1 << 15) || ny > (1 << 15)) return;
+    nx_ = static_cast<int>(nx), ny_ = static_cast<int>(ny);
+    origin_ = {x0, y0};
+    inv_cell_ = 1 / cell;
+    const std::size_t n_cells = static_cast<std::size_t>(nx_) * ny_;
+    state_.reset(new std::atomic<std::uint8_t>[n_cells]());
+    // Each segment's box, cell by cell; a few long segments over much of the box
+    // make the cells useless: then every point is asked.
+    std::size_t work = 0;
+    for (const auto& s : segments) {
+      const Vec2 &u = points[s[0]], &v = points[s[1]];
+      const int cx0 = column(std::min(u.x, v.x)), cx1 = column(std::max(u.x, v.x));
+      const int cy0 = row(std::min(u.y, v.y)), cy1 = row(std::max(u.y, v.y));
+      work += static_cast<std::size_t>(cx1 - cx0 + 1) * (cy1 - cy0 + 1);
+      if (work > 2 * n_cells + 16 * segments.size()) {
+        state_.reset();
+        return;
+      }
+      for (int cy = cy0; cy <= cy1; ++cy)
+        for (int cx = cx0; cx <= cx1; ++cx)
+          state_[static_cast<std::size_t>(cy) * nx_ + cx].store(kMet, std::memory_order_relaxed);
+    }
+  }
+
+  /// Whether q lies outside the domain or on its boundary; ask(q) answers that for
+  /// one point (the winding index).
+  template <class Ask>
+  bool outside(const Vec2& q, Ask&& ask) const {
+    if (!state_) return ask(q);
+    std::atomic<std::uint8_t>& st = state_[static_cast<std::size_t>(row(q.y)) * nx_ + column(q.x)];
+    const std::uint8_t known = st.load(std::memory_order_relaxed);
+    if (known == kInside || known == kOutside) return known == kOutside;
+    const bool out = ask(q);
+    if (known == kUnknown) st.store(out ? kOutside : kInside, std::memory_order_relaxed);
+    return out;
+  }
+
+ private:
+  int column(double x) const { return clamped_cell((x - origin_.x) * inv_cell_, nx_); }
+  int row(double y) const { return clamped_cell((y - origin_.y) * inv_cell_, ny_); }
+
+  Vec2 origin_;
+  double inv_cell_ = 0;
+  int nx_ = 1, ny_ = 1;
+  std::unique_ptr<std::atomic<std::uint8_t>[]> state_;  // per cell; null: no cells
+};
 
 }  // namespace
 
@@ -326,9 +399,12 @@ PlanePatch make_plane_patch(const PreparedModel& prepared, std::size_t p) {
     // Interior and embedded-curve points strictly inside the domain: in parallel
     // blocks, each stopping at its first point outside, and the least such point
     // reported (the one a serial scan meets first).
+    const ClearCells clear(P, segs, n - n_loop_points);
     auto outside = [&](std::uint32_t i) {
-      bool on = false;
-      return winding.winding(P[i], on, [](std::uint32_t) { return false; }) != 1 || on;
+      return clear.outside(P[i], [&](const Vec2& q) {
+        bool on = false;
+        return winding.winding(q, on, [](std::uint32_t) { return false; }) != 1 || on;
+      });
     };
     std::atomic<std::uint32_t> first_outside{n};
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(n_loop_points, n, 1 << 14),

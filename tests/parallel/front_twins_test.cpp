@@ -213,18 +213,18 @@ TEST_CASE("patch_topology refuses front twins that lie about the faces", "[front
   // A fan of four faces round vertex 0, closed: its twins, then a pair broken.
   const Triangles fan = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}};
   std::vector<std::uint32_t> twins = searched_twins(fan);
-  require_same(detail::patch_topology(fan, global, points, &twins), detail::patch_topology(fan, global, points));
-  REQUIRE(detail::patch_topology(fan, global, points, &twins).ok);
+  require_same(detail::patch_topology(fan, global, points, twins), detail::patch_topology(fan, global, points));
+  REQUIRE(detail::patch_topology(fan, global, points, twins).ok);
   std::vector<std::uint32_t> swapped = twins;  // 0 -> 1 paired with 0 -> 2's twin: no edge both ways
   std::swap(swapped[0], swapped[3]);
   swapped[swapped[0]] = 0, swapped[swapped[3]] = 3;
-  CHECK_FALSE(detail::patch_topology(fan, global, points, &swapped).ok);
+  CHECK_FALSE(detail::patch_topology(fan, global, points, swapped).ok);
   std::vector<std::uint32_t> one_sided = twins;  // a twin whose own twin is another slot
   one_sided[0] = 1;
-  CHECK_FALSE(detail::patch_topology(fan, global, points, &one_sided).ok);
+  CHECK_FALSE(detail::patch_topology(fan, global, points, one_sided).ok);
   std::vector<std::uint32_t> out_of_range = twins;
   out_of_range[0] = 99;
-  CHECK_FALSE(detail::patch_topology(fan, global, points, &out_of_range).ok);
+  CHECK_FALSE(detail::patch_topology(fan, global, points, out_of_range).ok);
   // Edge 0 -> 1 twice and 1 -> 0 twice, each pair's twins consistent: two faces
   // each side (closed round vertex 0, link 1 2 1 3), and two open diamonds.
   const Triangles pillow = {{0, 1, 2}, {0, 2, 1}, {0, 1, 3}, {0, 3, 1}};
@@ -237,17 +237,17 @@ TEST_CASE("patch_topology refuses front twins that lie about the faces", "[front
   pair(1, 4);   // 1 -> 2 | 2 -> 1
   pair(7, 10);  // 1 -> 3 | 3 -> 1
   CHECK_FALSE(detail::patch_topology(pillow, global, points).ok);
-  CHECK_FALSE(detail::patch_topology(pillow, global, points, &p).ok);
+  CHECK_FALSE(detail::patch_topology(pillow, global, points, p).ok);
   const Triangles diamonds = {{0, 1, 2}, {1, 0, 3}, {0, 1, 5}, {1, 0, 6}};
   std::vector<std::uint32_t> d(12, kNo);
   d[0] = 3, d[3] = 0, d[6] = 9, d[9] = 6;
   CHECK_FALSE(detail::patch_topology(diamonds, global, points).ok);
-  CHECK_FALSE(detail::patch_topology(diamonds, global, points, &d).ok);
+  CHECK_FALSE(detail::patch_topology(diamonds, global, points, d).ok);
   // An unpaired side twice one way (both left to the pairing by ends).
   const Triangles twice = {{0, 1, 2}, {0, 1, 3}};
   std::vector<std::uint32_t> none(6, kNo);
-  CHECK_FALSE(detail::patch_topology(twice, global, points, &none).ok);
+  CHECK_FALSE(detail::patch_topology(twice, global, points, none).ok);
   // Unpaired sides are paired by their ends: the fan with no twins at all.
   std::vector<std::uint32_t> unknown(12, kNo);
-  require_same(detail::patch_topology(fan, global, points, &unknown), detail::patch_topology(fan, global, points));
+  require_same(detail::patch_topology(fan, global, points, unknown), detail::patch_topology(fan, global, points));
 }

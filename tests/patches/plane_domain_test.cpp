@@ -7,6 +7,8 @@
 #include <sdmesh/mesh.h>
 #include <sdmesh/validate.h>
 
+#include "test_models.h"
+
 using namespace sdmesh;
 
 namespace {
@@ -99,4 +101,60 @@ TEST_CASE("outer loop running clockwise: the patch normal is -z", "[plane]") {
       "1 1 0 -1\n1 2 0 -1\n2 2 0 -1\n2 1 0 -1\n"
       "curves 2\n5 0 1 2 3 0\n5 4 5 6 7 4\npatches 1\n1 2 1 1 1 2\n";
   CHECK(input_error(nested, 15).find("lies inside another loop") != std::string::npos);
+}
+
+TEST_CASE("among thousands of interior points the first one outside the domain or on its boundary is named",
+          "[plane][bad]") {
+  // The check answers most points by cells that no loop segment's box meets (one
+  // winding number per cell); a bad point must be found wherever it falls: deep in
+  // a hole, just inside or outside a loop, on a loop, beyond the loops' box, in a
+  // cell whose other points are inside, and the first of several is named.
+  using test::XY;
+  const std::vector<std::vector<XY>> loops = {{{0, 0}, {4, 0}, {4, 4}, {0, 4}},
+                                              {{1, 1}, {1, 2}, {2, 2}, {2, 1}},  // a square hole
+                                              {{3, 2.5}, {2.6, 3.4}, {3.3, 3.1}}};  // a slanted one
+  test::Rng rng(7);
+  std::vector<XY> good;
+  for (int i = 0; i < 70; ++i)
+    for (int j = 0; j < 70; ++j) {
+      const XY q{(i + rng.uniform(0.2, 0.8)) * 4 / 70, (j + rng.uniform(0.2, 0.8)) * 4 / 70};
+      if (test::boundary_distance(loops, q) < 0.02 || (q.x > 1 && q.x < 2 && q.y > 1 && q.y < 2) ||
+          test::inside(loops[2], q))
+        continue;
+      good.push_back(q);
+    }
+  REQUIRE(good.size() > 4000);
+  const std::uint32_t n_loop = 11;
+  {  // all good: meshes
+    const Model m = test::plane_model(loops, good);
+    CHECK(validate(m, mesh(m)).ok());
+  }
+  struct Bad {
+    XY q;
+    const char* what;
+  };
+  const Bad bad[] = {{{1.5, 1.5}, "outside the domain"},        {{1.0 + 1e-12, 1.5}, "outside the domain"},
+                     {{1.0 - 1e-12, 1.5}, nullptr},              {{1.0, 1.25}, "on a boundary segment"},
+                     {{4.0, 3.1}, "on a boundary segment"},      {{4.0 + 1e-9, 3.1}, "outside the domain"},
+                     {{-3, 9}, "outside the domain"},            {{3.0, 2.9}, "outside the domain"},
+                     {{1.5, 2.0}, "on a boundary segment"}};
+  for (const Bad& b : bad) {
+    for (std::size_t at : {std::size_t{0}, good.size() / 2, good.size()}) {
+      std::vector<XY> pts = good;
+      pts.insert(pts.begin() + static_cast<std::ptrdiff_t>(at), b.q);
+      // A second bad point later on: the first one is named.
+      pts.push_back({1.75, 1.25});
+      const Model m = test::plane_model(loops, pts);
+      const std::uint32_t first = n_loop + static_cast<std::uint32_t>(b.what ? at : pts.size() - 1);
+      INFO("bad point (" << b.q.x << ", " << b.q.y << ") at " << at);
+      try {
+        mesh(m);
+        FAIL("no InputError");
+      } catch (const InputError& e) {
+        const std::string what = e.what();
+        CHECK(what.find("point " + std::to_string(first) + " ") != std::string::npos);
+        CHECK(what.find(b.what ? b.what : "outside the domain") != std::string::npos);
+      }
+    }
+  }
 }
