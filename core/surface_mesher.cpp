@@ -606,6 +606,9 @@ class SurfaceMesher {
     bool crossing = false;
     front_.for_each_near(lo, hi, [&](std::uint32_t slot) {
       const FrontSegment& e = front_[slot];
+      // A segment at P, or AB itself, shares an end with both AP and BP, so neither
+      // crosses it (crosses()): no projection (two of the seven or so near).
+      if (e.a == p || e.b == p || ((e.a == a || e.a == b) && (e.b == a || e.b == b))) return false;
       if (!near_plane(pts_[e.a]) && !near_plane(pts_[e.b])) return false;
       if (hidden(pts_[e.a]) && hidden(pts_[e.b])) return false;
       const Vec2 e2 = flat(pts_[e.a]), f2 = flat(pts_[e.b]);
