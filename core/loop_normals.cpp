@@ -18,38 +18,58 @@ Vec3 boundary_normal(const LoopNormalInput& in, std::uint32_t a, std::uint32_t b
   const Vec3 &A = in.points[a], &B = in.points[b];
   const Vec3 u = B - A;
   std::vector<std::uint32_t> near;
-  if (in.has_interior) {
-    // Prefer the interior point nearest the segment among those whose foot lies
-    // on the segment: the domain side is right there, across no boundary. Failing
-    // that (after widening the search), the interior point nearest the segment.
-    for (std::size_t k = 16;; k *= 4) {
-      // On a folded patch, the other layer's points are no interior points of
-      // this segment's side.
-      const int side = in.layers ? in.layers->side(A, B, B) : 0;
-      auto other = [&](std::uint32_t q) { return side != 0 && in.layers->hidden(in.points[q], side); };
-      in.nearest(0.5 * (A + B), k, near, [&](std::uint32_t q) { return q == a || q == b || in.on_loop[q] || other(q); });
-      const bool last = k >= 1024 || near.size() >= in.points.size();
-      double best = std::numeric_limits<double>::infinity();
-      Vec3 best_n;
-      bool best_on = false;
+  // (|AB| may underflow to 0 for points 1e-160 apart: then no Q gives a normal.)
+  if (in.has_interior && norm(u) > 0) {
+    // Q: the interior point nearest the segment among those whose foot lies on it
+    // and within 4 |AB| of it (the domain side is right there, across no boundary:
+    // a sure normal); failing that, the interior point nearest the segment. Equal
+    // distances go to the lower index, so the answer does not depend on the order
+    // a query lists its points in. Balls about the midpoint M, growing: a point at
+    // distance d from AB lies within d + |AB| / 2 of M, and within
+    // sqrt(d^2 + |AB|^2 / 4) when its foot is on AB.
+    // On a folded patch, the other layer's points are no interior points of this
+    // segment's side.
+    const int side = in.layers ? in.layers->side(A, B, B) : 0;
+    auto other = [&](std::uint32_t q) { return side != 0 && in.layers->hidden(in.points[q], side); };
+    const Vec3 M = 0.5 * (A + B);
+    const double L = norm(u), uu = dot(u, u);
+    constexpr double kSure = 4;        // a sure Q lies within 4 |AB| of AB
+    constexpr double kMargin = 1e-9;   // relative, for the rounded distances
+    struct Best {
+      double dist = std::numeric_limits<double>::infinity();
+      std::uint32_t q = 0;
+      Vec3 n;
+      bool better(double d, std::uint32_t i) const { return d < dist || (d == dist && i < q); }
+    } on_best, any_best;
+    // Bound: the ball grows 1.7 times a round while it holds candidates, 16 times
+    // while it holds none; it reaches every point (or 1e300) in a few hundred.
+    for (double R = 1.5 * L;; R *= any_best.dist < std::numeric_limits<double>::infinity() ? 1.7 : 16) {
+      near.clear();
+      in.within(M, R, near);
       for (std::uint32_t q : near) {
         if (q == a || q == b || in.on_loop[q] || other(q)) continue;
         const Vec3 d = in.points[q] - A;
-        const double t = dot(d, u) / dot(u, u);
-        const bool on = t > 0 && t < 1;
-        if (!last && !on) continue;
         const Vec3 n = cross(u, d);
+        if (!(norm(n) > kCollinearSine * uu)) continue;
+        const double t = dot(d, u) / uu;
         const double dist = norm(d - std::clamp(t, 0.0, 1.0) * u);
-        if (norm(n) > kCollinearSine * dot(u, u) && dist < best) best = dist, best_n = n, best_on = on;
+        if (t > 0 && t < 1 && dist < kSure * L && on_best.better(dist, q)) on_best = {dist, q, n};
+        if (any_best.better(dist, q)) any_best = {dist, q, n};
       }
-      if (best < std::numeric_limits<double>::infinity()) {
-        weight = 1 / best;
-        // Sure: the foot on AB, and Q no further from AB than a few |AB| (farther,
-        // it may lie across a narrow part of the patch).
-        sure = best_on && best < 4 * norm(u);
-        return normalized(best_n);
+      const double seen = R * (1 - kMargin);  // every point closer than this to M was listed
+      // Every sure Q lies within sqrt((4 |AB|)^2 + |AB|^2 / 4) < 4.04 |AB| of M.
+      if (on_best.dist < std::numeric_limits<double>::infinity() &&
+          (seen >= 4.04 * L || seen * seen >= (on_best.dist * on_best.dist + 0.25 * uu) * (1 + kMargin))) {
+        weight = 1 / on_best.dist;
+        sure = 1;
+        return normalized(on_best.n);
       }
-      if (last) break;
+      if (seen >= 4.04 * L && any_best.dist < std::numeric_limits<double>::infinity() &&
+          seen >= (any_best.dist + 0.5 * L) * (1 + kMargin)) {
+        weight = 1 / any_best.dist;
+        return normalized(any_best.n);
+      }
+      if (near.size() >= in.points.size() || !(R < 1e300)) break;  // every point seen: none off the loops
     }
   }
   in.nearest(0.5 * (A + B), 16, near, [&](std::uint32_t q) { return q == a || q == b; });

@@ -1,7 +1,8 @@
 #pragma once
 /// The normals the surface front starts from on a patch's loops (Section 5, Fig.
 /// 6b): at a loop segment AB, n1 = AB x AQ for Q the nearest interior point, made to
-/// agree along the loop. Cold: once a patch, O(loop segments x k-nearest queries).
+/// agree along the loop. Once a patch: per loop segment a few small ball queries
+/// (a k-nearest query only on a patch without interior points).
 #include <cstdint>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct LoopNormalInput {
   bool has_interior = false;
   const Layers* layers = nullptr;
   NearestPoints nearest;
+  PointsWithin within;
 };
 
 /// Per segment loop[i] -> loop[i + 1] (cyclic), its unit normal.

@@ -16,4 +16,8 @@ namespace sdmesh::detail {
 using NearestPoints = std::function<void(const Vec3& centre, std::size_t k, std::vector<std::uint32_t>& out,
                                          const std::function<bool(std::uint32_t)>& ignored)>;
 
+/// Appends to out every point closer than radius to centre (a superset where
+/// rounding decides), in no particular order.
+using PointsWithin = std::function<void(const Vec3& centre, double radius, std::vector<std::uint32_t>& out)>;
+
 }  // namespace sdmesh::detail

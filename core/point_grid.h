@@ -156,6 +156,34 @@ class PointGrid3 {
     return take_nearest(k, out, ignored);
   }
 
+  /// radius_query() for the cold callers (the loop normals, once a segment): any
+  /// number of points, the cubes up to kMaxRingCubes. False, out untouched, for a
+  /// bigger ball.
+  bool wide_radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
+    const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
+    const double w = radius + m;
+    const std::uint64_t x0 = coord(c.x - w, origin_.x), x1 = coord(c.x + w, origin_.x);
+    const std::uint64_t y0 = coord(c.y - w, origin_.y), y1 = coord(c.y + w, origin_.y);
+    const std::uint64_t z0 = coord(c.z - w, origin_.z), z1 = coord(c.z + w, origin_.z);
+    if (!(w < 1e300) || (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > kMaxRingCubes) return false;
+    const double r2 = radius * radius;
+    const Vec3* p = points_->data();
+    for (std::uint64_t x = x0; x <= x1; ++x)
+      for (std::uint64_t y = y0; y <= y1; ++y)
+        for (std::uint64_t z = z0; z <= z1; ++z) {
+          const std::uint32_t id = ids_.find((x << 42) | (y << 21) | z);
+          if (id == EdgeMap::kNone) continue;
+          for (std::uint32_t i = start_[id]; i < start_[id + 1]; ++i) {
+            const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
+            double d2 = dx * dx;
+            d2 += dy * dy;
+            d2 += dz * dz;
+            if (d2 < r2) out.push_back(i);
+          }
+        }
+    return true;
+  }
+
   /// Appends to out the indices of the points q with
   /// (c.x-q.x)^2 + (c.y-q.y)^2 + (c.z-q.z)^2 < radius^2, summed in that order: the
   /// very test of the k-d tree's radius query, so both give the same set. Returns

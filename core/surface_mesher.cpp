@@ -121,7 +121,14 @@ class SurfaceMesher {
       wall_grid_.add(static_cast<std::uint32_t>(walls_.size()), a, b);
       walls_.push_back({a, b});
     }
-    const LoopNormalInput normal_input{pts_, on_loop_, has_interior_, layers_.get(), nearest_points()};
+    // The balls of the loop normals from the grid (the tree only for one too big).
+    auto within = [this](const Vec3& c, double radius, std::vector<std::uint32_t>& out) {
+      if (grid_.wide_radius_query(c, radius, out)) return;
+      const std::size_t from = out.size();
+      tree().radius_query(c, radius, out);
+      for (std::size_t i = from; i < out.size(); ++i) out[i] = renamed_[out[i]];
+    };
+    const LoopNormalInput normal_input{pts_, on_loop_, has_interior_, layers_.get(), nearest_points(), within};
     for (const auto& loop : loops) {
       const std::vector<Vec3> normals = with_normals ? loop_normals(normal_input, loop) : std::vector<Vec3>(loop.size());
       for (std::size_t i = 0; i < loop.size(); ++i) insert(loop[i], loop[(i + 1) % loop.size()], normals[i]);

@@ -4,6 +4,7 @@ target_sources(sdmesh_tests PRIVATE
   patch_split_test.cpp
   plane_grid_test.cpp
   surface_mesher_test.cpp
+  loop_normals_test.cpp
   bounded_work_test.cpp
   degenerate_geometry_test.cpp
   robustness_test.cpp

@@ -2,8 +2,8 @@
 // core/plane_grid.h (PlaneGrid, the plane mesher's square grid) against brute
 // force over every point: the order build() promises, the ball / disk queries
 // (exactly the points of the strict test, or a refusal only when the ball is too
-// big), and PointGrid3::nearest() (the k nearest with the documented tie rule, the
-// same list as the k-d tree's). Clouds: uniform, clustered, repeated points,
+// big; the cold callers' wide query too), and PointGrid3::nearest() (the k
+// nearest with the documented tie rule, the same list as the k-d tree's). Clouds: uniform, clustered, repeated points,
 // lattices with points exactly on cell faces, a 1e6 offset, tiny spacing, a flat
 // cloud, points before the origin and past the grid's clamp.
 #include <catch2/catch.hpp>
@@ -90,15 +90,22 @@ void check_order(const Cloud3& cl, const std::vector<std::uint32_t>& new_to_old)
   REQUIRE(some_curve);
 }
 
+// The cubes a ball of radius r spans, widened beyond the grid's own margin.
+double cubes_spanned(const Cloud3& cl, const Vec3& c, double r) {
+  const double w = r * (1 + 1e-6) + 1e-6 * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + 1e-290;
+  const auto lo = cube_of({c.x - w, c.y - w, c.z - w}, cl.origin, cl.cell);
+  const auto hi = cube_of({c.x + w, c.y + w, c.z + w}, cl.origin, cl.cell);
+  return static_cast<double>(hi[0] - lo[0] + 1) * static_cast<double>(hi[1] - lo[1] + 1) *
+         static_cast<double>(hi[2] - lo[2] + 1);
+}
+
 // Whether a ball of radius r (widened beyond the grid's own margin) spans more
 // cubes or holds more points in its cubes than the grid takes on.
 bool too_big(const std::vector<Vec3>& pts, const Cloud3& cl, const Vec3& c, double r) {
   const double w = r * (1 + 1e-6) + 1e-6 * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + 1e-290;
   const auto lo = cube_of({c.x - w, c.y - w, c.z - w}, cl.origin, cl.cell);
   const auto hi = cube_of({c.x + w, c.y + w, c.z + w}, cl.origin, cl.cell);
-  const double cubes = static_cast<double>(hi[0] - lo[0] + 1) * static_cast<double>(hi[1] - lo[1] + 1) *
-                       static_cast<double>(hi[2] - lo[2] + 1);
-  if (cubes > PointGrid3::kMaxCells) return true;
+  if (cubes_spanned(cl, c, r) > PointGrid3::kMaxCells) return true;
   std::uint32_t n = 0;
   for (const Vec3& p : pts) {
     const auto q = cube_of(p, cl.origin, cl.cell);
@@ -183,6 +190,17 @@ void check_cloud3(const Cloud3& cl, std::uint64_t seed) {
     } else {
       REQUIRE(out == std::vector<std::uint32_t>{0xdeadbeefu});
       REQUIRE(too_big(pts, cl, c, r));
+    }
+    // The cold callers' query: the same points, declined only past kMaxRingCubes.
+    std::vector<std::uint32_t> wide = {0xdeadbeefu};
+    if (grid.wide_radius_query(c, r, wide)) {
+      REQUIRE(wide.front() == 0xdeadbeefu);
+      wide.erase(wide.begin());
+      std::sort(wide.begin(), wide.end());
+      REQUIRE(wide == brute_ball(pts, c, r));
+    } else {
+      REQUIRE(wide == std::vector<std::uint32_t>{0xdeadbeefu});
+      REQUIRE(cubes_spanned(cl, c, r) > PointGrid3::kMaxRingCubes);
     }
   }
   CAPTURE(n_answered);
