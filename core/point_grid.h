@@ -35,6 +35,7 @@ class PointGrid3 {
   std::vector<std::uint32_t> build(const std::vector<Vec3>& points, const Vec3& origin, double cell) {
     origin_ = origin;
     cell_ = cell;
+    inv_cell_ = 1 / cell;
     clamped_ = false;
     EdgeMap first_seen(points.size() / 4 + 16);
     std::vector<std::uint64_t> keys;
@@ -92,7 +93,8 @@ class PointGrid3 {
     const std::size_t n = points_->size();
     k = std::min(k, n);
     if (k == 0) return true;
-    const double tx = (c.x - origin_.x) / cell_, ty = (c.y - origin_.y) / cell_, tz = (c.z - origin_.z) / cell_;
+    const double tx = (c.x - origin_.x) * inv_cell_, ty = (c.y - origin_.y) * inv_cell_,
+                 tz = (c.z - origin_.z) * inv_cell_;
     if (clamped_ || !(tx >= 0 && tx < 1e6 && ty >= 0 && ty < 1e6 && tz >= 0 && tz < 1e6)) return false;
     const std::int64_t qx = static_cast<std::int64_t>(tx), qy = static_cast<std::int64_t>(ty),
                        qz = static_cast<std::int64_t>(tz);
@@ -257,7 +259,7 @@ class PointGrid3 {
     v = (v | v << 2) & 0x1249249249249249ULL;
     return v;
   }
-  std::uint64_t coord(double v, double o) const { return cube_coord((v - o) / cell_); }
+  std::uint64_t coord(double v, double o) const { return cube_coord((v - o) * inv_cell_); }
   static constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
   static std::uint64_t pack(std::uint64_t x, std::uint64_t y, std::uint64_t z) { return pack_cube(x, y, z); }
   std::uint64_t key_of(const Vec3& p) const {
@@ -265,7 +267,7 @@ class PointGrid3 {
   }
 
   Vec3 origin_;
-  double cell_ = 1;
+  double cell_ = 1, inv_cell_ = 1;
   EdgeMap ids_;                       // packed cube coordinates -> cube number
   std::vector<std::uint32_t> start_;  // cube number -> its first point; one past the end last
   const std::vector<Vec3>* points_ = nullptr;

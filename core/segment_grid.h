@@ -72,7 +72,7 @@ class SegmentGrid3 {
   SegmentGrid3() = default;
   /// points: the patch's points (kept by pointer); cubes of side cell from origin.
   SegmentGrid3(const std::vector<Vec3>& points, const Vec3& origin, double cell)
-      : points_(&points), origin_(origin), cell_(cell) {}
+      : points_(&points), origin_(origin), cell_(cell), inv_cell_(1 / cell) {}
 
   void add(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
   void remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
@@ -84,7 +84,7 @@ class SegmentGrid3 {
   bool for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const;
 
  private:
-  std::uint64_t index(double v, double o) const { return cube_coord((v - o) / cell_); }
+  std::uint64_t index(double v, double o) const { return cube_coord((v - o) * inv_cell_); }
   // How many cubes for_each_cube(lo, hi) visits (as a double: it may not fit).
   double n_cubes(const Vec3& lo, const Vec3& hi) const;
   // Calls f(cube key) for every cube that the box lo..hi meets.
@@ -93,7 +93,7 @@ class SegmentGrid3 {
 
   const std::vector<Vec3>* points_ = nullptr;
   Vec3 origin_;
-  double cell_ = 1;
+  double cell_ = 1, inv_cell_ = 1;
   EdgeMap cell_ids_;                                // cube key -> cells_ index
   std::vector<std::vector<std::uint32_t>> cells_;  // slots per cube in use
   std::vector<std::uint32_t> free_cells_;          // cells_ entries of empty cubes
