@@ -5,11 +5,12 @@
 /// point's segments are at hand), slots reused, lazy stacks of keys for the next
 /// segment to advance, the points' "ever on the front" marks (Sigma^i), and a
 /// grid for "segments near a box" (conditions 12-13, and the surface mesher's
-/// crossing test) de-duplicated by query stamps. What differs between the plane
-/// and the surface is a parameter: Extra, what a segment carries besides its
-/// ends (nothing in the plane; the surface's normal and triangle behind), and
-/// Grid (core/segment_grid.h: a dense 2D grid, hashed 3D cubes). Not
-/// thread-safe; one per patch.
+/// crossing test) de-duplicated by query stamps, which the latest segment enters
+/// only once another is inserted (most are closed first). What differs between
+/// the plane and the surface is a parameter: Extra, what a segment carries
+/// besides its ends (nothing in the plane; the surface's normal and triangle
+/// behind), and Grid (core/segment_grid.h: a dense 2D grid, hashed 3D cubes).
+/// Not thread-safe; one per patch.
 #include <array>
 #include <atomic>
 #include <cstddef>
@@ -107,6 +108,7 @@ class AdvancingFront {
     stamp_.reserve(n_hint);
     free_.clear();
     size_ = 0;
+    pending_ = kNone;
   }
 
   /// Adds a -> b with its extra, its key on stack `stack`; returns its slot. An
@@ -132,7 +134,11 @@ class AdvancingFront {
     ever_[a] = ever_[b] = 1;
     ++size_;
     stacks_[stack].push_back(edge_key(a, b));
-    grid_.add(slot, a, b);
+    // Into the grid only once another segment is inserted: the one a step opens
+    // last is usually the next one taken and closed, so it never enters the grid
+    // (for_each_near() visits the pending one too).
+    if (pending_ != kNone) grid_.add(pending_, slots_[pending_].a, slots_[pending_].b);
+    pending_ = slot;
     return slot;
   }
   /// Removes a -> b if present; returns whether it was. extra (may be null) gets
@@ -141,7 +147,8 @@ class AdvancingFront {
     const std::uint32_t slot = find(a, b);
     if (slot == kNone) return false;
     if (extra) *extra = static_cast<const Extra&>(slots_[slot]);
-    grid_.remove(slot, a, b);
+    if (slot == pending_) pending_ = kNone;
+    else grid_.remove(slot, a, b);
     unlink(slot, a);
     unlink(slot, b);
     --size_;
@@ -220,8 +227,9 @@ class AdvancingFront {
   void prefetch(std::uint32_t v) const { __builtin_prefetch(&first_[v], 1); }
 
   /// Calls f(slot) once for every front segment registered in a grid cell that
-  /// meets the box [lo, hi] (a superset of those meeting the box), or, where the
-  /// grid declines the box, for every segment; stops when f returns true.
+  /// meets the box [lo, hi] and for the one not registered yet (a superset of
+  /// those meeting the box), or, where the grid declines the box, for every
+  /// segment; stops when f returns true.
   template <class F>
   [[gnu::always_inline]] void for_each_near(const typename Grid::Point& lo, const typename Grid::Point& hi, F&& f) {
     if (++query_stamp_ == 0) {
@@ -233,6 +241,7 @@ class AdvancingFront {
       stamp_[slot] = query_stamp_;
       return static_cast<bool>(f(slot));
     };
+    if (pending_ != kNone && once(pending_)) return;
     if (grid_.for_each_candidate(lo, hi, slots_.size(), once)) return;
     for (std::uint32_t slot = 0; slot < slots_.size(); ++slot)
       if (find(slots_[slot].a, slots_[slot].b) == slot && once(slot)) return;
@@ -257,6 +266,7 @@ class AdvancingFront {
   }
 
   Grid grid_;
+  std::uint32_t pending_ = kNone;  // the latest insert, not in the grid yet (kNone: none)
   std::vector<std::uint32_t> first_;  // per point: the latest segment at it
   std::vector<std::uint8_t> ever_;    // per point: ever an end of a segment
   std::size_t n_met_ = 0;             // points with ever_ set
