@@ -162,26 +162,13 @@ class PointGrid3 {
   /// number of points, the cubes up to kMaxRingCubes. False, out untouched, for a
   /// bigger ball.
   bool wide_radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
-    const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
-    const double w = radius + m;
-    const std::uint64_t x0 = coord(c.x - w, origin_.x), x1 = coord(c.x + w, origin_.x);
-    const std::uint64_t y0 = coord(c.y - w, origin_.y), y1 = coord(c.y + w, origin_.y);
-    const std::uint64_t z0 = coord(c.z - w, origin_.z), z1 = coord(c.z + w, origin_.z);
-    if (!(w < 1e300) || (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > kMaxRingCubes) return false;
-    const double r2 = radius * radius;
-    const Vec3* p = points_->data();
-    for (std::uint64_t x = x0; x <= x1; ++x)
-      for (std::uint64_t y = y0; y <= y1; ++y)
-        for (std::uint64_t z = z0; z <= z1; ++z) {
+    Cubes b;
+    if (!ball_cubes(c, radius, b) || b.count() > kMaxRingCubes) return false;
+    for (std::uint64_t x = b.x0; x <= b.x1; ++x)
+      for (std::uint64_t y = b.y0; y <= b.y1; ++y)
+        for (std::uint64_t z = b.z0; z <= b.z1; ++z) {
           const std::uint32_t id = ids_.find((x << 42) | (y << 21) | z);
-          if (id == EdgeMap::kNone) continue;
-          for (std::uint32_t i = start_[id]; i < start_[id + 1]; ++i) {
-            const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
-            double d2 = dx * dx;
-            d2 += dy * dy;
-            d2 += dz * dz;
-            if (d2 < r2) out.push_back(i);
-          }
+          if (id != EdgeMap::kNone) scan(c, radius * radius, start_[id], start_[id + 1], out);
         }
     return true;
   }
@@ -192,19 +179,13 @@ class PointGrid3 {
   /// false, out untouched, when the ball is too big for the grid (kMaxCells,
   /// kMaxPoints). O(cubes + points in them).
   bool radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
-    // The box of the ball, widened far beyond rounding so that no point of the ball
-    // falls outside its cubes.
-    const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
-    const double w = radius + m;
-    const std::uint64_t x0 = coord(c.x - w, origin_.x), x1 = coord(c.x + w, origin_.x);
-    const std::uint64_t y0 = coord(c.y - w, origin_.y), y1 = coord(c.y + w, origin_.y);
-    const std::uint64_t z0 = coord(c.z - w, origin_.z), z1 = coord(c.z + w, origin_.z);
-    if (!(w < 1e300) || (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) > kMaxCells) return false;
+    Cubes b;
+    if (!ball_cubes(c, radius, b) || b.count() > kMaxCells) return false;
     std::uint32_t first[kMaxCells], last[kMaxCells];
     std::uint32_t n_runs = 0, n_points = 0;
-    for (std::uint64_t x = x0; x <= x1; ++x)
-      for (std::uint64_t y = y0; y <= y1; ++y)
-        for (std::uint64_t z = z0; z <= z1; ++z) {
+    for (std::uint64_t x = b.x0; x <= b.x1; ++x)
+      for (std::uint64_t y = b.y0; y <= b.y1; ++y)
+        for (std::uint64_t z = b.z0; z <= b.z1; ++z) {
           const std::uint32_t id = ids_.find((x << 42) | (y << 21) | z);
           if (id == EdgeMap::kNone) continue;
           first[n_runs] = start_[id];
@@ -213,20 +194,38 @@ class PointGrid3 {
           ++n_runs;
         }
     if (n_points > kMaxPoints) return false;
-    const double r2 = radius * radius;
-    const Vec3* p = points_->data();
-    for (std::uint32_t k = 0; k < n_runs; ++k)
-      for (std::uint32_t i = first[k]; i < last[k]; ++i) {
-        const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
-        double d2 = dx * dx;
-        d2 += dy * dy;
-        d2 += dz * dz;
-        if (d2 < r2) out.push_back(i);
-      }
+    for (std::uint32_t k = 0; k < n_runs; ++k) scan(c, radius * radius, first[k], last[k], out);
     return true;
   }
 
  private:
+  // The cubes of a ball's box (cube coordinates, inclusive).
+  struct Cubes {
+    std::uint64_t x0, x1, y0, y1, z0, z1;
+    std::uint64_t count() const { return (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1); }
+  };
+  // The box of the ball, widened far beyond rounding so that no point of the ball
+  // falls outside its cubes; false for a ball too big to count its cubes.
+  bool ball_cubes(const Vec3& c, double radius, Cubes& b) const {
+    const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
+    const double w = radius + m;
+    b = {coord(c.x - w, origin_.x), coord(c.x + w, origin_.x), coord(c.y - w, origin_.y),
+         coord(c.y + w, origin_.y), coord(c.z - w, origin_.z), coord(c.z + w, origin_.z)};
+    return w < 1e300;
+  }
+  // Appends the points first .. last - 1 closer than sqrt(r2) to c (the k-d tree's sums).
+  [[gnu::always_inline]] void scan(const Vec3& c, double r2, std::uint32_t first, std::uint32_t last,
+                                   std::vector<std::uint32_t>& out) const {
+    const Vec3* p = points_->data();
+    for (std::uint32_t i = first; i < last; ++i) {
+      const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
+      double d2 = dx * dx;
+      d2 += dy * dy;
+      d2 += dz * dz;
+      if (d2 < r2) out.push_back(i);
+    }
+  }
+
   // found_ holds every point within the (k + 1)-th smallest distance, its k + 1
   // smallest first (in any order): sorts those, checks the ties (see nearest()).
   template <class Ignored>
