@@ -200,13 +200,23 @@ class PlaneMesher {
     }
     const Vec2 lo{std::min({A.x, B.x, P.x}), std::min({A.y, B.y, P.y})};
     const Vec2 hi{std::max({A.x, B.x, P.x}), std::max({A.y, B.y, P.y})};
+    // One side is enough: a front segment that crosses AP or BP and has no end at A
+    // crosses AP (below); one with an end at A can only cross BP.
     bool crossing = false;
     front_.for_each_near(lo, hi, [&](const Segment& e) {
       if (crossing) return;
-      crossing = crosses(a, p, e) || crosses(b, p, e);
+      crossing = e.a == a || e.b == a ? crosses(b, p, e) : crosses(a, p, e);
     });
     return !crossing;
   }
+  // Why one side is enough. Let EF be a front segment with no end at A, B or P that
+  // properly crosses BP at X. Past X it runs inside the triangle, and it must leave
+  // the closed triangle again, since E and F lie outside it (an available point in
+  // it was refused above). It cannot leave through B or P (no point lies inside a
+  // front segment), nor through AB (two front segments never meet but at shared
+  // ends), nor end on BP: so it properly crosses AP. The same holds with A and B
+  // exchanged; so an EF with an end at B (not at A or P) crosses BP only where it
+  // crosses AP, and AP is the side to test; a segment at P meets neither side.
 
   // Proper crossing of segment uv with front segment e sharing no endpoint with it.
   // Touching cases need no test here: a front point on the open segment uv lies
