@@ -1,5 +1,6 @@
 #include "core/segment_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/huge_pages.h"
@@ -114,6 +115,12 @@ double SegmentGrid3::n_cubes(const Vec3& lo, const Vec3& hi) const {
 void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   if (slot >= seg_cells_.size()) seg_cells_.resize(slot + 1);
   SegmentCells& mine = seg_cells_[slot];
+  const Vec3 &A = (*points_)[a], &B = (*points_)[b];
+  if (n_cubes(A, B) > kMaxCubes) {
+    mine.n = SegmentCells::kLong;
+    long_.push_back(slot);
+    return;
+  }
   mine.n = 0;
   for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) {
     std::uint32_t id = cell_ids_.find(cube);
@@ -144,7 +151,10 @@ void SegmentGrid3::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
   };
   // The cubes noted on add; a segment over more of them looks them up again.
   const SegmentCells& mine = seg_cells_[slot];
-  if (mine.n <= SegmentCells::kMax) {
+  if (mine.n == SegmentCells::kLong) {
+    *std::find(long_.begin(), long_.end(), slot) = long_.back();
+    long_.pop_back();
+  } else if (mine.n <= SegmentCells::kMax) {
     for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
   } else {
     for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });

@@ -74,12 +74,16 @@ class SegmentGrid3 {
   SegmentGrid3(const std::vector<Vec3>& points, const Vec3& origin, double cell)
       : points_(&points), origin_(origin), cell_(cell), inv_cell_(1 / cell) {}
 
+  /// A segment whose box meets more than kMaxCubes cubes is kept in a list of its
+  /// own that every query visits: a far point joined to the patch (a fuzz input
+  /// put one 5e6 loop segments away) would otherwise enter millions of cubes.
+  static constexpr double kMaxCubes = 64;
   void add(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
   void remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b);
-  /// Calls f(slot) for the slots in the cubes that meet [lo, hi] until f returns
-  /// true; declines (returns false, calling nothing) when the box is over 16
-  /// cubes wide and meets more cubes than 4 n_slots + 64 (a big ball late in a
-  /// stalled patch): the caller then tests every segment.
+  /// Calls f(slot) for the long segments (below) and the slots in the cubes that
+  /// meet [lo, hi] until f returns true; declines (returns false, calling nothing)
+  /// when the box is over 16 cubes wide and meets more cubes than 4 n_slots + 64
+  /// (a big ball late in a stalled patch): the caller then tests every segment.
   template <class F>
   bool for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const;
 
@@ -101,10 +105,12 @@ class SegmentGrid3 {
   // Per slot, the cells_ entries it is registered in (when at most kMax).
   struct SegmentCells {
     static constexpr std::uint32_t kMax = 4;
+    static constexpr std::uint32_t kLong = ~std::uint32_t{0};  // n of a segment in long_
     std::uint32_t n = 0;
     std::uint32_t id[kMax];
   };
   std::vector<SegmentCells> seg_cells_;
+  std::vector<std::uint32_t> long_;  // the slots of segments over more than kMaxCubes cubes
 };
 
 template <class F>
@@ -121,6 +127,8 @@ template <class F>
 [[gnu::always_inline]] inline bool SegmentGrid3::for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const {
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   if (extent > 16 * cell_ && n_cubes(lo, hi) > 4 * static_cast<double>(n_slots) + 64) return false;
+  for (std::uint32_t slot : long_)
+    if (f(slot)) return true;
   bool stop = false;
   for_each_cube(lo, hi, [&](std::uint64_t cube) {
     if (stop) return;

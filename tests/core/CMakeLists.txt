@@ -13,4 +13,5 @@ target_sources(sdmesh_tests PRIVATE
   point_grid_test.cpp
   spatial_index_test.cpp
   front_test.cpp
+  segment_grid_test.cpp
 )

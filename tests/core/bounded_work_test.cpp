@@ -233,3 +233,13 @@ TEST_CASE("bounded work: surface coordinates near 1e200, through the CLI",
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   CHECK(code == 2);  // refused as input; 124 would be: still meshing at the deadline
 }
+
+TEST_CASE("bounded work: an interior point millions of loop segments away (a fuzz input that hung)",
+          "[core][bounded]") {
+  // The fuzz input: a hexagonal loop of 13 points, 5 inner points, one point at
+  // (3e6, 5.3e6, 2e6). Once the reach grew to the whole patch, a segment to the far
+  // point entered every cube of the front grid its box meets (about 1e17): the
+  // mesher never ended. It must now end at once, with a mesh or a typed error.
+  const std::string path = std::string(SDMESH_FUZZ_DIR) + "/regressions/mesh/surface_far_point_segment_cubes_hang.mpc";
+  require_bounded("far point", read_model(path));
+}
