@@ -105,24 +105,17 @@ void SegmentGrid2::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
   });
 }
 
-double SegmentGrid3::n_cubes(const Vec3& lo, const Vec3& hi) const {
-  auto span = [&](double l, double h, double o) {
-    return static_cast<double>(index(std::max(l, h), o) - index(std::min(l, h), o) + 1);
-  };
-  return span(lo.x, hi.x, origin_.x) * span(lo.y, hi.y, origin_.y) * span(lo.z, hi.z, origin_.z);
-}
-
 void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   if (slot >= seg_cells_.size()) seg_cells_.resize(slot + 1);
   SegmentCells& mine = seg_cells_[slot];
-  const Vec3 &A = (*points_)[a], &B = (*points_)[b];
-  if (n_cubes(A, B) > kMaxCubes) {
+  const Cubes box = cubes((*points_)[a], (*points_)[b]);
+  if (box.count() > kMaxCubes) {
     mine.n = SegmentCells::kLong;
     long_.push_back(slot);
     return;
   }
   mine.n = 0;
-  for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) {
+  for_each_cube(box, [&](std::uint64_t cube) {
     std::uint32_t id = cell_ids_.find(cube);
     if (id == EdgeMap::kNone) {
       id = reuse_or_grow(free_cells_, [&] {
@@ -157,7 +150,7 @@ void SegmentGrid3::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
   } else if (mine.n <= SegmentCells::kMax) {
     for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
   } else {
-    for_each_cube((*points_)[a], (*points_)[b], [&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
+    for_each_cube(cubes((*points_)[a], (*points_)[b]), [&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
   }
 }
 
