@@ -44,18 +44,6 @@ std::array<double, 3> unit_normal(const std::vector<Point3>& points, const std::
 
 constexpr std::uint32_t kNo = ~std::uint32_t{0};
 
-// Whether the values differ pairwise (a fan's out-edge ends: a handful, compared in
-// place; sorted when many).
-bool all_distinct(std::vector<std::uint32_t>& v) {
-  if (v.size() <= 16) {
-    for (std::size_t i = 1; i < v.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (v[i] == v[j]) return false;
-    return true;
-  }
-  std::sort(v.begin(), v.end());
-  return std::adjacent_find(v.begin(), v.end()) == v.end();
-}
 constexpr std::size_t kGrain = 1 << 14;
 
 // OpenMesh's arrays sized once, on memory advised for huge pages before its first
@@ -293,20 +281,33 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   // With the front's twins, the out-edges of each vertex must also end at distinct
   // vertices (the search saw that on the way): checked along its closed fan, along
   // its one open fan when that holds every face at it, and for the rest (kSplit:
-  // several open fans in the patch) by sorting their out-edges.
+  // several open fans in the patch) by sorting their out-edges. Along a fan, each
+  // end is marked with the vertex's number (one mark array per thread, never
+  // cleared: a vertex is walked once), so a repeated end is seen at its second visit.
   enum : char { kClosed, kOpen, kTwoFans, kSplit };
   std::vector<char> fan(V, kClosed);
+  tbb::enumerable_thread_specific<std::vector<std::uint32_t>> marks_of;
   for_range(V, [&](std::size_t first, std::size_t last) {
-    std::vector<std::uint32_t> ends;
+    std::uint32_t* mark = nullptr;
+    if (given) {
+      std::vector<std::uint32_t>& marks = marks_of.local();
+      if (marks.empty()) marks.assign(V, PatchTopology::kNone);
+      mark = marks.data();
+    }
     for (std::size_t v = first; v < last; ++v) {
       const std::uint32_t s0 = topo.first_slot[v];
       if (s0 == PatchTopology::kNone) continue;
       std::uint32_t s = s0, seen = 0;
-      ends.clear();
+      const std::uint32_t tag = static_cast<std::uint32_t>(v);
+      bool repeated = false;
+      auto end_at = [&](std::uint32_t u) {
+        repeated = repeated || mark[u] == tag;
+        mark[u] = tag;
+      };
       do {
         ++seen;
         const std::uint32_t f = s / 3, k = s - 3 * f;
-        if (given) ends.push_back(local[f][k == 2 ? 0 : k + 1]);
+        if (given) end_at(local[f][k == 2 ? 0 : k + 1]);
         const std::uint32_t in = 3 * f + (k == 0 ? 2 : k - 1);
         if (twin[in] == kNo) {
           fan[v] = kOpen;
@@ -321,14 +322,14 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
         for (std::uint32_t b = s0; twin[b] != kNo && seen <= topo.degree[v];) {
           b = 3 * (twin[b] / 3) + (twin[b] % 3 + 1) % 3;
           ++seen;
-          ends.push_back(to(b));
+          end_at(to(b));
         }
         if (seen != topo.degree[v]) {
           fan[v] = kSplit;
           continue;
         }
       }
-      if (!all_distinct(ends)) fan[v] = kTwoFans;  // an edge one way twice
+      if (repeated) fan[v] = kTwoFans;  // an edge one way twice
     }
   });
   bool split = false;
