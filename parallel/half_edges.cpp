@@ -211,19 +211,31 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
     // Per block of slots, its unpaired ones (their order does not matter below).
     // A pair is checked from its lower slot, once its higher one points back.
     tbb::enumerable_thread_specific<std::vector<std::uint32_t>> unpaired_of;
+    // Face by face: a slot's own ends need no division.
     auto check = [&](std::size_t first, std::size_t last) {
       std::vector<std::uint32_t>& unpaired = unpaired_of.local();
-      for (std::size_t i = first; i < last; ++i) {
-        const std::uint32_t s = static_cast<std::uint32_t>(i), t = twin[s];
-        if (t == kNo) {
-          unpaired.push_back(s);
-        } else if (t >= S || t == s || twin[t] != s || (s < t && (from(s) != to(t) || to(s) != from(t)))) {
-          bad.store(true, std::memory_order_relaxed);
+      for (std::size_t f = first; f < last; ++f) {
+        const auto& mine = local[f];
+        for (std::uint32_t k = 0; k < 3; ++k) {
+          const std::uint32_t s = static_cast<std::uint32_t>(3 * f + k), t = twin[s];
+          if (t == kNo) {
+            unpaired.push_back(s);
+            continue;
+          }
+          if (t >= S || t == s || twin[t] != s) {
+            bad.store(true, std::memory_order_relaxed);
+            continue;
+          }
+          if (s > t) continue;
+          const std::uint32_t g = t / 3, j = t - 3 * g;  // t runs local[g][j] -> local[g][j + 1]
+          const auto& other = local[g];
+          if (other[j] != mine[k == 2 ? 0 : k + 1] || other[j == 2 ? 0 : j + 1] != mine[k])
+            bad.store(true, std::memory_order_relaxed);
         }
       }
     };
-    if (parallel) for_range(S, check);
-    else check(0, S);
+    if (parallel) for_range(F, check);
+    else check(0, F);
     if (bad.load()) return false;
     // The unpaired slots, by their ends (a -> b pairs with the one b -> a).
     std::vector<std::uint32_t> unpaired;
