@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/edge_map.h"
@@ -14,6 +15,37 @@ namespace {
 constexpr std::uint32_t kNo = ~std::uint32_t{0};
 
 }  // namespace
+
+// Values are counted in 4096 buckets by a non-decreasing function of the value
+// ((v - lo) * scale, rounded down: monotone under rounding), so every value of a
+// lower bucket is smaller than every value of a higher one; the bucket that holds
+// rank k is collected and the selection runs in it alone.
+double kth_smallest(const std::vector<double>& values, std::size_t k) {
+  constexpr std::size_t kBuckets = 4096;
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = *lo_it, hi = *hi_it;
+  if (!(hi > lo)) return lo;
+  const double range = hi - lo, scale = static_cast<double>(kBuckets) / range;
+  if (!(range <= std::numeric_limits<double>::max()) || !(scale <= 1e300)) {  // no finite buckets
+    std::vector<double> all = values;
+    std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
+    return all[k];
+  }
+  auto bucket = [&](double v) {
+    return std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((v - lo) * scale));
+  };
+  std::vector<std::size_t> count(kBuckets, 0);
+  for (double v : values) ++count[bucket(v)];
+  std::size_t b = 0, below = 0;
+  while (below + count[b] <= k) below += count[b++];
+  std::vector<double> in;
+  in.reserve(count[b]);
+  for (double v : values)
+    if (bucket(v) == b) in.push_back(v);
+  const auto at = in.begin() + static_cast<std::ptrdiff_t>(k - below);
+  std::nth_element(in.begin(), at, in.end());
+  return *at;
+}
 
 template <class Point>
 bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(std::uint32_t)>& side,
@@ -174,10 +206,7 @@ bool split_patch(const PatchProblem<Point>& pr, PatchSplit<Point>& out, Walk wal
   // past the band (only then could a point outside it matter).
   std::vector<std::uint32_t> local(n, kNo);
   for (double q : {0.5, 0.4, 0.6, 0.3, 0.7}) {
-    std::vector<double> sorted = values;
-    const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(n - 1));
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
-    const double c = sorted[k];
+    const double c = kth_smallest(values, static_cast<std::size_t>(q * static_cast<double>(n - 1)));
     const std::function<int(std::uint32_t)> side = [&](std::uint32_t v) { return values[v] < c ? 0 : 1; };
     // One loop (in the plane the outer one: a line crossing a hole also crosses the
     // outer loop) crossed exactly twice.

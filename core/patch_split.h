@@ -56,6 +56,11 @@ template <class Point>
 std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& problem,
                                                         const std::function<int(std::uint32_t)>& side);
 
+/// The k-th smallest of values (k < values.size(), finite values): the value
+/// std::nth_element would put at position k, in O(n) without copying them all
+/// (the cut's median point, of up to millions of coordinates).
+double kth_smallest(const std::vector<double>& values, std::size_t k);
+
 /// Cuts the domain (no constraints; they are not split) at a line across its longer
 /// side through the median point (else the 40, 60, 30 or 70 percent point) that
 /// meets the outer loop twice and no hole, where the corridor's sides are simple

@@ -19,6 +19,7 @@
 
 #include "check/quality.h"
 #include "core/edge_map.h"
+#include "test_models.h"
 #include "generate/hard_clouds.h"
 #include "core/patch_split.h"
 #include "core/surface_checks.h"
@@ -211,4 +212,31 @@ TEST_CASE("plane domains cut into small pieces stay constrained Delaunay: holes,
     o.threads = 1;
     CHECK(mesh(domains[i], o).triangles == r.triangles);
   }
+}
+
+TEST_CASE("kth_smallest, the cut's median, equals std::nth_element's value", "[plane][split]") {
+  sdmesh::test::Rng rng(71);
+  auto check = [](std::vector<double> values, const std::string& what) {
+    CAPTURE(what, values.size());
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t k : {std::size_t{0}, values.size() / 3, values.size() / 2, values.size() - 1}) {
+      CAPTURE(k);
+      CHECK(detail::kth_smallest(values, k) == sorted[k]);
+    }
+  };
+  std::vector<double> uniform, clustered, repeated, wide, tiny, constant(500, 2.5);
+  for (int i = 0; i < 100000; ++i) uniform.push_back(rng.uniform(-1, 1));
+  // Nearly all in one bucket: the selection then runs on almost everything.
+  for (int i = 0; i < 20000; ++i) clustered.push_back(i % 1000 == 0 ? rng.uniform(-1e6, 1e6) : 1 + 1e-12 * rng.uniform(0, 1));
+  for (int i = 0; i < 30000; ++i) repeated.push_back(static_cast<double>(i % 7));  // ties across the median
+  for (int i = 0; i < 5000; ++i) wide.push_back(rng.uniform(-1, 1) * 1.5e308);  // hi - lo overflows
+  for (int i = 0; i < 5000; ++i) tiny.push_back(rng.uniform(0, 1) * 1e-310);    // 4096 / range overflows
+  check(uniform, "uniform");
+  check(clustered, "clustered");
+  check(repeated, "repeated");
+  check(wide, "wide");
+  check(tiny, "tiny");
+  check(constant, "constant");
+  check({3.0}, "one value");
 }
