@@ -19,33 +19,39 @@ constexpr std::uint32_t kNo = ~std::uint32_t{0};
 // Values are counted in 4096 buckets by a non-decreasing function of the value
 // ((v - lo) * scale, rounded down: monotone under rounding), so every value of a
 // lower bucket is smaller than every value of a higher one; the bucket that holds
-// rank k is collected and the selection runs in it alone.
-double kth_smallest(const std::vector<double>& values, std::size_t k) {
-  constexpr std::size_t kBuckets = 4096;
+// rank k is collected and the selection runs in it alone. The counts are made once
+// for every rank asked.
+Ranks::Ranks(const std::vector<double>& values) : values_(&values), count_(kBuckets, 0) {
+  if (values.empty()) return;
   const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  const double lo = *lo_it, hi = *hi_it;
-  if (!(hi > lo)) return lo;
-  const double range = hi - lo, scale = static_cast<double>(kBuckets) / range;
-  if (!(range <= std::numeric_limits<double>::max()) || !(scale <= 1e300)) {  // no finite buckets
-    std::vector<double> all = values;
-    std::nth_element(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k), all.end());
-    return all[k];
-  }
-  auto bucket = [&](double v) {
-    return std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((v - lo) * scale));
-  };
-  std::vector<std::size_t> count(kBuckets, 0);
-  for (double v : values) ++count[bucket(v)];
+  lo_ = *lo_it;
+  const double range = *hi_it - lo_;
+  scale_ = static_cast<double>(kBuckets) / range;
+  // One bucket where there are no finite ones (equal values, a range that overflows,
+  // or one so small that 4096 / range does).
+  if (!(range > 0 && range <= std::numeric_limits<double>::max() && scale_ <= 1e300)) scale_ = 0;
+  for (double v : values) ++count_[bucket(v)];
+}
+
+double Ranks::kth_smallest(std::size_t k) const {
   std::size_t b = 0, below = 0;
-  while (below + count[b] <= k) below += count[b++];
+  while (below + count_[b] <= k) below += count_[b++];
   std::vector<double> in;
-  in.reserve(count[b]);
-  for (double v : values)
+  in.reserve(count_[b]);
+  for (double v : *values_)
     if (bucket(v) == b) in.push_back(v);
   const auto at = in.begin() + static_cast<std::ptrdiff_t>(k - below);
   std::nth_element(in.begin(), at, in.end());
   return *at;
 }
+
+std::size_t Ranks::bucket(double v) const {
+  // scale_ 0: every value in bucket 0 (no product of an infinite difference with it).
+  if (scale_ == 0) return 0;
+  return std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((v - lo_) * scale_));
+}
+
+double kth_smallest(const std::vector<double>& values, std::size_t k) { return Ranks(values).kth_smallest(k); }
 
 template <class Point>
 bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(std::uint32_t)>& side,
@@ -205,8 +211,9 @@ bool split_patch(const PatchProblem<Point>& pr, PatchSplit<Point>& out, Walk wal
   // w of the cut, w from 8 spacings doubling while the walk's ball queries reach
   // past the band (only then could a point outside it matter).
   std::vector<std::uint32_t> local(n, kNo);
+  const Ranks ranks(values);
   for (double q : {0.5, 0.4, 0.6, 0.3, 0.7}) {
-    const double c = kth_smallest(values, static_cast<std::size_t>(q * static_cast<double>(n - 1)));
+    const double c = ranks.kth_smallest(static_cast<std::size_t>(q * static_cast<double>(n - 1)));
     const std::function<int(std::uint32_t)> side = [&](std::uint32_t v) { return values[v] < c ? 0 : 1; };
     // One loop (in the plane the outer one: a line crossing a hole also crosses the
     // outer loop) crossed exactly twice.

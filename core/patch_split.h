@@ -58,7 +58,20 @@ std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point
 
 /// The k-th smallest of values (k < values.size(), finite values): the value
 /// std::nth_element would put at position k, in O(n) without copying them all
-/// (the cut's median point, of up to millions of coordinates).
+/// (the cut's median point, of up to millions of coordinates). Ranks counts the
+/// values once for several ranks (kept by reference).
+class Ranks {
+ public:
+  explicit Ranks(const std::vector<double>& values);
+  double kth_smallest(std::size_t k) const;
+
+ private:
+  static constexpr std::size_t kBuckets = 4096;
+  std::size_t bucket(double v) const;
+  const std::vector<double>* values_;
+  std::vector<std::size_t> count_;
+  double lo_ = 0, scale_ = 0;
+};
 double kth_smallest(const std::vector<double>& values, std::size_t k);
 
 /// Cuts the domain (no constraints; they are not split) at a line across its longer

@@ -71,11 +71,12 @@ std::vector<std::uint32_t> join_twins(std::size_t n_corridor, std::array<std::si
   const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * n_corridor);
   const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * n_faces[0]);
   const std::size_t total = offset1 + part_twins[1].size();
-  twins.reserve(total);
-  advise_huge_pages(twins.data(), total * sizeof(std::uint32_t));
-  twins.assign(offset0, kNoTwin);
-  for (int k = 0; k < 2; ++k)
-    for (std::uint32_t t : part_twins[k]) twins.push_back(t == kNoTwin ? t : t + (k == 0 ? offset0 : offset1));
+  assign_huge(twins, total, kNoTwin);
+  std::uint32_t* out = twins.data() + offset0;
+  for (int k = 0; k < 2; ++k) {
+    const std::uint32_t shift = k == 0 ? offset0 : offset1;
+    for (std::uint32_t t : part_twins[k]) *out++ = t == kNoTwin ? t : t + shift;
+  }
   return twins;
 }
 
