@@ -19,18 +19,19 @@ constexpr std::uint32_t kNo = ~std::uint32_t{0};
 // Values are counted in 4096 buckets by a non-decreasing function of the value
 // ((v - lo) * scale, rounded down: monotone under rounding), so every value of a
 // lower bucket is smaller than every value of a higher one; the bucket that holds
-// rank k is collected and the selection runs in it alone. The counts are made once
-// for every rank asked.
-Ranks::Ranks(const std::vector<double>& values) : values_(&values), count_(kBuckets, 0) {
+// rank k is collected and the selection runs in it alone. The buckets are found
+// once for every rank asked.
+Ranks::Ranks(const std::vector<double>& values) : values_(&values), count_(kBuckets, 0), bucket_(values.size(), 0) {
   if (values.empty()) return;
   const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  lo_ = *lo_it;
-  const double range = *hi_it - lo_;
-  scale_ = static_cast<double>(kBuckets) / range;
+  const double lo = *lo_it, range = *hi_it - lo, scale = static_cast<double>(kBuckets) / range;
   // One bucket where there are no finite ones (equal values, a range that overflows,
   // or one so small that 4096 / range does).
-  if (!(range > 0 && range <= std::numeric_limits<double>::max() && scale_ <= 1e300)) scale_ = 0;
-  for (double v : values) ++count_[bucket(v)];
+  if (range > 0 && range <= std::numeric_limits<double>::max() && scale <= 1e300)
+    for (std::size_t i = 0; i < values.size(); ++i)
+      bucket_[i] = static_cast<std::uint16_t>(
+          std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((values[i] - lo) * scale)));
+  for (std::uint16_t b : bucket_) ++count_[b];
 }
 
 double Ranks::kth_smallest(std::size_t k) const {
@@ -38,17 +39,12 @@ double Ranks::kth_smallest(std::size_t k) const {
   while (below + count_[b] <= k) below += count_[b++];
   std::vector<double> in;
   in.reserve(count_[b]);
-  for (double v : *values_)
-    if (bucket(v) == b) in.push_back(v);
+  const std::vector<double>& values = *values_;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (bucket_[i] == b) in.push_back(values[i]);
   const auto at = in.begin() + static_cast<std::ptrdiff_t>(k - below);
   std::nth_element(in.begin(), at, in.end());
   return *at;
-}
-
-std::size_t Ranks::bucket(double v) const {
-  // scale_ 0: every value in bucket 0 (no product of an infinite difference with it).
-  if (scale_ == 0) return 0;
-  return std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((v - lo_) * scale_));
 }
 
 double kth_smallest(const std::vector<double>& values, std::size_t k) { return Ranks(values).kth_smallest(k); }

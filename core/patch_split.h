@@ -67,10 +67,9 @@ class Ranks {
 
  private:
   static constexpr std::size_t kBuckets = 4096;
-  std::size_t bucket(double v) const;
   const std::vector<double>* values_;
-  std::vector<std::size_t> count_;
-  double lo_ = 0, scale_ = 0;
+  std::vector<std::size_t> count_;     // per bucket, its values
+  std::vector<std::uint16_t> bucket_;  // per value, its bucket
 };
 double kth_smallest(const std::vector<double>& values, std::size_t k);
 
