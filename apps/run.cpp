@@ -11,6 +11,10 @@
 
 #include <CLI/CLI.hpp>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <sdmesh/version.h>
 
 #include "apps/cli.h"
@@ -127,9 +131,32 @@ int dispatch(const Program& program, int argc, const char* const* argv, std::ost
   throw tools::UsageError("no command given (see: " + name + " --help)");
 }
 
+// The meshers' big arrays are allocated and freed stage after stage (the patches'
+// points, grids, fronts, triangles, twins, half-edges). glibc serves a block above
+// 128 KiB (a threshold that grows only as such blocks are freed) from a mapping of
+// its own and unmaps it on free, so the next array is faulted in again page by
+// page: at 10^6 points about 54 000 minor faults and half a second of system time
+// in the mesh stage, most of them for memory the process had just given back.
+// Blocks up to 32 MiB (glibc's largest threshold) come from the heap instead, and
+// freed memory stays with the process (up to 1 GiB above the heap's top) for the
+// next stage: 25 000 faults, a third of the system time. The peak resident size is
+// that of the largest stage either way. A process-wide setting, so the
+// executables' (this function), not the library's.
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    return true;
+  }();
+  (void)done;
+#endif
+}
+
 }  // namespace
 
 int run(const Program& program, int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  keep_freed_memory();
   try {
     const int code = dispatch(program, argc, argv, out, err);
     out.flush();
