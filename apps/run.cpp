@@ -144,12 +144,8 @@ int dispatch(const Program& program, int argc, const char* const* argv, std::ost
 // executables' (this function), not the library's.
 void keep_freed_memory() {
 #if defined(__GLIBC__)
-  static const bool done = [] {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 1 << 30);
-    return true;
-  }();
-  (void)done;
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
 }
 

@@ -28,6 +28,23 @@ inline std::uint64_t pack_cube(std::uint64_t x, std::uint64_t y, std::uint64_t z
   return (x << 42) | (y << 21) | z;
 }
 
+/// The cubes of a box (cube coordinates, inclusive on each axis): the 3D grids'
+/// queries and the surface front's segments walk them.
+struct CubeRange {
+  std::uint64_t x0, x1, y0, y1, z0, z1;
+  /// How many (as a double: it may not fit an integer).
+  double count() const {
+    return static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) * static_cast<double>(z1 - z0 + 1);
+  }
+  /// Calls f(pack_cube(x, y, z)) for every cube, x slowest.
+  template <class F>
+  [[gnu::always_inline]] void for_each(F&& f) const {
+    for (std::uint64_t x = x0; x <= x1; ++x)
+      for (std::uint64_t y = y0; y <= y1; ++y)
+        for (std::uint64_t z = z0; z <= z1; ++z) f(pack_cube(x, y, z));
+  }
+};
+
 /// A slot of a pool with a free list: the last one freed, or when none, a new one
 /// that grow() appends and returns the index of.
 template <class Grow>

@@ -162,14 +162,12 @@ class PointGrid3 {
   /// number of points, the cubes up to kMaxRingCubes. False, out untouched, for a
   /// bigger ball.
   bool wide_radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
-    Cubes b;
+    CubeRange b;
     if (!ball_cubes(c, radius, b) || b.count() > kMaxRingCubes) return false;
-    for (std::uint64_t x = b.x0; x <= b.x1; ++x)
-      for (std::uint64_t y = b.y0; y <= b.y1; ++y)
-        for (std::uint64_t z = b.z0; z <= b.z1; ++z) {
-          const std::uint32_t id = ids_.find((x << 42) | (y << 21) | z);
-          if (id != EdgeMap::kNone) scan(c, radius * radius, start_[id], start_[id + 1], out);
-        }
+    b.for_each([&](std::uint64_t cube) {
+      const std::uint32_t id = ids_.find(cube);
+      if (id != EdgeMap::kNone) scan(c, radius * radius, start_[id], start_[id + 1], out);
+    });
     return true;
   }
 
@@ -179,34 +177,27 @@ class PointGrid3 {
   /// false, out untouched, when the ball is too big for the grid (kMaxCells,
   /// kMaxPoints). O(cubes + points in them).
   bool radius_query(const Vec3& c, double radius, std::vector<std::uint32_t>& out) const {
-    Cubes b;
+    CubeRange b;
     if (!ball_cubes(c, radius, b) || b.count() > kMaxCells) return false;
     std::uint32_t first[kMaxCells], last[kMaxCells];
     std::uint32_t n_runs = 0, n_points = 0;
-    for (std::uint64_t x = b.x0; x <= b.x1; ++x)
-      for (std::uint64_t y = b.y0; y <= b.y1; ++y)
-        for (std::uint64_t z = b.z0; z <= b.z1; ++z) {
-          const std::uint32_t id = ids_.find((x << 42) | (y << 21) | z);
-          if (id == EdgeMap::kNone) continue;
-          first[n_runs] = start_[id];
-          last[n_runs] = start_[id + 1];
-          n_points += last[n_runs] - first[n_runs];
-          ++n_runs;
-        }
+    b.for_each([&](std::uint64_t cube) {
+      const std::uint32_t id = ids_.find(cube);
+      if (id == EdgeMap::kNone) return;
+      first[n_runs] = start_[id];
+      last[n_runs] = start_[id + 1];
+      n_points += last[n_runs] - first[n_runs];
+      ++n_runs;
+    });
     if (n_points > kMaxPoints) return false;
     for (std::uint32_t k = 0; k < n_runs; ++k) scan(c, radius * radius, first[k], last[k], out);
     return true;
   }
 
  private:
-  // The cubes of a ball's box (cube coordinates, inclusive).
-  struct Cubes {
-    std::uint64_t x0, x1, y0, y1, z0, z1;
-    std::uint64_t count() const { return (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1); }
-  };
   // The box of the ball, widened far beyond rounding so that no point of the ball
   // falls outside its cubes; false for a ball too big to count its cubes.
-  bool ball_cubes(const Vec3& c, double radius, Cubes& b) const {
+  bool ball_cubes(const Vec3& c, double radius, CubeRange& b) const {
     const double m = radius * kGridSlack + kGridSlack * (std::abs(c.x) + std::abs(c.y) + std::abs(c.z)) + kNoZero;
     const double w = radius + m;
     b = {coord(c.x - w, origin_.x), coord(c.x + w, origin_.x), coord(c.y - w, origin_.y),

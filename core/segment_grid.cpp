@@ -108,14 +108,14 @@ void SegmentGrid2::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
 void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   if (slot >= seg_cells_.size()) seg_cells_.resize(slot + 1);
   SegmentCells& mine = seg_cells_[slot];
-  const Cubes box = cubes((*points_)[a], (*points_)[b]);
+  const CubeRange box = cubes((*points_)[a], (*points_)[b]);
   if (box.count() > kMaxCubes) {
     mine.n = SegmentCells::kLong;
     long_.push_back(slot);
     return;
   }
   mine.n = 0;
-  for_each_cube(box, [&](std::uint64_t cube) {
+  box.for_each([&](std::uint64_t cube) {
     std::uint32_t id = cell_ids_.find(cube);
     if (id == EdgeMap::kNone) {
       id = reuse_or_grow(free_cells_, [&] {
@@ -150,7 +150,7 @@ void SegmentGrid3::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
   } else if (mine.n <= SegmentCells::kMax) {
     for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
   } else {
-    for_each_cube(cubes((*points_)[a], (*points_)[b]), [&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
+    cubes((*points_)[a], (*points_)[b]).for_each([&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
   }
 }
 

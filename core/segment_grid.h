@@ -89,25 +89,11 @@ class SegmentGrid3 {
 
  private:
   std::uint64_t index(double v, double o) const { return cube_coord((v - o) * inv_cell_); }
-  // The cubes a box lo..hi meets (cube coordinates, inclusive; lo and hi in any
-  // order on each axis), and how many (as a double: it may not fit).
-  struct Cubes {
-    std::uint64_t x0, x1, y0, y1, z0, z1;
-    double count() const {
-      return static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) * static_cast<double>(z1 - z0 + 1);
-    }
-  };
-  Cubes cubes(const Vec3& lo, const Vec3& hi) const {
+  // The cubes a box lo..hi meets (lo and hi in any order on each axis).
+  CubeRange cubes(const Vec3& lo, const Vec3& hi) const {
     return {index(std::min(lo.x, hi.x), origin_.x), index(std::max(lo.x, hi.x), origin_.x),
             index(std::min(lo.y, hi.y), origin_.y), index(std::max(lo.y, hi.y), origin_.y),
             index(std::min(lo.z, hi.z), origin_.z), index(std::max(lo.z, hi.z), origin_.z)};
-  }
-  // Calls f(cube key) for every cube of c.
-  template <class F>
-  [[gnu::always_inline]] static void for_each_cube(const Cubes& c, F&& f) {
-    for (std::uint64_t x = c.x0; x <= c.x1; ++x)
-      for (std::uint64_t y = c.y0; y <= c.y1; ++y)
-        for (std::uint64_t z = c.z0; z <= c.z1; ++z) f(pack_cube(x, y, z));
   }
 
   const std::vector<Vec3>* points_ = nullptr;
@@ -131,12 +117,12 @@ class SegmentGrid3 {
 template <class F>
 [[gnu::always_inline]] inline bool SegmentGrid3::for_each_candidate(const Vec3& lo, const Vec3& hi, std::size_t n_slots, F&& f) const {
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-  const Cubes box = cubes(lo, hi);
+  const CubeRange box = cubes(lo, hi);
   if (extent > 16 * cell_ && box.count() > 4 * static_cast<double>(n_slots) + 64) return false;
   for (std::uint32_t slot : long_)
     if (f(slot)) return true;
   bool stop = false;
-  for_each_cube(box, [&](std::uint64_t cube) {
+  box.for_each([&](std::uint64_t cube) {
     if (stop) return;
     const std::uint32_t id = cell_ids_.find(cube);
     if (id == EdgeMap::kNone) return;

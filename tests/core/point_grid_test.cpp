@@ -180,28 +180,25 @@ void check_cloud3(const Cloud3& cl, std::uint64_t seed) {
     if (q % 5 == 0) r = exact_radius(dist2(c, pts[rng.next() % n]));  // a point exactly on the sphere
     if (q % 7 == 0) r = cl.cell * static_cast<double>(1 + rng.next() % 2);  // a whole number of cells
     CAPTURE(q, c.x, c.y, c.z, r);
-    std::vector<std::uint32_t> out = {0xdeadbeefu};
-    if (grid.radius_query(c, r, out)) {
-      ++n_answered;
+    // A query appends the ball's points after what out held, or declines and leaves
+    // out as it was; returns whether it answered.
+    auto check_query = [&](auto&& query) {
+      std::vector<std::uint32_t> out = {0xdeadbeefu};
+      if (!query(out)) {
+        REQUIRE(out == std::vector<std::uint32_t>{0xdeadbeefu});
+        return false;
+      }
       REQUIRE(out.front() == 0xdeadbeefu);
       out.erase(out.begin());
       std::sort(out.begin(), out.end());
       REQUIRE(out == brute_ball(pts, c, r));
-    } else {
-      REQUIRE(out == std::vector<std::uint32_t>{0xdeadbeefu});
-      REQUIRE(too_big(pts, cl, c, r));
-    }
+      return true;
+    };
+    if (check_query([&](std::vector<std::uint32_t>& out) { return grid.radius_query(c, r, out); })) ++n_answered;
+    else REQUIRE(too_big(pts, cl, c, r));
     // The cold callers' query: the same points, declined only past kMaxRingCubes.
-    std::vector<std::uint32_t> wide = {0xdeadbeefu};
-    if (grid.wide_radius_query(c, r, wide)) {
-      REQUIRE(wide.front() == 0xdeadbeefu);
-      wide.erase(wide.begin());
-      std::sort(wide.begin(), wide.end());
-      REQUIRE(wide == brute_ball(pts, c, r));
-    } else {
-      REQUIRE(wide == std::vector<std::uint32_t>{0xdeadbeefu});
+    if (!check_query([&](std::vector<std::uint32_t>& out) { return grid.wide_radius_query(c, r, out); }))
       REQUIRE(cubes_spanned(cl, c, r) > PointGrid3::kMaxRingCubes);
-    }
   }
   CAPTURE(n_answered);
   if (cl.expect_answers) CHECK(n_answered >= n_radius / 4);
