@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(sdmesh_commands STATIC
   run.cpp
+  huge_heap.cpp
   options.cpp
   reports.cpp
   progress_bar.cpp

@@ -79,6 +79,7 @@ std::string report_json(const MeshArgs& a, const Model& model, const MeshResult&
   j["input"] = a.input;
   j["output"] = *a.output;
   j["threads"] = threads;
+  j["heap_huge_pages"] = heap_on_huge_pages();
   j["input_points"] = model.n_points();
   j["patches"] = result.patches.size();
   // Constraints inside patches (embedded curves: .poly's open chains, MPC's

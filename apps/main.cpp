@@ -5,6 +5,7 @@
 #include "apps/cli.h"
 
 int main(int argc, char** argv) {
+  sdmesh::cli::restart_with_huge_heap(argv);
   // run() catches everything itself; this guard only covers failures of the
   // streams it prints to.
   try {
