@@ -140,12 +140,21 @@ int dispatch(const Program& program, int argc, const char* const* argv, std::ost
 // Blocks up to 32 MiB (glibc's largest threshold) come from the heap instead, and
 // freed memory stays with the process (up to 1 GiB above the heap's top) for the
 // next stage: 25 000 faults, a third of the system time. The peak resident size is
-// that of the largest stage either way. A process-wide setting, so the
-// executables' (this function), not the library's.
+// that of the largest stage either way. One arena for every thread: glibc gives
+// each new thread an arena of its own, and a block freed goes back to the arena
+// it came from, so the worker threads never reused what the main thread had freed
+// (the file's bytes, the model's set-up, the first cut) and the joins, the
+// half-edges and the OpenMesh arrays were faulted in fresh (zeroed by the kernel
+// at about 1.2 GB/s on this machine: docs/performance.md). With one arena the
+// 10^6-point plane's mesh stage on 2 threads goes 0.50 -> 0.42 s and its peak
+// 375 -> 327 MB; small blocks still come from each thread's cache without a lock.
+// Process-wide settings, so the executables' (this function), not the library's;
+// set before any thread of TBB's allocates.
 void keep_freed_memory() {
 #if defined(__GLIBC__)
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_ARENA_MAX, 1);
 #endif
 }
 
