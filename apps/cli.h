@@ -43,13 +43,14 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
 /// arguments and environment) with glibc's malloc asking for transparent huge
 /// pages for its heap (GLIBC_TUNABLES glibc.malloc.hugetlb=1, read only at start).
 /// Each first touch of heap memory then faults in 2 MiB instead of 4 KiB: at 10^6
-/// points `sdmesh mesh` takes 1 500 page faults instead of 46 000, and its read and
-/// mesh stages 0.35 -> 0.10 s and about 0.25 s less (docs/performance.md). Returns
-/// without restarting where that cannot help or was decided already: not Linux with
-/// glibc, a sanitizer build, under valgrind, the kernel's huge pages not "madvise"
-/// (with "always" the heap has them anyway), GLIBC_TUNABLES naming the tunable
-/// already (glibc.malloc.hugetlb=0 keeps them off), or the restart failing. For
-/// main() only, before anything else: the library never restarts its caller.
+/// points `sdmesh mesh` takes 1 500 page faults instead of 46 000, and its read
+/// and mesh stages 0.34 -> 0.10 s and 0.98 -> 0.84 s (docs/performance.md).
+/// Returns without restarting where that cannot help or was decided already: not
+/// Linux with glibc, a sanitizer build, under valgrind, a secure-execution
+/// (set-user-ID) process, the kernel's huge pages not "madvise" (with "always"
+/// the heap has them anyway), GLIBC_TUNABLES naming the tunable already
+/// (glibc.malloc.hugetlb=0 keeps them off), or the restart failing. For main()
+/// only, before anything else: the library never restarts its caller.
 void restart_with_huge_heap(char** argv);
 
 /// Whether this process's glibc heap asks for huge pages (GLIBC_TUNABLES sets

@@ -5,6 +5,7 @@
 #include <string>
 
 #if defined(__linux__)
+#include <sys/auxv.h>
 #include <unistd.h>
 #endif
 
@@ -41,6 +42,9 @@ bool heap_on_huge_pages() {
 void restart_with_huge_heap(char** argv) {
 #if defined(__linux__) && defined(__GLIBC__)
   if (kSanitized || !argv || !argv[0]) return;
+  // Set-user-ID and the like: glibc would drop the variable, and we would restart
+  // again and again.
+  if (getauxval(AT_SECURE) != 0) return;
   const char* given = std::getenv("GLIBC_TUNABLES");
   if (given && std::strstr(given, kTunable)) return;  // the caller decided (=0 keeps it off)
   const char* preload = std::getenv("LD_PRELOAD");
