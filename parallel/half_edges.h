@@ -51,10 +51,14 @@ struct PatchTopology {
 /// slot, its twin as the front knew it (mesh_plane()), or kNone where it did not
 /// (then paired by its ends), completed in place. Checked, not trusted: a pair must
 /// run one edge both ways, and every vertex's out-edges must end at distinct
-/// vertices; the search then never runs.
+/// vertices; the search then never runs. alone: whether the patch is alone on the
+/// critical path (it holds most of the model's points), so that its passes run in
+/// parallel when it is big; beside other patches' tasks they run serially (the
+/// other threads are busy, and there the parallel passes took 3.7x the CPU of the
+/// serial ones: docs/performance.md, session 12). The result is the same either way.
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points,
-                             std::vector<std::uint32_t> twins = {});
+                             std::vector<std::uint32_t> twins = {}, bool alone = true);
 
 /// The half-edge mesh from each patch's topology: `result` holds the final
 /// triangles (patch p's already reversed when flip[p]), topology[p] was built from

@@ -231,8 +231,10 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, wanted)
                                          : run_surface(prepared, p, options, slot.report, global, placed, wanted);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
-  // parallel for a big patch (the one of a one-patch model is alone by then).
+  // parallel for a big patch that holds most of the model's points (the one of a
+  // one-patch model is alone by then); beside other patches, serially.
   const std::size_t F = local.size();
+  const bool alone = 2 * prepared.size(p) >= prepared.model->n_points();
   std::unique_ptr<std::atomic<char>[]> used(new std::atomic<char>[global.size()]());
   slot.triangles.resize(F);
   auto map = [&](std::size_t first, std::size_t last) {
@@ -242,7 +244,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
       slot.triangles[f] = {global[t[0]], global[t[1]], global[t[2]]};
     }
   };
-  if (F >= kParallelMap)
+  if (alone && F >= kParallelMap)
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, F, kParallelMap / 4),
                       [&](const tbb::blocked_range<std::size_t>& r) { map(r.begin(), r.end()); });
   else
@@ -256,7 +258,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   if (!options.stitch) return;
   // The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
   const auto t1 = Clock::now();
-  slot.topology = patch_topology(local, std::move(global), prepared.model->points, std::move(twins));
+  slot.topology = patch_topology(local, std::move(global), prepared.model->points, std::move(twins), alone);
   slot.report.seconds_stitch = seconds_since(t1);
 }
 

@@ -251,3 +251,33 @@ TEST_CASE("patch_topology refuses front twins that lie about the faces", "[front
   std::vector<std::uint32_t> unknown(12, kNo);
   require_same(detail::patch_topology(fan, global, points, unknown), detail::patch_topology(fan, global, points));
 }
+
+TEST_CASE("patch_topology's parallel passes give what its serial ones give, for patches big enough to split",
+          "[front][twins][parallel]") {
+  // Over 4 * 2^14 faces a patch alone on the critical path takes the parallel
+  // passes, one beside other patches the serial ones (alone = false).
+  const Model holes = generate_plane_holes(0.005, 4);  // about 39 000 points, 78 000 faces
+  const Model cap = generate_sphere_cap(sphere_cap_rho_for_triangles(2.4e5));  // 3 patches of 80 000 faces
+  for (const Model* m : {&holes, &cap}) {
+    const detail::PreparedModel prepared = detail::prepare_model(*m);
+    for (std::size_t p = 0; p < m->patches.size(); ++p) {
+      detail::PatchMesh slot;
+      tbb::task_arena(2).execute([&] { detail::mesh_patch(prepared, p, Options{}, slot); });
+      REQUIRE_FALSE(slot.error);
+      REQUIRE(slot.triangles.size() > 4 * (std::size_t{1} << 14));
+      std::map<std::uint32_t, std::uint32_t> local_of;
+      for (std::uint32_t v = 0; v < slot.topology.global.size(); ++v) local_of[slot.topology.global[v]] = v;
+      Triangles local = slot.triangles;
+      for (auto& t : local)
+        for (auto& v : t) v = local_of.at(v);
+      detail::PatchTopology split, serial;
+      tbb::task_arena(2).execute([&] {
+        split = detail::patch_topology(local, slot.topology.global, m->points, {}, /*alone=*/true);
+        serial = detail::patch_topology(local, slot.topology.global, m->points, {}, /*alone=*/false);
+      });
+      REQUIRE(split.ok);
+      require_same(split, serial);
+      require_same(slot.topology, serial);  // and the front's twins, checked, give the same
+    }
+  }
+}
