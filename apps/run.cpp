@@ -147,7 +147,7 @@ int dispatch(const Program& program, int argc, const char* const* argv, std::ost
 // half-edges and the OpenMesh arrays were faulted in fresh (zeroed by the kernel
 // at about 1.2 GB/s on this machine: docs/performance.md). With one arena the
 // 10^6-point plane's mesh stage on 2 threads goes 0.50 -> 0.42 s and its peak
-// 375 -> 327 MB; small blocks still come from each thread's cache without a lock.
+// 375 -> 323 MB; small blocks still come from each thread's cache without a lock.
 // Process-wide settings, so the executables' (this function), not the library's;
 // set before any thread of TBB's allocates.
 void keep_freed_memory() {

@@ -84,10 +84,10 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   if (3 * F >= PatchTopology::kBoundary) return fail();
   // A patch much larger than the others is alone on the critical path once they
   // are done: its passes run in parallel (nested in the patch's task; serial below
-  // 4 kGrain faces, or where the caller says the patch is not alone). Each writes only its own elements, or places
-  // slots with relaxed atomic counters where the order within a vertex's list does
-  // not matter (the twin search; first_slot is the lowest slot either way), so the
-  // result does not depend on the split.
+  // 4 kGrain faces, or where the caller says the patch is not alone). Each writes
+  // only its own elements, or places slots with relaxed atomic counters where the
+  // order within a vertex's list does not matter (the twin search; first_slot is
+  // the lowest slot either way), so the result does not depend on the split.
   const bool parallel = alone && F >= 4 * kGrain && tbb::this_task_arena::max_concurrency() > 1;
   auto for_range = [](std::size_t n, const auto& body) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain),
