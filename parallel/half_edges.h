@@ -52,10 +52,17 @@ struct PatchTopology {
 /// (then paired by its ends), completed in place. Checked, not trusted: a pair must
 /// run one edge both ways, and every vertex's out-edges must end at distinct
 /// vertices; the search then never runs. alone: whether the patch is alone on the
-/// critical path (it holds most of the model's points), so that its passes run in
-/// parallel when it is big; beside other patches' tasks they run serially (the
-/// other threads are busy, and there the parallel passes took 3.7x the CPU of the
-/// serial ones: docs/performance.md, session 12). The result is the same either way.
+/// critical path (alone_on_critical_path()), so that its passes run in parallel
+/// when it is big; beside other patches' tasks they run serially (the other
+/// threads are busy, and there the parallel passes took 3.7x the CPU of the serial
+/// ones: docs/performance.md, session 12). The result is the same either way.
+/// Whether a patch of patch_points points is alone on the critical path of meshing
+/// (or stitching) a model of model_points points, all patches at once: it holds at
+/// least half of them, so the others are done long before it.
+inline bool alone_on_critical_path(std::size_t patch_points, std::size_t model_points) {
+  return 2 * patch_points >= model_points;
+}
+
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points,
                              std::vector<std::uint32_t> twins = {}, bool alone = true);

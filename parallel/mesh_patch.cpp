@@ -234,7 +234,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   // parallel for a big patch that holds most of the model's points (the one of a
   // one-patch model is alone by then); beside other patches, serially.
   const std::size_t F = local.size();
-  const bool alone = 2 * prepared.size(p) >= prepared.model->n_points();
+  const bool alone = alone_on_critical_path(prepared.size(p), prepared.model->n_points());
   std::unique_ptr<std::atomic<char>[]> used(new std::atomic<char>[global.size()]());
   slot.triangles.resize(F);
   auto map = [&](std::size_t first, std::size_t last) {

@@ -90,7 +90,8 @@ std::shared_ptr<TriMesh> build_in_bulk(const Model& model, const MeshResult& res
         local[lf][k] = static_cast<std::uint32_t>(
             std::lower_bound(global.begin(), global.end(), result.triangles[faces[p][lf]][k]) -
             global.begin());
-    topology[p] = patch_topology(local, std::move(global), model.points);
+    const bool alone = alone_on_critical_path(global.size(), model.n_points());
+    topology[p] = patch_topology(local, std::move(global), model.points, {}, alone);
     topology[p].face_ids = std::move(faces[p]);
   });
   return assemble(model, result, topology, std::vector<char>(P, 0));
