@@ -47,8 +47,6 @@ double Ranks::kth_smallest(std::size_t k) const {
   return *at;
 }
 
-double kth_smallest(const std::vector<double>& values, std::size_t k) { return Ranks(values).kth_smallest(k); }
-
 template <class Point>
 bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(std::uint32_t)>& side,
                         const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,

@@ -56,10 +56,10 @@ template <class Point>
 std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& problem,
                                                         const std::function<int(std::uint32_t)>& side);
 
-/// The k-th smallest of values (k < values.size(), finite values): the value
-/// std::nth_element would put at position k, in O(n) without copying them all
-/// (the cut's median point, of up to millions of coordinates). Ranks counts the
-/// values once for several ranks (kept by reference).
+/// The k-th smallest of values (kth_smallest(k), k < values.size(), finite
+/// values): the value std::nth_element would put at position k, in O(n) without
+/// copying them all (the cut's median point, of up to millions of coordinates).
+/// The values are counted once for every rank asked (kept by reference).
 class Ranks {
  public:
   explicit Ranks(const std::vector<double>& values);
@@ -71,7 +71,6 @@ class Ranks {
   std::vector<std::size_t> count_;     // per bucket, its values
   std::vector<std::uint16_t> bucket_;  // per value, its bucket
 };
-double kth_smallest(const std::vector<double>& values, std::size_t k);
 
 /// Cuts the domain (no constraints; they are not split) at a line across its longer
 /// side through the median point (else the 40, 60, 30 or 70 percent point) that

@@ -214,7 +214,7 @@ TEST_CASE("plane domains cut into small pieces stay constrained Delaunay: holes,
   }
 }
 
-TEST_CASE("kth_smallest, the cut's median, equals std::nth_element's value", "[plane][split]") {
+TEST_CASE("Ranks::kth_smallest, the cut's median, equals std::nth_element's value", "[plane][split]") {
   sdmesh::test::Rng rng(71);
   auto check = [](std::vector<double> values, const std::string& what) {
     CAPTURE(what, values.size());
@@ -222,7 +222,7 @@ TEST_CASE("kth_smallest, the cut's median, equals std::nth_element's value", "[p
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t k : {std::size_t{0}, values.size() / 3, values.size() / 2, values.size() - 1}) {
       CAPTURE(k);
-      CHECK(detail::kth_smallest(values, k) == sorted[k]);
+      CHECK(detail::Ranks(values).kth_smallest(k) == sorted[k]);
     }
   };
   std::vector<double> uniform, clustered, repeated, wide, tiny, constant(500, 2.5);
