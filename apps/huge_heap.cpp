@@ -36,7 +36,10 @@ bool heap_on_huge_pages() {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (!tunables) return false;
   const char* at = std::strstr(tunables, kTunable);
-  return at && at[std::strlen(kTunable)] == '=' && at[std::strlen(kTunable) + 1] != '0';
+  if (!at || at[std::strlen(kTunable)] != '=') return false;
+  // glibc's values: 0 off, 1 transparent huge pages, 2 reserved ones; another is ignored.
+  const char* value = at + std::strlen(kTunable) + 1;
+  return (value[0] == '1' || value[0] == '2') && (value[1] == '\0' || value[1] == ':');
 }
 
 void restart_with_huge_heap(char** argv) {
