@@ -25,45 +25,43 @@ class EdgeMap {
   /// The value stored for key, or kNone.
   std::uint32_t find(std::uint64_t key) const {
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return values_[i];
-      if (keys_[i] == kEmpty) return kNone;
+      if (entries_[i].key == key) return entries_[i].value;
+      if (entries_[i].key == kEmpty) return kNone;
     }
   }
 
   /// Inserts or overwrites key.
   void insert(std::uint64_t key, std::uint32_t value) {
-    if ((size_ + 1) * 2 > keys_.size()) rehash(keys_.size() * 2);
+    if ((size_ + 1) * 2 > entries_.size()) rehash(entries_.size() * 2);
     std::size_t i = slot(key);
-    for (; keys_[i] != kEmpty; i = (i + 1) & mask_) {
-      if (keys_[i] == key) {
-        values_[i] = value;
+    for (; entries_[i].key != kEmpty; i = (i + 1) & mask_) {
+      if (entries_[i].key == key) {
+        entries_[i].value = value;
         return;
       }
     }
-    keys_[i] = key;
-    values_[i] = value;
+    entries_[i] = {key, value};
     ++size_;
   }
 
   /// Removes key; returns whether it was present.
   bool erase(std::uint64_t key) {
     std::size_t i = slot(key);
-    for (; keys_[i] != key; i = (i + 1) & mask_) {
-      if (keys_[i] == kEmpty) return false;
+    for (; entries_[i].key != key; i = (i + 1) & mask_) {
+      if (entries_[i].key == kEmpty) return false;
     }
     // Backward-shift: move later entries of the probe run into the hole.
     std::size_t hole = i;
-    for (std::size_t j = (i + 1) & mask_; keys_[j] != kEmpty; j = (j + 1) & mask_) {
-      const std::size_t home = slot(keys_[j]);
+    for (std::size_t j = (i + 1) & mask_; entries_[j].key != kEmpty; j = (j + 1) & mask_) {
+      const std::size_t home = slot(entries_[j].key);
       // Entry j may move to hole if hole lies cyclically in [home, j).
       const bool movable = hole <= j ? (home <= hole || home > j) : (home <= hole && home > j);
       if (movable) {
-        keys_[hole] = keys_[j];
-        values_[hole] = values_[j];
+        entries_[hole] = entries_[j];
         hole = j;
       }
     }
-    keys_[hole] = kEmpty;
+    entries_[hole].key = kEmpty;
     --size_;
     return true;
   }
@@ -83,21 +81,21 @@ class EdgeMap {
     return static_cast<std::size_t>(key) & mask_;
   }
   void rehash(std::size_t capacity) {
-    std::vector<std::uint64_t> old_keys;
-    std::vector<std::uint32_t> old_values;
-    assign_huge(old_keys, capacity, kEmpty);
-    assign_huge(old_values, capacity, std::uint32_t{0});
-    old_keys.swap(keys_);
-    old_values.swap(values_);
+    std::vector<Entry> old;
+    assign_huge(old, capacity, Entry{});
+    old.swap(entries_);
     mask_ = capacity - 1;
     size_ = 0;
-    for (std::size_t i = 0; i < old_keys.size(); ++i) {
-      if (old_keys[i] != kEmpty) insert(old_keys[i], old_values[i]);
-    }
+    for (const Entry& e : old)
+      if (e.key != kEmpty) insert(e.key, e.value);
   }
 
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::uint32_t> values_;
+  // A key beside its value: a lookup that hits reads one cache line, not two.
+  struct Entry {
+    std::uint64_t key = kEmpty;
+    std::uint32_t value = 0;
+  };
+  std::vector<Entry> entries_;
   std::size_t mask_ = 0;
   std::size_t size_ = 0;
 };

@@ -190,7 +190,22 @@ class PointGrid3 {
       ++n_runs;
     });
     if (n_points > kMaxPoints) return false;
-    for (std::uint32_t k = 0; k < n_runs; ++k) scan(c, radius * radius, first[k], last[k], out);
+    // Every point is written and the count moves only for those inside: no branch
+    // on the distance (a coin toss for the points near the ball's surface).
+    std::uint32_t inside[kMaxPoints];
+    std::uint32_t n_inside = 0;
+    const double r2 = radius * radius;
+    const Vec3* p = points_->data();
+    for (std::uint32_t k = 0; k < n_runs; ++k)
+      for (std::uint32_t i = first[k]; i < last[k]; ++i) {
+        const double dx = c.x - p[i].x, dy = c.y - p[i].y, dz = c.z - p[i].z;
+        double d2 = dx * dx;
+        d2 += dy * dy;
+        d2 += dz * dz;
+        inside[n_inside] = i;
+        n_inside += d2 < r2 ? 1 : 0;
+      }
+    out.insert(out.end(), inside, inside + n_inside);
     return true;
   }
 

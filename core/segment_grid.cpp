@@ -105,6 +105,17 @@ void SegmentGrid2::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) 
   });
 }
 
+std::uint32_t SegmentGrid3::new_block() {
+  const std::uint32_t b = reuse_or_grow(free_blocks_, [&] {
+    blocks_.emplace_back();
+    block_key_.emplace_back();
+    return static_cast<std::uint32_t>(blocks_.size() - 1);
+  });
+  blocks_[b].n = 0;
+  blocks_[b].next = kNoBlock;
+  return b;
+}
+
 void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   if (slot >= seg_cells_.size()) seg_cells_.resize(slot + 1);
   SegmentCells& mine = seg_cells_[slot];
@@ -116,41 +127,59 @@ void SegmentGrid3::add(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
   }
   mine.n = 0;
   box.for_each([&](std::uint64_t cube) {
-    std::uint32_t id = cell_ids_.find(cube);
-    if (id == EdgeMap::kNone) {
-      id = reuse_or_grow(free_cells_, [&] {
-        cells_.emplace_back();
-        cell_key_.emplace_back();
-        return static_cast<std::uint32_t>(cells_.size() - 1);
-      });
-      cell_ids_.insert(cube, id);
-      cell_key_[id] = cube;
+    std::uint32_t head = cell_ids_.find(cube);
+    if (head == EdgeMap::kNone) {
+      head = new_block();
+      cell_ids_.insert(cube, head);
+      block_key_[head] = cube;
     }
-    cells_[id].push_back(slot);
-    if (mine.n < SegmentCells::kMax) mine.id[mine.n] = id;
+    // Onto the chain's last block, or a new one after it when that is full.
+    std::uint32_t last = head;
+    while (blocks_[last].next != kNoBlock) last = blocks_[last].next;
+    if (blocks_[last].n == kBlockSlots) {
+      const std::uint32_t added = new_block();
+      blocks_[last].next = added;
+      last = added;
+    }
+    Block& block = blocks_[last];
+    block.slot[block.n++] = slot;
+    if (mine.n < SegmentCells::kMax) mine.id[mine.n] = head;
     ++mine.n;
   });
 }
 
+// Takes slot out of the chain that starts at head: the chain's last entry fills its
+// place; an emptied last block leaves the chain, an emptied chain the map.
+void SegmentGrid3::leave(std::uint32_t head, std::uint32_t slot) {
+  std::uint32_t at = head, before_last = kNoBlock, last = head;
+  while (blocks_[last].next != kNoBlock) {
+    before_last = last;
+    last = blocks_[last].next;
+  }
+  std::uint32_t* hole = nullptr;
+  for (; !hole; at = blocks_[at].next) {
+    Block& block = blocks_[at];
+    hole = std::find(block.slot, block.slot + block.n, slot);
+    if (hole == block.slot + block.n) hole = nullptr;
+  }
+  Block& tail = blocks_[last];
+  *hole = tail.slot[--tail.n];
+  if (tail.n > 0) return;
+  if (last == head) cell_ids_.erase(block_key_[head]);
+  else blocks_[before_last].next = kNoBlock;
+  free_blocks_.push_back(last);
+}
+
 void SegmentGrid3::remove(std::uint32_t slot, std::uint32_t a, std::uint32_t b) {
-  auto leave = [&](std::uint32_t id) {
-    auto& list = cells_[id];
-    *std::find(list.begin(), list.end(), slot) = list.back();
-    list.pop_back();
-    if (list.empty()) {
-      cell_ids_.erase(cell_key_[id]);
-      free_cells_.push_back(id);
-    }
-  };
   // The cubes noted on add; a segment over more of them looks them up again.
   const SegmentCells& mine = seg_cells_[slot];
   if (mine.n == SegmentCells::kLong) {
     *std::find(long_.begin(), long_.end(), slot) = long_.back();
     long_.pop_back();
   } else if (mine.n <= SegmentCells::kMax) {
-    for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i]);
+    for (std::uint32_t i = 0; i < mine.n; ++i) leave(mine.id[i], slot);
   } else {
-    cubes((*points_)[a], (*points_)[b]).for_each([&](std::uint64_t cube) { leave(cell_ids_.find(cube)); });
+    cubes((*points_)[a], (*points_)[b]).for_each([&](std::uint64_t cube) { leave(cell_ids_.find(cube), slot); });
   }
 }
 

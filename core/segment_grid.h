@@ -96,14 +96,26 @@ class SegmentGrid3 {
             index(std::min(lo.z, hi.z), origin_.z), index(std::max(lo.z, hi.z), origin_.z)};
   }
 
+  // A cube's slots: a chain of blocks of one cache line each, the first named by
+  // cell_ids_ (most cubes hold a handful of segments: one block, read at once).
+  static constexpr std::uint32_t kNoBlock = ~std::uint32_t{0};
+  static constexpr std::uint32_t kBlockSlots = 14;
+  struct alignas(64) Block {
+    std::uint32_t n = 0;               // slots in use in this block
+    std::uint32_t next = kNoBlock;     // the chain's next block, or kNoBlock
+    std::uint32_t slot[kBlockSlots];
+  };
+  std::uint32_t new_block();
+  void leave(std::uint32_t head, std::uint32_t slot);
+
   const std::vector<Vec3>* points_ = nullptr;
   Vec3 origin_;
   double cell_ = 1, inv_cell_ = 1;
-  EdgeMap cell_ids_;                                // cube key -> cells_ index
-  std::vector<std::vector<std::uint32_t>> cells_;  // slots per cube in use
-  std::vector<std::uint32_t> free_cells_;          // cells_ entries of empty cubes
-  std::vector<std::uint64_t> cell_key_;            // per cells_ entry, its cube's key
-  // Per slot, the cells_ entries it is registered in (when at most kMax).
+  EdgeMap cell_ids_;                       // cube key -> its first block
+  std::vector<Block> blocks_;
+  std::vector<std::uint32_t> free_blocks_;  // blocks_ not in a chain
+  std::vector<std::uint64_t> block_key_;    // per first block of a chain, its cube's key
+  // Per slot, the first blocks of the cubes it is registered in (when at most kMax).
   struct SegmentCells {
     static constexpr std::uint32_t kMax = 4;
     static constexpr std::uint32_t kLong = ~std::uint32_t{0};  // n of a segment in long_
@@ -124,13 +136,14 @@ template <class F>
   bool stop = false;
   box.for_each([&](std::uint64_t cube) {
     if (stop) return;
-    const std::uint32_t id = cell_ids_.find(cube);
-    if (id == EdgeMap::kNone) return;
-    for (std::uint32_t slot : cells_[id])
-      if (f(slot)) {
-        stop = true;
-        return;
-      }
+    for (std::uint32_t b = cell_ids_.find(cube); b != kNoBlock; b = blocks_[b].next) {
+      const Block& block = blocks_[b];
+      for (std::uint32_t i = 0; i < block.n; ++i)
+        if (f(block.slot[i])) {
+          stop = true;
+          return;
+        }
+    }
   });
   return true;
 }
