@@ -78,6 +78,9 @@ class PointGrid3 {
     return new_to_old;
   }
 
+  /// Cubes holding at least one point.
+  std::size_t n_cubes() const { return start_.empty() ? 0 : start_.size() - 1; }
+
   /// The points in the order build() returned (kept by reference).
   void attach(const std::vector<Vec3>& points) { points_ = &points; }
 

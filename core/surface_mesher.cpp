@@ -32,7 +32,15 @@ constexpr double kRecoveryReach = 16.0;
 // core/tolerances.h.
 constexpr std::size_t kCandidateLimit = 32;  // refused candidates before a segment waits
 constexpr std::uint32_t kNone = ~std::uint32_t{0};
-constexpr double kPointCell = 3.0;     // side of the point grid's cubes, in mean loop segments
+// The grids' cubes, in point spacings: the point grid's (a ball query then reads
+// one to four cubes of about kPointsPerCube points each; fewer, bigger cubes cost
+// fewer lookups than the points they add) and the front's.
+constexpr double kPointCell = 5.0;
+constexpr double kFrontCell = 6.0;
+// Points in a cube of kPointCell spacings on a surface, on average (17-19 on the
+// paper's surfaces); the spacing guessed from the loops is corrected when the grid
+// finds several times more or fewer.
+constexpr double kPointsPerCube = 18.0;
 
 // What a surface front segment a -> b carries (core/front.h): the normal it sees
 // the patch's unmeshed part on its left from (of the triangle behind it, or
@@ -82,7 +90,19 @@ class SurfaceMesher {
     // Work in the point grid's order: the points of one cube together, the cubes
     // along a Morton curve (queries read neighbouring memory). The k-d tree, built
     // only when needed, is over the input's order; renamed_ maps its answers.
-    original_ = grid_.build(input, lo, std::max({kPointCell * mean, diameter_ * kMinCell, kNoZero}));
+    // The points' spacing: the loops' mean segment, unless the grid built on it
+    // holds far more or fewer points a cube than it would at that spacing (loops
+    // much coarser or finer than the points between them); then once more with the
+    // spacing that count implies (on a surface a cube's points go with its side
+    // squared). Only the speed of the queries depends on it, not their answers.
+    double spacing = mean;
+    auto cell = [&](double side) { return std::max({side, diameter_ * kMinCell, kNoZero}); };
+    original_ = grid_.build(input, lo, cell(kPointCell * spacing));
+    const double per_cube = static_cast<double>(input.size()) / static_cast<double>(std::max<std::size_t>(grid_.n_cubes(), 1));
+    if (input.size() > 64 * kPointsPerCube && (per_cube > 2 * kPointsPerCube || 2 * per_cube < kPointsPerCube)) {
+      spacing *= std::sqrt(kPointsPerCube / per_cube);
+      original_ = grid_.build(input, lo, cell(kPointCell * spacing));
+    }
     assign_huge(pts_, input.size(), Vec3{});
     assign_huge(renamed_, input.size(), std::uint32_t{0});
     for (std::uint32_t i = 0; i < input.size(); ++i) {
@@ -103,9 +123,9 @@ class SurfaceMesher {
         constraints_.insert(edge_key(std::min(a, b), std::max(a, b)), 1);
       }
     }
-    // The front grid: cubes of about three loop segments, so that the box around a
-    // new triangle meets a handful of them.
-    const double front_cell = std::max({3 * mean, diameter_ * kMinCell, kNoZero});
+    // The front grid: cubes of kFrontCell spacings, so that the box around a new
+    // triangle meets one to four of them.
+    const double front_cell = cell(kFrontCell * spacing);
     front_.reset(input.size(), SegmentGrid3(pts_, lo, front_cell), 64);
     // Curves embedded in the patch: walls no new edge may cross (tested like the
     // front's segments, in the new triangle's plane) and edges never flipped. The

@@ -249,8 +249,10 @@ TEST_CASE("sdmesh-mpi batch --resume: a killed run restarts without redoing fini
   CHECK(folder_bytes(out) == expected_files);
 
   // A real kill: -9 to one rank (a child of mpirun) as soon as the first of six
-  // inputs is written; mpirun then ends the job. Then --resume.
-  sdmesh::write_mpc(box.at("cap.mpc"), sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(30000)));
+  // inputs is written; mpirun then ends the job. Then --resume. (Inputs big enough
+  // that the other five are not all done before the kill lands, on a busy machine
+  // too: at 30 000 triangles a loaded run once finished them all first.)
+  sdmesh::write_mpc(box.at("cap.mpc"), sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(200000)));
   REQUIRE(shell_run(box.path(), kCli + " mesh cap.mpc -o cap.obj --threads 1").code == 0);
   const std::string expected = file_bytes(box.path() / "cap.obj");
   std::string slow;
