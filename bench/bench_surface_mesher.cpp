@@ -41,6 +41,38 @@ void BM_sphere_cap(benchmark::State& state) {
   time_mesh_surface(state, sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(2 * n)));
 }
 
+// The model with only every k-th point of each curve kept (its ends too), the
+// other curve points gone: loops k times coarser than the points between them.
+sdmesh::Model coarse_loops(const sdmesh::Model& m, std::size_t k) {
+  std::vector<char> drop(m.n_points(), 0);
+  for (const auto& c : m.curves)
+    for (std::size_t j = 1; j + 1 < c.points.size(); ++j)
+      if (j % k != 0) drop[c.points[j]] = 1;
+  std::vector<std::uint32_t> renamed(m.n_points());
+  sdmesh::Model out;
+  for (std::uint32_t v = 0; v < m.n_points(); ++v) {
+    if (drop[v]) continue;
+    renamed[v] = static_cast<std::uint32_t>(out.points.size());
+    out.points.push_back(m.points[v]);
+    out.owner.push_back(m.owner[v]);
+  }
+  for (const auto& c : m.curves) {
+    sdmesh::Curve kept;
+    for (std::uint32_t v : c.points)
+      if (!drop[v]) kept.points.push_back(renamed[v]);
+    out.curves.push_back(kept);
+  }
+  out.patches = m.patches;
+  return out;
+}
+
+// sphere-cap as above, its loops 6 times coarser than its points (the point grid's
+// cubes then come from the points' spacing, not the loops').
+void BM_sphere_cap_coarse_loops(benchmark::State& state) {
+  const double n = static_cast<double>(state.range(0));
+  time_mesh_surface(state, coarse_loops(sdmesh::generate_sphere_cap(sdmesh::sphere_cap_rho_for_triangles(2 * n)), 6));
+}
+
 // torus (8 patches, R 2, r 1) with about range(0) points: about 79.7 / rho^2.
 void BM_torus(benchmark::State& state) {
   const double n = static_cast<double>(state.range(0));
@@ -50,6 +82,7 @@ void BM_torus(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_sphere_cap)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_sphere_cap_coarse_loops)->RangeMultiplier(10)->Range(100000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_torus)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
