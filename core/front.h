@@ -58,7 +58,11 @@ class TwinRecorder {
   }
   /// The next triangle's three half-edges, unpaired.
   void add_triangle() {
-    if (on_) twins_.insert(twins_.end(), {kNoTwin, kNoTwin, kNoTwin});
+    if (!on_) return;
+    // Three push_backs, not an insert of a list (which copies through memmove).
+    twins_.push_back(kNoTwin);
+    twins_.push_back(kNoTwin);
+    twins_.push_back(kNoTwin);
   }
   /// Pairs half-edge mine with other (nothing where other is kNoTwin).
   void pair(std::uint32_t mine, std::uint32_t other) {
