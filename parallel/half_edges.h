@@ -45,6 +45,13 @@ struct PatchTopology {
   std::size_t n_faces() const { return slot.size() / 3; }
 };
 
+/// Whether a patch of patch_points points is alone on the critical path of meshing
+/// (or stitching) a model of model_points points, all patches at once: it holds at
+/// least half of them, so the others are done long before it.
+inline bool alone_on_critical_path(std::size_t patch_points, std::size_t model_points) {
+  return 2 * patch_points >= model_points;
+}
+
 /// The topology of faces `local` over local vertices 0 .. global.size() - 1 (model
 /// points `points[global[v]]`, for the normals). O(F * degree) time, O(F + V) memory.
 /// twins (used when it has 3 F entries, else the twins are searched for): per
@@ -56,13 +63,6 @@ struct PatchTopology {
 /// when it is big; beside other patches' tasks they run serially (the other
 /// threads are busy, and there the parallel passes took 3.7x the CPU of the serial
 /// ones: docs/performance.md, session 12). The result is the same either way.
-/// Whether a patch of patch_points points is alone on the critical path of meshing
-/// (or stitching) a model of model_points points, all patches at once: it holds at
-/// least half of them, so the others are done long before it.
-inline bool alone_on_critical_path(std::size_t patch_points, std::size_t model_points) {
-  return 2 * patch_points >= model_points;
-}
-
 PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& local,
                              std::vector<std::uint32_t> global, const std::vector<Point3>& points,
                              std::vector<std::uint32_t> twins = {}, bool alone = true);
