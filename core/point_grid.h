@@ -194,7 +194,10 @@ class PointGrid3 {
     });
     if (n_points > kMaxPoints) return false;
     // Every point is written and the count moves only for those inside: no branch
-    // on the distance (a coin toss for the points near the ball's surface).
+    // on the distance (a coin toss for the points near the ball's surface). The sums
+    // are scan()'s, the k-d tree's, term for term; this loop is not scan() itself
+    // because that version, writing at an offset, cost 1-3% of the sphere cap's
+    // mesh stage (docs/performance.md, session 13).
     std::uint32_t inside[kMaxPoints];
     std::uint32_t n_inside = 0;
     const double r2 = radius * radius;
@@ -222,7 +225,8 @@ class PointGrid3 {
          coord(c.y + w, origin_.y), coord(c.z - w, origin_.z), coord(c.z + w, origin_.z)};
     return w < 1e300;
   }
-  // Appends the points first .. last - 1 closer than sqrt(r2) to c (the k-d tree's sums).
+  // Appends the points first .. last - 1 closer than sqrt(r2) to c (the k-d tree's
+  // sums; radius_query() has a branch-free copy of this loop).
   [[gnu::always_inline]] void scan(const Vec3& c, double r2, std::uint32_t first, std::uint32_t last,
                                    std::vector<std::uint32_t>& out) const {
     const Vec3* p = points_->data();
