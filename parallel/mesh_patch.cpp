@@ -80,36 +80,118 @@ std::vector<std::uint32_t> join_twins(std::size_t n_corridor, std::array<std::si
   return twins;
 }
 
+// A plane domain cut recursively (core/patch_split.h), in the patch's indices: a
+// cut's corridor and its two sides, or an uncut piece's triangles and their twins
+// (the front's adjacency, over its own triangles).
+struct PlanePart {
+  Triangles triangles;
+  std::vector<std::uint32_t> twins;
+  std::array<std::unique_ptr<PlanePart>, 2> side;  // set where the piece was cut
+};
+
+// Algorithm 2 on a plane domain (problem; to_patch: its index -> the patch's, null
+// where it is the patch), cut into pieces meshed in parallel where it has at least
+// split_points points (Options::split_points): 10^6 points make four pieces by
+// default. Each level maps its indices to the patch's straight away (the maps are
+// composed, one pass over a piece's points), so that the triangles are copied once,
+// by flatten(), not once per level. A FrontError leaves in the patch's indices.
+std::unique_ptr<PlanePart> mesh_plane_part(const PlaneProblem& problem, const std::vector<std::uint32_t>* to_patch,
+                                           std::size_t split_points, const std::atomic<bool>* cancel,
+                                           std::atomic<std::size_t>* placed, bool twins) {
+  auto part = std::make_unique<PlanePart>();
+  auto to_patch_indices = [&](Triangles& triangles) {
+    if (!to_patch) return;
+    const std::uint32_t* g = to_patch->data();
+    for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+  };
+  PlaneSplit split;
+  try {
+    if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split)) {
+      part->triangles = mesh_plane(problem, nullptr, cancel, placed, twins ? &part->twins : nullptr);
+      to_patch_indices(part->triangles);
+      return part;
+    }
+  } catch (const FrontError& e) {
+    if (to_patch) throw in_problem(e, *to_patch);
+    throw;
+  }
+  part->triangles = std::move(split.corridor);
+  to_patch_indices(part->triangles);
+  // Each side on its own task, with its index -> the patch's.
+  std::array<std::vector<std::uint32_t>, 2> maps;
+  auto side = [&](int k) {
+    if (!to_patch) {
+      maps[k] = std::move(split.global[k]);
+    } else {
+      maps[k].resize(split.global[k].size());
+      for (std::size_t i = 0; i < maps[k].size(); ++i) maps[k][i] = (*to_patch)[split.global[k][i]];
+    }
+    part->side[k] = mesh_plane_part(split.pieces[k], &maps[k], split_points, cancel, placed, twins);
+  };
+  tbb::parallel_invoke([&] { side(0); }, [&] { side(1); });
+  return part;
+}
+
+// The parts of a cut plane domain as one list, in the order that joining each cut
+// level by level gives (a cut's corridor, then its side 0's list, then its side
+// 1's), and the twins over it: the corridors' faces have none (kNoTwin: the sides
+// of a cut, which patch_topology() pairs by their ends), each uncut piece's are
+// shifted to where its faces land. Twins empty where a piece's front gave none.
+Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
+  if (!root.side[0]) {
+    if (twins) *twins = std::move(root.twins);
+    return std::move(root.triangles);
+  }
+  std::vector<PlanePart*> order;
+  std::vector<PlanePart*> todo{&root};
+  while (!todo.empty()) {  // depth first, side 0 before side 1
+    PlanePart* p = todo.back();
+    todo.pop_back();
+    order.push_back(p);
+    if (p->side[0]) todo.push_back(p->side[1].get()), todo.push_back(p->side[0].get());
+  }
+  std::size_t total = 0;
+  bool all_twins = twins != nullptr;
+  for (const PlanePart* p : order) {
+    total += p->triangles.size();
+    if (!p->side[0] && p->twins.size() != 3 * p->triangles.size()) all_twins = false;
+  }
+  Triangles joined;
+  auto join_triangles = [&] {
+    joined.reserve(total);
+    advise_huge_pages(joined.data(), total * sizeof(joined[0]));
+    for (const PlanePart* p : order) joined.insert(joined.end(), p->triangles.begin(), p->triangles.end());
+  };
+  auto join_twins = [&] {
+    if (!twins) return;
+    twins->clear();
+    if (!all_twins) return;
+    assign_huge(*twins, 3 * total, kNoTwin);
+    std::uint32_t* out = twins->data();
+    for (PlanePart* p : order) {
+      if (p->side[0]) {  // a corridor: no twins
+        out += 3 * p->triangles.size();
+        continue;
+      }
+      const std::uint32_t shift = static_cast<std::uint32_t>(out - twins->data());
+      for (std::uint32_t t : p->twins) *out++ = t == kNoTwin ? t : t + shift;
+      std::vector<std::uint32_t>().swap(p->twins);
+    }
+  };
+  tbb::parallel_invoke(join_triangles, join_twins);
+  return joined;
+}
+
 // Algorithm 2 on a plane domain, cut into pieces meshed in parallel where it has at
-// least split_points points (Options::split_points; core/patch_split.h): 10^6
-// points make four pieces by default.
+// least split_points points (mesh_plane_part(), flatten()).
 // twins (null: not wanted): the front's adjacency (mesh_plane()), in the joined
 // list's half-edges; the corridor's and the pieces' sides of the cut have none
 // (kNoTwin), which patch_topology() pairs by their ends. Empty where a piece's
 // front gave none.
 Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel,
                             std::atomic<std::size_t>* placed, std::vector<std::uint32_t>* twins) {
-  PlaneSplit split;
-  if (split_points == 0 || problem.points.size() < split_points || !split_plane(problem, split))
-    return mesh_plane(problem, nullptr, cancel, placed, twins);
-  std::array<Triangles, 2> part;
-  std::array<std::vector<std::uint32_t>, 2> part_twins;
-  auto piece = [&](int k) {
-    try {
-      part[k] = mesh_plane_pieces(split.pieces[k], split_points, cancel, placed, twins ? &part_twins[k] : nullptr);
-    } catch (const FrontError& e) {
-      throw in_problem(e, split.global[k]);
-    }
-    map_piece(split, k, part[k]);  // into the patch's indices, beside the other piece
-  };
-  tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  // The joined list (the corridor, piece 0, piece 1: join_mapped_pieces()) and its
-  // twins, side by side.
-  Triangles joined;
-  tbb::parallel_invoke([&] { joined = join_mapped_pieces(split, part); }, [&] {
-    if (twins) *twins = join_twins(split.corridor.size(), {part[0].size(), part[1].size()}, part_twins);
-  });
-  return joined;
+  std::unique_ptr<PlanePart> root = mesh_plane_part(problem, nullptr, split_points, cancel, placed, twins != nullptr);
+  return flatten(*root, twins);
 }
 
 // Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
