@@ -310,38 +310,59 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   // The front's twins only where the half-edges are built.
   std::vector<std::uint32_t> global, twins;
   std::vector<std::uint32_t>* wanted = options.stitch ? &twins : nullptr;
-  const Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, wanted)
+  Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, wanted)
                                          : run_surface(prepared, p, options, slot.report, global, placed, wanted);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
   // parallel for a big patch that holds most of the model's points (the one of a
   // one-patch model is alone by then); beside other patches, serially.
   const std::size_t F = local.size();
   const bool alone = alone_on_critical_path(prepared.size(p), prepared.model->n_points());
-  std::unique_ptr<std::atomic<char>[]> used(new std::atomic<char>[global.size()]());
-  slot.triangles.resize(F);
-  auto map = [&](std::size_t first, std::size_t last) {
-    for (std::size_t f = first; f < last; ++f) {
-      const auto& t = local[f];
-      for (auto v : t) used[v].store(1, std::memory_order_relaxed);
-      slot.triangles[f] = {global[t[0]], global[t[1]], global[t[2]]};
-    }
+  const bool in_parallel = alone && F >= kParallelMap;
+  auto for_faces = [&](const auto& body) {
+    if (in_parallel)
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, F, kParallelMap / 4),
+                        [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    else
+      body(std::size_t{0}, F);
   };
-  if (alone && F >= kParallelMap)
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, F, kParallelMap / 4),
-                      [&](const tbb::blocked_range<std::size_t>& r) { map(r.begin(), r.end()); });
-  else
-    map(0, F);
-  for (std::size_t i = 0; i < global.size(); ++i)
-    if (!used[i].load(std::memory_order_relaxed))
-      throw MeshError(static_cast<int>(p), "point " + std::to_string(global[i]) + " was not reached by the front");
+  {
+    std::unique_ptr<std::atomic<char>[]> used(new std::atomic<char>[global.size()]());
+    for_faces([&](std::size_t first, std::size_t last) {
+      for (std::size_t f = first; f < last; ++f)
+        for (auto v : local[f]) used[v].store(1, std::memory_order_relaxed);
+    });
+    for (std::size_t i = 0; i < global.size(); ++i)
+      if (!used[i].load(std::memory_order_relaxed))
+        throw MeshError(static_cast<int>(p), "point " + std::to_string(global[i]) + " was not reached by the front");
+  }
+  // The triangles in model indices, renumbered in place once the half-edges (over
+  // the patch's own indices) are built: no second list of them.
+  auto to_model = [&](Triangles& triangles, const std::vector<std::uint32_t>& g) {
+    for_faces([&](std::size_t first, std::size_t last) {
+      for (std::size_t f = first; f < last; ++f) {
+        auto& t = triangles[f];
+        t = {g[t[0]], g[t[1]], g[t[2]]};
+      }
+    });
+  };
   slot.report.n_points = global.size();
-  slot.report.n_triangles = slot.triangles.size();
+  slot.report.n_triangles = F;
+  if (!options.stitch) {
+    to_model(local, global);
+    slot.triangles = std::move(local);
+    slot.report.seconds = seconds_since(t0);
+    return;
+  }
   slot.report.seconds = seconds_since(t0);
-  if (!options.stitch) return;
   // The patch's half-edges for the OpenMesh mesh, built by its own task, timed.
   const auto t1 = Clock::now();
   slot.topology = patch_topology(local, std::move(global), prepared.model->points, std::move(twins), alone);
   slot.report.seconds_stitch = seconds_since(t1);
+  // The renumbering counts with the meshing.
+  const auto t2 = Clock::now();
+  to_model(local, slot.topology.global);
+  slot.triangles = std::move(local);
+  slot.report.seconds += seconds_since(t2);
 }
 
 std::vector<PatchMesh> mesh_patches(const PreparedModel& prepared, const std::vector<std::uint32_t>& which,
