@@ -311,7 +311,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   std::vector<std::uint32_t> global, twins;
   std::vector<std::uint32_t>* wanted = options.stitch ? &twins : nullptr;
   Triangles local = prepared.plane ? run_plane(prepared, p, options, slot.report, global, placed, wanted)
-                                         : run_surface(prepared, p, options, slot.report, global, placed, wanted);
+                                   : run_surface(prepared, p, options, slot.report, global, placed, wanted);
   // Nothing lost: every point of the patch is a vertex of its triangles. In
   // parallel for a big patch that holds most of the model's points (the one of a
   // one-patch model is alone by then); beside other patches, serially.
