@@ -86,12 +86,16 @@ bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
 /// checks it. Throws nothing the walk does not.
 bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
 
+/// Triangles renumbered in place through g (index -> g[index]).
+inline void renumber(std::vector<std::array<std::uint32_t, 3>>& triangles, const std::vector<std::uint32_t>& g) {
+  for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+}
+
 /// Piece k's triangles, in its own indices, renumbered in place into the problem's
 /// (each piece's own task may do it, beside the other).
 template <class Point>
 void map_piece(const PatchSplit<Point>& split, int k, std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  const auto& g = split.global[k];
-  for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+  renumber(triangles, split.global[k]);
 }
 
 /// The corridor and the pieces' triangles, already in problem indices (map_piece()),

@@ -100,9 +100,7 @@ std::unique_ptr<PlanePart> mesh_plane_part(const PlaneProblem& problem, const st
                                            std::atomic<std::size_t>* placed, bool twins) {
   auto part = std::make_unique<PlanePart>();
   auto to_patch_indices = [&](Triangles& triangles) {
-    if (!to_patch) return;
-    const std::uint32_t* g = to_patch->data();
-    for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+    if (to_patch) renumber(triangles, *to_patch);
   };
   PlaneSplit split;
   try {
@@ -162,7 +160,7 @@ Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
     advise_huge_pages(joined.data(), total * sizeof(joined[0]));
     for (const PlanePart* p : order) joined.insert(joined.end(), p->triangles.begin(), p->triangles.end());
   };
-  auto join_twins = [&] {
+  auto shift_twins = [&] {
     if (!twins) return;
     twins->clear();
     if (!all_twins) return;
@@ -178,7 +176,7 @@ Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
       std::vector<std::uint32_t>().swap(p->twins);
     }
   };
-  tbb::parallel_invoke(join_triangles, join_twins);
+  tbb::parallel_invoke(join_triangles, shift_twins);
   return joined;
 }
 
@@ -337,10 +335,10 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   }
   // The triangles in model indices, renumbered in place once the half-edges (over
   // the patch's own indices) are built: no second list of them.
-  auto to_model = [&](Triangles& triangles, const std::vector<std::uint32_t>& g) {
+  auto to_model = [&](const std::vector<std::uint32_t>& g) {
     for_faces([&](std::size_t first, std::size_t last) {
       for (std::size_t f = first; f < last; ++f) {
-        auto& t = triangles[f];
+        auto& t = local[f];
         t = {g[t[0]], g[t[1]], g[t[2]]};
       }
     });
@@ -348,7 +346,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   slot.report.n_points = global.size();
   slot.report.n_triangles = F;
   if (!options.stitch) {
-    to_model(local, global);
+    to_model(global);
     slot.triangles = std::move(local);
     slot.report.seconds = seconds_since(t0);
     return;
@@ -360,7 +358,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   slot.report.seconds_stitch = seconds_since(t1);
   // The renumbering counts with the meshing.
   const auto t2 = Clock::now();
-  to_model(local, slot.topology.global);
+  to_model(slot.topology.global);
   slot.triangles = std::move(local);
   slot.report.seconds += seconds_since(t2);
 }
