@@ -273,35 +273,56 @@ bool split_surface(const SurfaceProblem& pr, SurfaceSplit& out) {
                                  QueryExtent* reach) { return walk_surface_triangles(band, from, side, to, reach); });
 }
 
+bool repair_joined(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& corridor,
+                   const std::vector<std::vector<std::array<std::uint32_t, 3>>*>& lists, std::size_t& flips,
+                   std::vector<FaceAt>* near_faces) {
+  const std::size_t n = problem.points.size();
+  // ring[v]: 1 for the corridor's points, r + 1 for those r steps of faces away
+  // (r <= 2), 0 beyond. Each pass widens by one step: it looks only at the marks
+  // set before it.
+  std::vector<unsigned char> ring(n, 0);
+  for (const auto& t : corridor)
+    for (std::uint32_t v : t) ring[v] = 1;
+  std::vector<std::uint64_t> suspects;
+  suspects.reserve(3 * corridor.size());
+  for (const auto& t : corridor)
+    for (int c = 0; c < 3; ++c) suspects.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
+  for (unsigned char r = 1; r <= 2; ++r) {
+    auto within = [&](std::uint32_t v) { return ring[v] != 0 && ring[v] <= r; };
+    for (const auto* list : lists)
+      for (const auto& t : *list)
+        if (within(t[0]) || within(t[1]) || within(t[2]))
+          for (std::uint32_t v : t)
+            if (ring[v] == 0) ring[v] = static_cast<unsigned char>(r + 1);
+  }
+  std::vector<FaceAt> near;
+  std::vector<std::array<std::uint32_t, 3>> local;
+  for (std::uint32_t l = 0; l < lists.size(); ++l) {
+    const auto& list = *lists[l];
+    for (std::uint32_t f = 0; f < list.size(); ++f)
+      if (ring[list[f][0]] && ring[list[f][1]] && ring[list[f][2]]) near.push_back({l, f}), local.push_back(list[f]);
+  }
+  const EdgeMap loop_segments = fixed_edges(problem);  // the loops' (a cut patch has no constraints)
+  std::vector<std::uint32_t> rank(n);
+  for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
+  flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
+  for (std::size_t k = 0; k < near.size(); ++k) (*lists[near[k].list])[near[k].index] = local[k];
+  if (near_faces) *near_faces = std::move(near);
+  return count_d_violations(problem, local) == 0;
+}
+
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,
                          std::vector<std::uint32_t>* near_faces) {
   out = join_pieces(split, std::move(pieces));
-  const std::size_t n = problem.points.size();
-  std::vector<char> ring(n, 0);
-  for (const auto& t : split.corridor)
-    for (std::uint32_t v : t) ring[v] = 1;
-  for (int r = 0; r < 2; ++r) {
-    std::vector<char> wider = ring;
-    for (const auto& t : out)
-      if (ring[t[0]] || ring[t[1]] || ring[t[2]]) wider[t[0]] = wider[t[1]] = wider[t[2]] = 1;
-    ring.swap(wider);
+  std::vector<FaceAt> near;
+  const bool ok = repair_joined(problem, split.corridor, {&out}, flips, &near);
+  if (near_faces) {
+    near_faces->clear();
+    for (const FaceAt& f : near) near_faces->push_back(f.index);
   }
-  std::vector<std::uint32_t> near;
-  std::vector<std::array<std::uint32_t, 3>> local;
-  for (std::uint32_t f = 0; f < out.size(); ++f)
-    if (ring[out[f][0]] && ring[out[f][1]] && ring[out[f][2]]) near.push_back(f), local.push_back(out[f]);
-  const EdgeMap loop_segments = fixed_edges(problem);  // the loops' (a cut patch has no constraints)
-  std::vector<std::uint64_t> suspects;
-  for (const auto& t : split.corridor)
-    for (int c = 0; c < 3; ++c) suspects.push_back(edge_key(std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])));
-  std::vector<std::uint32_t> rank(n);
-  for (std::uint32_t i = 0; i < n; ++i) rank[i] = i;
-  flips = repair_by_flips(problem.points, loop_segments, rank, std::move(suspects), local);
-  for (std::size_t k = 0; k < near.size(); ++k) out[near[k]] = local[k];
-  if (near_faces) *near_faces = near;
-  return count_d_violations(problem, local) == 0;
+  return ok;
 }
 
 }  // namespace sdmesh::detail

@@ -121,14 +121,28 @@ std::vector<std::array<std::uint32_t, 3>> join_pieces(const PatchSplit<Point>& s
   return join_mapped_pieces(split, pieces);
 }
 
-/// join_pieces() for a surface patch into out; then the repair pass over the
-/// triangles within two rings of the corridor (loop segments never flipped; flips
-/// counts them) and Definition 4 d) checked there. False where d) still fails (the
+/// Where a face is in triangles kept as several lists: list `list`, index `index`.
+struct FaceAt {
+  std::uint32_t list, index;
+};
+
+/// The repair pass of a cut surface patch over its triangles kept as several lists
+/// (problem indices; their concatenation, in the order given, is the joined
+/// patch), with the corridor's triangles (`corridor`, read before any change, so
+/// it may be one of the lists): the faces within two rings of the corridor's
+/// points are mended by flips (loop segments never flipped; flips counts them) in
+/// place, and Definition 4 d) checked there. False where d) still fails (the
 /// caller then meshes the patch whole). The whole is sound by construction: each
-/// piece is, and its loops meet the corridor edge for edge. pieces is taken (and
-/// renumbered) as it is joined.
-/// near (may be null) gets the faces the repair pass may have changed (those
-/// within two rings of the corridor), ascending.
+/// piece is, and its loops meet the corridor edge for edge. near (may be null)
+/// gets the faces the pass may have changed, in list order. O(n + F), no copy of
+/// the lists: three read-only passes over them and the near faces' copy.
+bool repair_joined(const SurfaceProblem& problem, const std::vector<std::array<std::uint32_t, 3>>& corridor,
+                   const std::vector<std::vector<std::array<std::uint32_t, 3>>*>& lists, std::size_t& flips,
+                   std::vector<FaceAt>* near = nullptr);
+
+/// join_pieces() for a surface patch into out, then repair_joined() on it. pieces
+/// is taken (and renumbered) as it is joined. near (may be null) gets the faces the
+/// repair pass may have changed (those within two rings of the corridor), ascending.
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
                          std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,

@@ -61,33 +61,29 @@ FrontError in_problem(const FrontError& e, const std::vector<std::uint32_t>& g) 
   return FrontError(g[e.a], g[e.b], e.what(), std::move(front));
 }
 
-// The pieces' twins (each over its own faces) over the joined list of
-// join_mapped_pieces(): the corridor's faces first (no twins), then piece 0's and
-// piece 1's, shifted. Empty where a piece has none.
-std::vector<std::uint32_t> join_twins(std::size_t n_corridor, std::array<std::size_t, 2> n_faces,
-                                      const std::array<std::vector<std::uint32_t>, 2>& part_twins) {
-  std::vector<std::uint32_t> twins;
-  if (part_twins[0].size() != 3 * n_faces[0] || part_twins[1].size() != 3 * n_faces[1]) return twins;
-  const std::uint32_t offset0 = static_cast<std::uint32_t>(3 * n_corridor);
-  const std::uint32_t offset1 = offset0 + static_cast<std::uint32_t>(3 * n_faces[0]);
-  const std::size_t total = offset1 + part_twins[1].size();
-  assign_huge(twins, total, kNoTwin);
-  std::uint32_t* out = twins.data() + offset0;
-  for (int k = 0; k < 2; ++k) {
-    const std::uint32_t shift = k == 0 ? offset0 : offset1;
-    for (std::uint32_t t : part_twins[k]) *out++ = t == kNoTwin ? t : t + shift;
-  }
-  return twins;
-}
-
-// A plane domain cut recursively (core/patch_split.h), in the patch's indices: a
-// cut's corridor and its two sides, or an uncut piece's triangles and their twins
-// (the front's adjacency, over its own triangles).
-struct PlanePart {
+// A patch cut recursively (core/patch_split.h), as a tree: a cut's corridor and
+// its two sides, or an uncut piece's triangles and their twins (the front's
+// adjacency, over its own triangles). The plane's are in the patch's indices; a
+// surface level's in its own problem's until its parent renumbers them.
+struct Part {
   Triangles triangles;
   std::vector<std::uint32_t> twins;
-  std::array<std::unique_ptr<PlanePart>, 2> side;  // set where the piece was cut
+  std::array<std::unique_ptr<Part>, 2> side;  // set where the piece was cut
 };
+
+// The parts of a tree in the order that joining each cut level by level gives: a
+// cut's corridor, then its side 0's parts, then its side 1's.
+std::vector<Part*> preorder(Part& root) {
+  std::vector<Part*> order;
+  std::vector<Part*> todo{&root};
+  while (!todo.empty()) {  // depth first, side 0 before side 1
+    Part* p = todo.back();
+    todo.pop_back();
+    order.push_back(p);
+    if (p->side[0]) todo.push_back(p->side[1].get()), todo.push_back(p->side[0].get());
+  }
+  return order;
+}
 
 // Algorithm 2 on a plane domain (problem; to_patch: its index -> the patch's, null
 // where it is the patch), cut into pieces meshed in parallel where it has at least
@@ -95,10 +91,10 @@ struct PlanePart {
 // default. Each level maps its indices to the patch's straight away (the maps are
 // composed, one pass over a piece's points), so that the triangles are copied once,
 // by flatten(), not once per level. A FrontError leaves in the patch's indices.
-std::unique_ptr<PlanePart> mesh_plane_part(const PlaneProblem& problem, const std::vector<std::uint32_t>* to_patch,
+std::unique_ptr<Part> mesh_plane_part(const PlaneProblem& problem, const std::vector<std::uint32_t>* to_patch,
                                            std::size_t split_points, const std::atomic<bool>* cancel,
                                            std::atomic<std::size_t>* placed, bool twins) {
-  auto part = std::make_unique<PlanePart>();
+  auto part = std::make_unique<Part>();
   auto to_patch_indices = [&](Triangles& triangles) {
     if (to_patch) renumber(triangles, *to_patch);
   };
@@ -135,22 +131,15 @@ std::unique_ptr<PlanePart> mesh_plane_part(const PlaneProblem& problem, const st
 // 1's), and the twins over it: the corridors' faces have none (kNoTwin: the sides
 // of a cut, which patch_topology() pairs by their ends), each uncut piece's are
 // shifted to where its faces land. Twins empty where a piece's front gave none.
-Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
+Triangles flatten(Part& root, std::vector<std::uint32_t>* twins) {
   if (!root.side[0]) {
     if (twins) *twins = std::move(root.twins);
     return std::move(root.triangles);
   }
-  std::vector<PlanePart*> order;
-  std::vector<PlanePart*> todo{&root};
-  while (!todo.empty()) {  // depth first, side 0 before side 1
-    PlanePart* p = todo.back();
-    todo.pop_back();
-    order.push_back(p);
-    if (p->side[0]) todo.push_back(p->side[1].get()), todo.push_back(p->side[0].get());
-  }
+  const std::vector<Part*> order = preorder(root);
   std::size_t total = 0;
   bool all_twins = twins != nullptr;
-  for (const PlanePart* p : order) {
+  for (const Part* p : order) {
     total += p->triangles.size();
     if (!p->side[0] && p->twins.size() != 3 * p->triangles.size()) all_twins = false;
   }
@@ -158,7 +147,7 @@ Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
   auto join_triangles = [&] {
     joined.reserve(total);
     advise_huge_pages(joined.data(), total * sizeof(joined[0]));
-    for (const PlanePart* p : order) joined.insert(joined.end(), p->triangles.begin(), p->triangles.end());
+    for (const Part* p : order) joined.insert(joined.end(), p->triangles.begin(), p->triangles.end());
   };
   auto shift_twins = [&] {
     if (!twins) return;
@@ -166,7 +155,7 @@ Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
     if (!all_twins) return;
     assign_huge(*twins, 3 * total, kNoTwin);
     std::uint32_t* out = twins->data();
-    for (PlanePart* p : order) {
+    for (Part* p : order) {
       if (p->side[0]) {  // a corridor: no twins
         out += 3 * p->triangles.size();
         continue;
@@ -188,59 +177,75 @@ Triangles flatten(PlanePart& root, std::vector<std::uint32_t>* twins) {
 // front gave none.
 Triangles mesh_plane_pieces(const PlaneProblem& problem, std::size_t split_points, const std::atomic<bool>* cancel,
                             std::atomic<std::size_t>* placed, std::vector<std::uint32_t>* twins) {
-  std::unique_ptr<PlanePart> root = mesh_plane_part(problem, nullptr, split_points, cancel, placed, twins != nullptr);
+  std::unique_ptr<Part> root = mesh_plane_part(problem, nullptr, split_points, cancel, placed, twins != nullptr);
   return flatten(*root, twins);
 }
 
-// Algorithm 3 on a surface patch, cut into pieces meshed in parallel where it is big
-// (core/patch_split.h). The cut's corridor edges are loop segments of the pieces,
-// so Definition 4 d) across them is mended by the repair pass afterwards; where the
-// pieces fail, or the mended whole is not sound or still breaks d), the patch is
-// meshed whole (a choice that depends on the points only, not on the threads).
-// twins: as mesh_plane_pieces()'s; the faces the join's repair pass may have
-// changed lose theirs (patch_topology() pairs them by their ends).
-Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
-                              const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed,
-                              std::vector<std::uint32_t>* twins) {
+// Algorithm 3 on a surface patch (problem), cut into pieces meshed in parallel
+// where it has at least split_points points (core/patch_split.h), as a tree in the
+// problem's indices: each side is renumbered into them on its own task, then the
+// faces near the corridor are mended in place (repair_joined()), so that the
+// triangles are copied once, by flatten(). The corridor's edges are loop segments
+// of the pieces, so Definition 4 d) across them is mended by the repair pass;
+// where a piece fails, or the mended whole still breaks d), the problem is meshed
+// whole (a choice that depends on the points only, not on the threads). The faces
+// the repair pass may have changed lose their twins (patch_topology() pairs them
+// by their ends).
+std::unique_ptr<Part> mesh_surface_part(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
+                                        const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed,
+                                        bool twins) {
+  auto whole = [&] {
+    auto part = std::make_unique<Part>();
+    part->triangles = mesh_surface(problem, &stats, cancel, placed, twins ? &part->twins : nullptr);
+    return part;
+  };
   SurfaceSplit split;
-  if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split))
-    return mesh_surface(problem, &stats, cancel, placed, twins);
-  std::array<Triangles, 2> part;
+  if (split_points == 0 || problem.points.size() < split_points || !split_surface(problem, split)) return whole();
+  std::array<std::unique_ptr<Part>, 2> side;
   std::array<SurfaceStats, 2> piece_stats;
-  std::array<std::vector<std::uint32_t>, 2> part_twins;
   std::array<bool, 2> failed{false, false};
   auto piece = [&](int k) {
     try {
-      part[k] = mesh_surface_pieces(split.pieces[k], split_points, piece_stats[k], cancel, placed,
-                                    twins ? &part_twins[k] : nullptr);
+      side[k] = mesh_surface_part(split.pieces[k], split_points, piece_stats[k], cancel, placed, twins);
     } catch (const FrontError&) {
       failed[k] = true;
+      return;
     }
+    for (Part* p : preorder(*side[k])) renumber(p->triangles, split.global[k]);
   };
   tbb::parallel_invoke([&] { piece(0); }, [&] { piece(1); });
-  if (!failed[0] && !failed[1]) {
-    Triangles out;
-    std::size_t flips = 0;
-    std::vector<std::uint32_t> near;
-    const std::array<std::size_t, 2> sizes{part[0].size(), part[1].size()};
-    if (join_surface_pieces(problem, split, std::move(part), out, flips, &near)) {
-      stats = piece_stats[0];
-      stats += piece_stats[1];
-      stats.n_flips += flips;
-      if (twins) {
-        *twins = join_twins(split.corridor.size(), sizes, part_twins);
-        if (!twins->empty())
-          for (std::uint32_t f : near)
-            for (std::uint32_t k = 0; k < 3; ++k) {
-              std::uint32_t& t = (*twins)[3 * f + k];
-              if (t != kNoTwin) (*twins)[t] = kNoTwin;
-              t = kNoTwin;
-            }
-      }
-      return out;
+  if (failed[0] || failed[1]) return whole();
+  auto part = std::make_unique<Part>();
+  part->triangles = std::move(split.corridor);
+  part->side = std::move(side);
+  const std::vector<Part*> order = preorder(*part);
+  std::vector<Triangles*> lists;
+  for (Part* p : order) lists.push_back(&p->triangles);
+  std::size_t flips = 0;
+  std::vector<FaceAt> near;
+  if (!repair_joined(problem, part->triangles, lists, flips, &near)) return whole();
+  stats = piece_stats[0];
+  stats += piece_stats[1];
+  stats.n_flips += flips;
+  for (const FaceAt& at : near) {
+    std::vector<std::uint32_t>& t = order[at.list]->twins;  // a corridor's are empty
+    if (t.size() != 3 * order[at.list]->triangles.size()) continue;
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      std::uint32_t& mine = t[3 * at.index + k];
+      if (mine != kNoTwin) t[mine] = kNoTwin;
+      mine = kNoTwin;
     }
   }
-  return mesh_surface(problem, &stats, cancel, placed, twins);
+  return part;
+}
+
+// mesh_surface_part() joined into one list (flatten()), with the twins over it
+// (null: not wanted; empty where a piece's front gave none).
+Triangles mesh_surface_pieces(const SurfaceProblem& problem, std::size_t split_points, SurfaceStats& stats,
+                              const std::atomic<bool>* cancel, std::atomic<std::size_t>* placed,
+                              std::vector<std::uint32_t>* twins) {
+  std::unique_ptr<Part> root = mesh_surface_part(problem, split_points, stats, cancel, placed, twins != nullptr);
+  return flatten(*root, twins);
 }
 
 // What the two algorithms differ in, each returning the patch's triangles over its
