@@ -299,16 +299,20 @@ PatchTopology patch_topology(const std::vector<std::array<std::uint32_t, 3>>& lo
   enum : char { kClosed, kOpen, kTwoFans, kSplit };
   std::vector<char> fan(V, kClosed);
   tbb::enumerable_thread_specific<std::vector<std::uint32_t>> marks_of;
-  for_range(V, [&](std::size_t first, std::size_t last) {
+  // The vertices are walked in the order of their lowest slots (each from the face
+  // that holds it): a fan's faces were made about when that face was, so the walks
+  // go along the face arrays instead of jumping about them in vertex order.
+  for_range(F, [&](std::size_t first_face, std::size_t last_face) {
     std::uint32_t* mark = nullptr;
     if (given) {
       std::vector<std::uint32_t>& marks = marks_of.local();
       if (marks.empty()) marks.assign(V, PatchTopology::kNone);
       mark = marks.data();
     }
-    for (std::size_t v = first; v < last; ++v) {
-      const std::uint32_t s0 = topo.first_slot[v];
-      if (s0 == PatchTopology::kNone) continue;
+    for (std::uint32_t s_first = static_cast<std::uint32_t>(3 * first_face); s_first < 3 * last_face; ++s_first) {
+      const std::uint32_t v = from(s_first);
+      if (topo.first_slot[v] != s_first) continue;
+      const std::uint32_t s0 = s_first;
       std::uint32_t s = s0, seen = 0;
       const std::uint32_t tag = static_cast<std::uint32_t>(v);
       bool repeated = false;
