@@ -21,17 +21,22 @@ constexpr std::uint32_t kNo = ~std::uint32_t{0};
 // lower bucket is smaller than every value of a higher one; the bucket that holds
 // rank k is collected and the selection runs in it alone. The buckets are found
 // once for every rank asked.
-Ranks::Ranks(const std::vector<double>& values) : values_(&values), count_(kBuckets, 0), bucket_(values.size(), 0) {
+Ranks::Ranks(const std::vector<double>& values) : values_(&values), count_(kBuckets, 0) {
   if (values.empty()) return;
   const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  const double lo = *lo_it, range = *hi_it - lo, scale = static_cast<double>(kBuckets) / range;
+  const double range = *hi_it - *lo_it;
+  lo_ = *lo_it;
+  scale_ = static_cast<double>(kBuckets) / range;
   // One bucket where there are no finite ones (equal values, a range that overflows,
   // or one so small that 4096 / range does).
-  if (range > 0 && range <= std::numeric_limits<double>::max() && scale <= 1e300)
-    for (std::size_t i = 0; i < values.size(); ++i)
-      bucket_[i] = static_cast<std::uint16_t>(
-          std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((values[i] - lo) * scale)));
-  for (std::uint16_t b : bucket_) ++count_[b];
+  spread_ = range > 0 && range <= std::numeric_limits<double>::max() && scale_ <= 1e300;
+  for (double v : values) ++count_[bucket(v)];
+}
+
+// Each value's bucket is computed again where it is asked for (once per rank: the
+// cut asks one rank, seldom more), not stored.
+std::size_t Ranks::bucket(double value) const {
+  return spread_ ? std::min<std::size_t>(kBuckets - 1, static_cast<std::size_t>((value - lo_) * scale_)) : 0;
 }
 
 double Ranks::kth_smallest(std::size_t k) const {
@@ -39,16 +44,15 @@ double Ranks::kth_smallest(std::size_t k) const {
   while (below + count_[b] <= k) below += count_[b++];
   std::vector<double> in;
   in.reserve(count_[b]);
-  const std::vector<double>& values = *values_;
-  for (std::size_t i = 0; i < values.size(); ++i)
-    if (bucket_[i] == b) in.push_back(values[i]);
+  for (double v : *values_)
+    if (bucket(v) == b) in.push_back(v);
   const auto at = in.begin() + static_cast<std::ptrdiff_t>(k - below);
   std::nth_element(in.begin(), at, in.end());
   return *at;
 }
 
 template <class Point>
-bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(std::uint32_t)>& side,
+bool cut_along_corridor(const PatchProblem<Point>& pr, const CutSide& side,
                         const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,
                         PatchSplit<Point>& out) {
   const std::size_t n = pr.points.size();
@@ -123,14 +127,18 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(s
     if (chained != kept) return false;
   }
   // Interior points: those that the corridor and the loops leave, each on its side.
+  std::array<std::size_t, 2> interior{0, 0};
+  for (std::uint32_t v = 0; v < n; ++v)
+    if (!(mark[v] & (kCorridor | kLoop))) ++interior[side_of(v)];
+  for (int s = 0; s < 2; ++s) out.global[s].reserve(out.global[s].size() + interior[s]);
   for (std::uint32_t v = 0; v < n; ++v)
     if (!(mark[v] & (kCorridor | kLoop))) {
       mark[v] |= kAssigned;
       out.global[side_of(v)].push_back(v);
     }
   for (int s = 0; s < 2; ++s) {
-    out.pieces[s].points.resize(out.global[s].size());
-    for (std::size_t i = 0; i < out.global[s].size(); ++i) out.pieces[s].points[i] = pr.points[out.global[s][i]];
+    out.pieces[s].points.reserve(out.global[s].size());
+    for (std::uint32_t v : out.global[s]) out.pieces[s].points.push_back(pr.points[v]);
   }
   // Every point the corridor does not reach is in a piece.
   for (std::uint32_t v = 0; v < n; ++v)
@@ -139,8 +147,7 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const std::function<int(s
 }
 
 template <class Point>
-std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& pr,
-                                                        const std::function<int(std::uint32_t)>& side) {
+std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& pr, const CutSide& side) {
   std::vector<std::array<std::uint32_t, 2>> crossing;
   int crossed_loops = 0;
   for (const auto& loop : pr.loops) {
@@ -155,16 +162,14 @@ std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point
   return crossing;
 }
 
-template bool cut_along_corridor<Vec2>(const PatchProblem<Vec2>&, const std::function<int(std::uint32_t)>&,
+template bool cut_along_corridor<Vec2>(const PatchProblem<Vec2>&, const CutSide&,
                                        const std::array<std::uint32_t, 2>&, const std::array<std::uint32_t, 2>&,
                                        PatchSplit<Vec2>&);
-template bool cut_along_corridor<Vec3>(const PatchProblem<Vec3>&, const std::function<int(std::uint32_t)>&,
+template bool cut_along_corridor<Vec3>(const PatchProblem<Vec3>&, const CutSide&,
                                        const std::array<std::uint32_t, 2>&, const std::array<std::uint32_t, 2>&,
                                        PatchSplit<Vec3>&);
-template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec2>(const PatchProblem<Vec2>&,
-                                                                        const std::function<int(std::uint32_t)>&);
-template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec3>(const PatchProblem<Vec3>&,
-                                                                        const std::function<int(std::uint32_t)>&);
+template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec2>(const PatchProblem<Vec2>&, const CutSide&);
+template std::vector<std::array<std::uint32_t, 2>> cut_crossings<Vec3>(const PatchProblem<Vec3>&, const CutSide&);
 
 namespace {
 
@@ -208,7 +213,7 @@ bool split_patch(const PatchProblem<Point>& pr, PatchSplit<Point>& out, Walk wal
   const Ranks ranks(values);
   for (double q : {0.5, 0.4, 0.6, 0.3, 0.7}) {
     const double c = ranks.kth_smallest(static_cast<std::size_t>(q * static_cast<double>(n - 1)));
-    const std::function<int(std::uint32_t)> side = [&](std::uint32_t v) { return values[v] < c ? 0 : 1; };
+    const CutSide side{&values, c};
     // One loop (in the plane the outer one: a line crossing a hole also crosses the
     // outer loop) crossed exactly twice.
     const std::vector<std::array<std::uint32_t, 2>> crossing = cut_crossings(pr, side);

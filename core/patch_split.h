@@ -40,21 +40,28 @@ struct PatchSplit {
 using PlaneSplit = PatchSplit<Vec2>;
 using SurfaceSplit = PatchSplit<Vec3>;
 
+/// The side of a cut per problem point: 0 where its coordinate along the cut's
+/// axis (values[v]) is below c, else 1.
+struct CutSide {
+  const std::vector<double>* values;
+  double c;
+  int operator()(std::uint32_t v) const { return (*values)[v] < c ? 0 : 1; }
+};
+
 /// The two pieces of a patch on either side of a corridor (out.corridor, found by a
 /// walk from loop segment `from` to loop segment `to`; side(v) 0 or 1 per problem
 /// point): each bounded by its side's loop segments and the corridor's boundary run
 /// the other way. False where a side's segments do not chain into simple loops (the
 /// corridor touches a loop or itself) or a point would be left out. O(n).
 template <class Point>
-bool cut_along_corridor(const PatchProblem<Point>& problem, const std::function<int(std::uint32_t)>& side,
+bool cut_along_corridor(const PatchProblem<Point>& problem, const CutSide& side,
                         const std::array<std::uint32_t, 2>& from, const std::array<std::uint32_t, 2>& to,
                         PatchSplit<Point>& out);
 
 /// The loop segments that the cut `side` crosses, when exactly one loop is crossed,
 /// exactly twice (else empty).
 template <class Point>
-std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& problem,
-                                                        const std::function<int(std::uint32_t)>& side);
+std::vector<std::array<std::uint32_t, 2>> cut_crossings(const PatchProblem<Point>& problem, const CutSide& side);
 
 /// The k-th smallest of values (kth_smallest(k), k < values.size(), finite
 /// values): the value std::nth_element would put at position k, in O(n) without
@@ -67,9 +74,11 @@ class Ranks {
 
  private:
   static constexpr std::size_t kBuckets = 4096;
+  std::size_t bucket(double value) const;
   const std::vector<double>* values_;
-  std::vector<std::size_t> count_;     // per bucket, its values
-  std::vector<std::uint16_t> bucket_;  // per value, its bucket
+  std::vector<std::size_t> count_;  // per bucket, its values
+  double lo_ = 0, scale_ = 0;
+  bool spread_ = false;  // false: one bucket holds every value
 };
 
 /// Cuts the domain (no constraints; they are not split) at a line across its longer
