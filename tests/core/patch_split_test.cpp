@@ -159,6 +159,35 @@ TEST_CASE("a surface patch big enough to be cut gives the same bytes at 1, 2 and
   }
 }
 
+TEST_CASE("noisy surface patches cut and cut again: mended in place near every corridor, certified, the same "
+          "bytes at 1, 2 and 4 threads", "[surface][split][parallel]") {
+  // Noise off the surface (half a spacing, and 0.3 along it) leaves faces near a
+  // corridor that break Definition 4 d): the repair pass flips them inside the
+  // pieces' own lists, at every level of the cut. The whole must still be the
+  // certificate's semi-Delaunay mesh with every point a vertex.
+  std::size_t flips = 0;
+  for (const char* shape : {"torus", "sphere-cap"}) {
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const Model m = detail::noisy_paper_surface(shape, std::string(shape) == "torus" ? 0.05 : 0.012, 0.5, 0.3, seed);
+      CAPTURE(shape, seed, m.n_points());
+      Options o;
+      o.split_points = 1000;
+      o.threads = 1;
+      const MeshResult one = mesh(m, o);
+      const ValidationReport v = validate(m, one);
+      CHECK(v.ok());
+      CHECK(v.n_lost_points == 0);
+      CHECK(v.n_delaunay_violations == 0);
+      for (const PatchReport& r : one.patches) flips += r.n_repair_flips;
+      for (int threads : {2, 4}) {
+        o.threads = threads;
+        CHECK(mesh(m, o).triangles == one.triangles);
+      }
+    }
+  }
+  CHECK(flips > 0);
+}
+
 TEST_CASE("hard clouds cut into small pieces stay valid: noisy, curved, anisotropic, graded", "[surface][split][robust]") {
   // split_points far below the patch sizes cuts every patch of these clouds (where a
   // cut exists), and the pieces again: whatever the cut gives must pass the

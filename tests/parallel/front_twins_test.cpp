@@ -23,6 +23,7 @@
 
 #include "core/plane_mesher.h"
 #include "core/surface_mesher.h"
+#include "generate/hard_clouds.h"
 #include "generate/splitmix.h"
 #include "parallel/half_edges.h"
 #include "parallel/mesh_patch.h"
@@ -198,12 +199,21 @@ TEST_CASE("patch_topology from the front's twins equals the search's, cut pieces
     // Cut into pieces, the pieces again (not the crack's domain: constraints are not cut).
     for (int threads : {1, 2}) require_topology_as_searched(*m, prepared, 0, 900, threads);
   }
-  // Surface patches cut into pieces, joined and repaired along the cut.
-  for (const Model& m : {generate_sphere_cap(0.03), generate_torus(0.12)}) {
+  // Surface patches cut into pieces, joined and repaired along the cut; with noise
+  // off the surface the repair passes (inside the pieces and along each corridor)
+  // flip faces, and the half-edges must still be those a search finds.
+  std::size_t flips = 0;
+  for (const Model& m : {generate_sphere_cap(0.03), generate_torus(0.12),
+                         detail::noisy_paper_surface("sphere-cap", 0.03, 0.5, 0.3, 3),
+                         detail::noisy_paper_surface("torus", 0.12, 0.5, 0.3, 5)}) {
     const detail::PreparedModel prepared = detail::prepare_model(m);
     for (std::size_t p = 0; p < m.patches.size(); ++p)
       for (int threads : {1, 2}) require_topology_as_searched(m, prepared, p, 300, threads);
+    Options options;
+    options.split_points = 300;
+    for (const PatchReport& r : mesh(m, options).patches) flips += r.n_repair_flips;
   }
+  CHECK(flips > 0);
 }
 
 TEST_CASE("patch_topology refuses front twins that lie about the faces", "[front][twins]") {
