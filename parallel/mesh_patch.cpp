@@ -92,8 +92,8 @@ std::vector<Part*> preorder(Part& root) {
 // composed, one pass over a piece's points), so that the triangles are copied once,
 // by flatten(), not once per level. A FrontError leaves in the patch's indices.
 std::unique_ptr<Part> mesh_plane_part(const PlaneProblem& problem, const std::vector<std::uint32_t>* to_patch,
-                                           std::size_t split_points, const std::atomic<bool>* cancel,
-                                           std::atomic<std::size_t>* placed, bool twins) {
+                                      std::size_t split_points, const std::atomic<bool>* cancel,
+                                      std::atomic<std::size_t>* placed, bool twins) {
   auto part = std::make_unique<Part>();
   auto to_patch_indices = [&](Triangles& triangles) {
     if (to_patch) renumber(triangles, *to_patch);
