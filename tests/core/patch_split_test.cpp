@@ -59,6 +59,22 @@ std::size_t n_loop_points(const PlaneProblem& pr) {
   return n;
 }
 
+// m meshed as o says on one thread: certified (Delaunay in the plane, Definition 4
+// d) on a surface), every point a vertex; then the same bytes on 2 and 4 threads.
+MeshResult require_same_at_any_threads(const Model& m, Options o) {
+  o.threads = 1;
+  const MeshResult one = mesh(m, o);
+  const ValidationReport v = validate(m, one);
+  CHECK(v.ok());
+  CHECK(v.n_lost_points == 0);
+  CHECK(v.n_delaunay_violations == 0);
+  for (int threads : {2, 4}) {
+    o.threads = threads;
+    CHECK(mesh(m, o).triangles == one.triangles);
+  }
+  return one;
+}
+
 }  // namespace
 
 TEST_CASE("a plane domain cut along its corridor meshes to the whole front's triangles", "[plane][split]") {
@@ -101,20 +117,11 @@ TEST_CASE("a plane patch big enough to be cut gives the same bytes at 1, 2 and 4
   const Model m = generate_plane_holes(0.006, 2);  // about 2.7e4 points: cut twice, then its pieces
   Options o;
   o.split_points = 6000;
-  o.threads = 1;
-  const MeshResult one = mesh(m, o);
-  const ValidationReport v = validate(m, one);
-  CHECK(v.ok());
-  CHECK(v.n_delaunay_violations == 0);
-  CHECK(v.n_lost_points == 0);
+  const MeshResult one = require_same_at_any_threads(m, o);
   // In general position the cut changes nothing but the order of the triangles.
   Options whole = o;
   whole.split_points = 0;
   CHECK(canonical(mesh(m, whole).triangles) == canonical(one.triangles));
-  for (int threads : {2, 4}) {
-    o.threads = threads;
-    CHECK(mesh(m, o).triangles == one.triangles);
-  }
 }
 
 TEST_CASE("a surface patch cut along its corridor: the pieces and the corridor make a sound semi-Delaunay mesh",
@@ -146,16 +153,7 @@ TEST_CASE("a surface patch big enough to be cut gives the same bytes at 1, 2 and
   for (const Model& m : {generate_sphere_cap(0.01), generate_torus(0.04)}) {
     Options o;
     o.split_points = 1500;  // every sector or torus patch cut, and its pieces again
-    o.threads = 1;
-    const MeshResult one = mesh(m, o);
-    const ValidationReport v = validate(m, one);
-    CHECK(v.ok());
-    CHECK(v.n_lost_points == 0);
-    CHECK(v.n_delaunay_violations == 0);
-    for (int threads : {2, 4}) {
-      o.threads = threads;
-      CHECK(mesh(m, o).triangles == one.triangles);
-    }
+    require_same_at_any_threads(m, o);
   }
 }
 
@@ -172,17 +170,7 @@ TEST_CASE("noisy surface patches cut and cut again: mended in place near every c
       CAPTURE(shape, seed, m.n_points());
       Options o;
       o.split_points = 1000;
-      o.threads = 1;
-      const MeshResult one = mesh(m, o);
-      const ValidationReport v = validate(m, one);
-      CHECK(v.ok());
-      CHECK(v.n_lost_points == 0);
-      CHECK(v.n_delaunay_violations == 0);
-      for (const PatchReport& r : one.patches) flips += r.n_repair_flips;
-      for (int threads : {2, 4}) {
-        o.threads = threads;
-        CHECK(mesh(m, o).triangles == one.triangles);
-      }
+      for (const PatchReport& r : require_same_at_any_threads(m, o).patches) flips += r.n_repair_flips;
     }
   }
   CHECK(flips > 0);
