@@ -127,10 +127,6 @@ bool cut_along_corridor(const PatchProblem<Point>& pr, const CutSide& side,
     if (chained != kept) return false;
   }
   // Interior points: those that the corridor and the loops leave, each on its side.
-  std::array<std::size_t, 2> interior{0, 0};
-  for (std::uint32_t v = 0; v < n; ++v)
-    if (!(mark[v] & (kCorridor | kLoop))) ++interior[side_of(v)];
-  for (int s = 0; s < 2; ++s) out.global[s].reserve(out.global[s].size() + interior[s]);
   for (std::uint32_t v = 0; v < n; ++v)
     if (!(mark[v] & (kCorridor | kLoop))) {
       mark[v] |= kAssigned;
@@ -318,16 +314,9 @@ bool repair_joined(const SurfaceProblem& problem, const std::vector<std::array<s
 
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
-                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,
-                         std::vector<std::uint32_t>* near_faces) {
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips) {
   out = join_pieces(split, std::move(pieces));
-  std::vector<FaceAt> near;
-  const bool ok = repair_joined(problem, split.corridor, {&out}, flips, &near);
-  if (near_faces) {
-    near_faces->clear();
-    for (const FaceAt& f : near) near_faces->push_back(f.index);
-  }
-  return ok;
+  return repair_joined(problem, split.corridor, {&out}, flips);
 }
 
 }  // namespace sdmesh::detail

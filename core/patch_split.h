@@ -24,7 +24,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/huge_pages.h"
 #include "core/plane_mesher.h"
 #include "core/surface_mesher.h"
 #include "core/vec3.h"
@@ -95,39 +94,28 @@ bool split_plane(const PlaneProblem& problem, PlaneSplit& out);
 /// checks it. Throws nothing the walk does not.
 bool split_surface(const SurfaceProblem& problem, SurfaceSplit& out);
 
-/// Triangles renumbered in place through g (index -> g[index]).
+/// Triangles first .. last - 1 renumbered in place through g (index -> g[index]).
+inline void renumber(std::array<std::uint32_t, 3>* first, std::array<std::uint32_t, 3>* last,
+                     const std::vector<std::uint32_t>& g) {
+  for (; first != last; ++first) *first = {g[(*first)[0]], g[(*first)[1]], g[(*first)[2]]};
+}
 inline void renumber(std::vector<std::array<std::uint32_t, 3>>& triangles, const std::vector<std::uint32_t>& g) {
-  for (auto& t : triangles) t = {g[t[0]], g[t[1]], g[t[2]]};
+  renumber(triangles.data(), triangles.data() + triangles.size(), g);
 }
 
-/// Piece k's triangles, in its own indices, renumbered in place into the problem's
-/// (each piece's own task may do it, beside the other).
-template <class Point>
-void map_piece(const PatchSplit<Point>& split, int k, std::vector<std::array<std::uint32_t, 3>>& triangles) {
-  renumber(triangles, split.global[k]);
-}
-
-/// The corridor and the pieces' triangles, already in problem indices (map_piece()),
-/// as one list: the corridor first, then piece 0's, then piece 1's.
-template <class Point>
-std::vector<std::array<std::uint32_t, 3>> join_mapped_pieces(
-    const PatchSplit<Point>& split, const std::array<std::vector<std::array<std::uint32_t, 3>>, 2>& mapped) {
-  std::vector<std::array<std::uint32_t, 3>> out;
-  const std::size_t total = split.corridor.size() + mapped[0].size() + mapped[1].size();
-  out.reserve(total);
-  advise_huge_pages(out.data(), total * sizeof(out[0]));
-  out.insert(out.end(), split.corridor.begin(), split.corridor.end());
-  for (const auto& part : mapped) out.insert(out.end(), part.begin(), part.end());
-  return out;
-}
-
-/// The corridor and the pieces' triangles (pieces[k] in piece k's indices) as one
-/// list in problem indices: map_piece() of each, then join_mapped_pieces().
+/// One level of a cut joined (the meshers join a whole tree of cuts at once, in
+/// parallel/mesh_patch.cpp): the corridor and the pieces' triangles (pieces[k] in
+/// piece k's indices) as one list in problem indices, the corridor first, then
+/// piece 0's, then piece 1's.
 template <class Point>
 std::vector<std::array<std::uint32_t, 3>> join_pieces(const PatchSplit<Point>& split,
                                                       std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces) {
-  for (int k = 0; k < 2; ++k) map_piece(split, k, pieces[k]);
-  return join_mapped_pieces(split, pieces);
+  std::vector<std::array<std::uint32_t, 3>> out = split.corridor;
+  for (int k = 0; k < 2; ++k) {
+    renumber(pieces[k], split.global[k]);
+    out.insert(out.end(), pieces[k].begin(), pieces[k].end());
+  }
+  return out;
 }
 
 /// Where a face is in triangles kept as several lists: list `list`, index `index`.
@@ -149,12 +137,10 @@ bool repair_joined(const SurfaceProblem& problem, const std::vector<std::array<s
                    const std::vector<std::vector<std::array<std::uint32_t, 3>>*>& lists, std::size_t& flips,
                    std::vector<FaceAt>* near = nullptr);
 
-/// join_pieces() for a surface patch into out, then repair_joined() on it. pieces
-/// is taken (and renumbered) as it is joined. near (may be null) gets the faces the
-/// repair pass may have changed (those within two rings of the corridor), ascending.
+/// join_pieces() for a surface patch into out, then repair_joined() on it (one
+/// level of a cut). pieces is taken (and renumbered) as it is joined.
 bool join_surface_pieces(const SurfaceProblem& problem, const SurfaceSplit& split,
                          std::array<std::vector<std::array<std::uint32_t, 3>>, 2> pieces,
-                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips,
-                         std::vector<std::uint32_t>* near = nullptr);
+                         std::vector<std::array<std::uint32_t, 3>>& out, std::size_t& flips);
 
 }  // namespace sdmesh::detail

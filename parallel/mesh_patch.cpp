@@ -341,12 +341,7 @@ void mesh_patch(const PreparedModel& prepared, std::size_t p, const Options& opt
   // The triangles in model indices, renumbered in place once the half-edges (over
   // the patch's own indices) are built: no second list of them.
   auto to_model = [&](const std::vector<std::uint32_t>& g) {
-    for_faces([&](std::size_t first, std::size_t last) {
-      for (std::size_t f = first; f < last; ++f) {
-        auto& t = local[f];
-        t = {g[t[0]], g[t[1]], g[t[2]]};
-      }
-    });
+    for_faces([&](std::size_t first, std::size_t last) { renumber(local.data() + first, local.data() + last, g); });
   };
   slot.report.n_points = global.size();
   slot.report.n_triangles = F;
